@@ -1,0 +1,84 @@
+# paco-mt10: PaCo multi-task SAC and an MT10 re-implementation, CPU only, one process.
+cmake_minimum_required(VERSION 3.18)
+project(paco_mt10 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+# -march=native: the binary is built where it runs (the hot path is AVX-512 / AVX2 GEMM work).
+# no -ffast-math: losses, log-probs and the physics need IEEE semantics (NaN checks must work).
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=native -DNDEBUG")
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g -march=native")
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+#---- dependencies (all Debian packages, see third_party_notes/) ----
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+# Debian's MuJoCo CMake config needs libqhull-dev for an include dir we do not use: link directly.
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
+find_library(MUJOCO_LIBRARY mujoco REQUIRED)
+find_path(CBLAS_INCLUDE_DIR cblas.h PATHS /usr/include/x86_64-linux-gnu /usr/include/openblas REQUIRED)
+find_library(OPENBLAS_LIBRARY openblas REQUIRED)
+find_path(CXXOPTS_INCLUDE_DIR cxxopts.hpp REQUIRED)
+find_path(DOCTEST_INCLUDE_DIR doctest/doctest.h REQUIRED)
+
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE PACO_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT PACO_GIT_COMMIT)
+  set(PACO_GIT_COMMIT "unknown")
+endif()
+
+#---- one static library per module, so a test links only what it checks ----
+function(paco_module name)
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${name}/*.cpp)
+  list(FILTER srcs EXCLUDE REGEX ".*/main\\.cpp$")
+  # an empty module still gets a library (so every module can be linked before it has code)
+  set(stub ${CMAKE_BINARY_DIR}/module_${name}.cpp)
+  file(WRITE ${stub} "// module ${name}\n")
+  add_library(paco_${name} STATIC ${srcs} ${stub})
+  target_include_directories(paco_${name} PUBLIC ${CMAKE_SOURCE_DIR}/src)
+endfunction()
+
+foreach(m util env nn sac paco app)
+  paco_module(${m})
+endforeach()
+
+set(PACO_COMMON_DEFS
+  PACO_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  PACO_GIT_COMMIT="${PACO_GIT_COMMIT}"
+  PACO_BUILD_FLAGS="${CMAKE_CXX_FLAGS_RELEASE}")
+
+target_include_directories(paco_util PUBLIC ${MUJOCO_INCLUDE_DIR} ${CBLAS_INCLUDE_DIR} ${CXXOPTS_INCLUDE_DIR})
+target_compile_definitions(paco_util PUBLIC ${PACO_COMMON_DEFS})
+target_link_libraries(paco_util PUBLIC ${MUJOCO_LIBRARY} ${OPENBLAS_LIBRARY} OpenMP::OpenMP_CXX
+                      Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_link_libraries(paco_env PUBLIC paco_util)
+target_link_libraries(paco_nn PUBLIC paco_util)
+target_link_libraries(paco_sac PUBLIC paco_nn)
+target_link_libraries(paco_paco PUBLIC paco_sac)
+target_link_libraries(paco_app PUBLIC paco_env paco_paco)
+
+#---- the program: ./paco_mt10 at the repo root ----
+add_executable(paco_mt10 src/app/main.cpp)
+target_link_libraries(paco_mt10 PRIVATE paco_app)
+set_target_properties(paco_mt10 PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+#---- tests: one doctest binary per test/test_<module>.cpp, run through ctest ----
+enable_testing()
+add_library(paco_doctest_main OBJECT test/doctest_main.cpp)
+target_include_directories(paco_doctest_main PUBLIC ${DOCTEST_INCLUDE_DIR})
+target_link_libraries(paco_doctest_main PUBLIC paco_util)
+file(GLOB test_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/test/test_*.cpp)
+foreach(t ${test_srcs})
+  get_filename_component(tname ${t} NAME_WE)
+  add_executable(${tname} ${t} $<TARGET_OBJECTS:paco_doctest_main>)
+  target_include_directories(${tname} PRIVATE ${DOCTEST_INCLUDE_DIR} ${CMAKE_SOURCE_DIR}/test)
+  target_link_libraries(${tname} PRIVATE paco_app)
+  target_compile_definitions(${tname} PRIVATE PACO_MAIN_BINARY="${CMAKE_BINARY_DIR}/paco_mt10")
+  add_dependencies(${tname} paco_mt10)
+  add_test(NAME ${tname} COMMAND ${tname} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+endforeach()

@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Installs every Debian package that the build, the tests and the benchmarks use (Debian 12).
+set -euo pipefail
+pkgs=(build-essential cmake git libmujoco-dev libeigen3-dev libopenblas-dev libcxxopts-dev
+      doctest-dev nlohmann-json3-dev)
+missing=()
+for p in "${pkgs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  sudo_cmd=""
+  [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
+  $sudo_cmd apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq "${missing[@]}"
+fi
+echo "install_deps: all packages present"

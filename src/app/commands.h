@@ -1,0 +1,17 @@
+// The subcommands of ./paco_mt10. Each lives in its own file src/app/cmd_<name>.cpp and parses its
+// own flags (cxxopts). argv[0] is the subcommand name. Return value = process exit code.
+#pragma once
+
+namespace app {
+
+int cmd_train(int argc, char** argv);     // train (the default with no arguments)
+int cmd_eval(int argc, char** argv);      // eval --run DIR | --ckpt FILE
+int cmd_scripted(int argc, char** argv);  // scripted experts on MT10
+int cmd_bench(int argc, char** argv);     // bench env | update | train
+
+// bench subcommands (src/app/bench_<what>.cpp); argv[0] is "env" / "update" / "train"
+int bench_env(int argc, char** argv);
+int bench_update(int argc, char** argv);
+int bench_train(int argc, char** argv);
+
+}  // namespace app
