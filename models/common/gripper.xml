@@ -1,0 +1,50 @@
+<!-- the gripper (spec §3): a free-floating hand welded to the mocap body, two slide fingers with
+     pads and fingertip sites. Frames: the hand is rotated +90 deg about world y, so hand-local +x
+     points down (world -z), local y is world y and local z is world x. Included in <worldbody>. -->
+<mujoco>
+  <body name="mocap" mocap="true" pos="0 0 0">
+    <geom name="mocap_marker" type="box" size="0.005 0.005 0.005" group="2" contype="0"
+          conaffinity="0" rgba="0 0.5 1 0.3"/>
+  </body>
+
+  <body name="hand" pos="0 0.6 0.2" quat="0.70710678 0 0.70710678 0">
+    <freejoint name="hand_free"/>
+    <!-- a light hand: the weld (solref 0.02 1), not the mass, sets the lag behind the mocap -->
+    <inertial pos="-0.03 0 0" mass="1.0" diaginertia="0.002 0.002 0.002"/>
+    <!-- gripper base: a 6 x 8 x 11 cm block (world x, y, z) centred 6.6 cm above the hand -->
+    <geom name="gripper_base" type="box" size="0.055 0.04 0.03" pos="-0.066 0 0" group="4"
+          contype="1" conaffinity="1" material="paco_metal"/>
+    <site name="endEffector" pos="0.045 0 0" size="0.005" rgba="1 1 0 0.3" group="3"/>
+
+    <!-- right finger: starts at hand y - 0.05, closes toward +y -->
+    <body name="rightclaw" pos="0 -0.05 0">
+      <joint name="r_close" type="slide" axis="0 1 0" limited="true" range="0 0.04"
+             armature="100" damping="1000"/>
+      <geom name="rightclaw_it" type="box" size="0.045 0.003 0.015" group="4" contype="1"
+            conaffinity="1" condim="4" margin="0.001" solimp="0.8 0.9 0.01" solref="0.02 1"
+            friction="1 0.005 0.0001" density="1000" material="paco_metal"/>
+      <site name="rightEndEffector" pos="0.045 0 0" size="0.004" rgba="1 0 0 0.5" group="3"/>
+      <!-- pad 3 mm inboard: the body origin is what the caging rewards read -->
+      <body name="rightpad" pos="0 0.003 0">
+        <geom name="rightpad_geom" type="box" size="0.045 0.003 0.015" group="1" contype="1"
+              conaffinity="1" condim="4" margin="0.001" solimp="0.95 0.99 0.01" solref="0.01 1"
+              friction="2 0.1 0.002" material="paco_pad"/>
+      </body>
+    </body>
+
+    <!-- left finger: starts at hand y + 0.05, closes toward -y -->
+    <body name="leftclaw" pos="0 0.05 0">
+      <joint name="l_close" type="slide" axis="0 1 0" limited="true" range="-0.03 0"
+             armature="100" damping="1000"/>
+      <geom name="leftclaw_it" type="box" size="0.045 0.003 0.015" group="4" contype="1"
+            conaffinity="1" condim="4" margin="0.001" solimp="0.8 0.9 0.01" solref="0.02 1"
+            friction="1 0.005 0.0001" density="1000" material="paco_metal"/>
+      <site name="leftEndEffector" pos="0.045 0 0" size="0.004" rgba="0 1 0 0.5" group="3"/>
+      <body name="leftpad" pos="0 -0.003 0">
+        <geom name="leftpad_geom" type="box" size="0.045 0.003 0.015" group="1" contype="1"
+              conaffinity="1" condim="4" margin="0.001" solimp="0.95 0.99 0.01" solref="0.01 1"
+              friction="2 0.1 0.002" material="paco_pad"/>
+      </body>
+    </body>
+  </body>
+</mujoco>
