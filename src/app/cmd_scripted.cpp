@@ -1,7 +1,191 @@
-// placeholder until the scripted subcommand lands (see its issue)
+// ./paco_mt10 scripted: run each available task's scripted expert on MT10-rand and report success
+// per task; with --align, also replay our scene's expert actions on the genuine scene and report
+// how far the hand (obs[0:3]) drifts apart.
+#include <cxxopts.hpp>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <vector>
+
 #include "app/commands.h"
+#include "env/registry.h"
+#include "env/task_vectors.h"
+#include "env/vec_env.h"
 #include "util/error.h"
 
 namespace app {
-int cmd_scripted(int argc, char** argv) { util::fail("scripted: not implemented yet"); }
+
+namespace {
+
+struct ScriptedResult {
+  double success = 0;
+  double mean_first_success_step = -1;  // over successful episodes; -1 if none
+};
+
+// all available tasks at once, one instance each, `episodes` episodes in lockstep
+std::vector<ScriptedResult> run_experts(const std::string& assets, uint64_t seed, int episodes,
+                                        int max_steps, int threads) {
+  env::VecEnvConfig cfg;
+  cfg.assets = assets;
+  cfg.seed = seed;
+  cfg.max_steps = max_steps;
+  cfg.variation = env::Variation::mt10_rand;
+  cfg.threads = threads;
+  env::VecEnv venv(cfg);
+  int n = venv.size();
+  std::vector<float> act((size_t)n * 4);  // (N, 4)
+  std::vector<int> succ(n, 0), done(n, 0);
+  std::vector<double> first_sum(n, 0);
+  // every instance ends an episode on the same step (time limit; no divergence expected)
+  while (*std::min_element(done.begin(), done.end()) < episodes) {
+    for (int i = 0; i < n; ++i) {
+      double a[4];
+      venv.instance(i).task().expert(venv.obs_double(i), a);
+      for (int k = 0; k < 4; ++k) act[(size_t)i * 4 + k] = (float)a[k];
+    }
+    venv.step(act.data());
+    for (int i = 0; i < n; ++i) {
+      if (!venv.episode_done()[i] || done[i] >= episodes) continue;
+      ++done[i];
+      if (venv.episode_success()[i]) {
+        ++succ[i];
+        first_sum[i] += venv.first_success_step()[i];
+      }
+    }
+  }
+  std::vector<ScriptedResult> out(n);
+  for (int i = 0; i < n; ++i) {
+    out[i].success = (double)succ[i] / episodes;
+    if (succ[i] > 0) out[i].mean_first_success_step = first_sum[i] / succ[i];
+    if (venv.stats(i).divergences > 0)
+      std::printf("  note: %s had %llu divergence resets\n", env::kMT10Names[venv.task_index()[i]],
+                  (unsigned long long)venv.stats(i).divergences);
+  }
+  return out;
+}
+
+struct AlignResult {
+  double max_dev = 0;   // largest |hand_ours - hand_genuine| over all steps and episodes
+  double mean_dev = 0;  // mean over steps
+};
+
+// expert actions on our scene, replayed open loop on the genuine scene, same task vectors
+AlignResult align_task(int task, const std::string& assets, int episodes, int max_steps) {
+  std::vector<double> vecs = env::mt10_task_vectors(0);
+  auto make = [&](const std::string& dir) {
+    std::unique_ptr<env::Task> t = env::make_task(task);
+    std::string path = env::scene_path(*t, dir);
+    return std::make_unique<env::SawyerEnv>(std::move(t), env::load_model(path), path);
+  };
+  auto ours = make("");
+  auto genuine = make(assets);
+  AlignResult r;
+  double sum = 0;
+  long count = 0;
+  for (int ep = 0; ep < episodes; ++ep) {
+    const double* v = &vecs[((size_t)task * env::kGoalsPerTask + ep % env::kGoalsPerTask) * 6];
+    double oa[39], og[39], a[4];
+    env::StepInfo ia, ig;
+    ours->reset(v, oa);
+    genuine->reset(v, og);
+    for (int s = 0; s < max_steps; ++s) {
+      ours->task().expert(oa, a);
+      ours->step(a, oa, &ia);
+      genuine->step(a, og, &ig);
+      double dx = oa[0] - og[0], dy = oa[1] - og[1], dz = oa[2] - og[2];
+      double dev = std::sqrt(dx * dx + dy * dy + dz * dz);
+      r.max_dev = std::max(r.max_dev, dev);
+      sum += dev;
+      ++count;
+    }
+  }
+  r.mean_dev = count ? sum / count : 0;
+  return r;
+}
+
+}  // namespace
+
+int cmd_scripted(int argc, char** argv) {
+  cxxopts::Options opts("paco_mt10 scripted", "scripted experts on MT10-rand");
+  opts.add_options()("episodes", "episodes per task", cxxopts::value<int>()->default_value("50"))(
+      "json", "write the results to this JSON file", cxxopts::value<std::string>())(
+      "assets", "Meta-World V2 assets dir (genuine scenes); default: our scenes",
+      cxxopts::value<std::string>()->default_value(""))(
+      "seed", "root seed", cxxopts::value<uint64_t>()->default_value("0"))(
+      "max-steps", "episode length", cxxopts::value<int>()->default_value("150"))(
+      "threads", "OpenMP threads", cxxopts::value<int>()->default_value("1"))(
+      "align", "replay our experts' actions on the genuine scenes (needs --assets) and report "
+               "the hand deviation")("h,help", "this help");
+  cxxopts::ParseResult a;
+  try {
+    a = opts.parse(argc, argv);
+  } catch (const std::exception& e) {
+    util::fail("scripted: %s", e.what());
+  }
+  if (a.count("help")) {
+    std::printf("%s\n", opts.help().c_str());
+    return 0;
+  }
+  int episodes = a["episodes"].as<int>();
+  int max_steps = a["max-steps"].as<int>();
+  std::string assets = a["assets"].as<std::string>();
+  if (episodes < 1) util::fail("scripted: --episodes must be >= 1 (got %d)", episodes);
+  if (max_steps < 1 || max_steps > 500)
+    util::fail("scripted: --max-steps must be in 1..500 (got %d)", max_steps);
+  std::vector<int> tasks = env::available_tasks();
+
+  nlohmann::json out;
+  out["episodes"] = episodes;
+  out["assets"] = assets.empty() ? "ours" : assets;
+  out["max_steps"] = max_steps;
+  out["seed"] = a["seed"].as<uint64_t>();
+
+  if (a.count("align")) {
+    // align mode: hand deviation between our scene and the genuine one under the same actions
+    if (assets.empty()) util::fail("scripted: --align needs --assets DIR (the genuine scenes)");
+    std::printf("align: our expert's actions replayed on %s, %d episodes x %d steps\n",
+                assets.c_str(), episodes, max_steps);
+    double worst = 0;
+    for (int t : tasks) {
+      AlignResult r = align_task(t, assets, episodes, max_steps);
+      std::printf("  %-22s max hand deviation %.4f m  mean %.4f m\n", env::kMT10Names[t],
+                  r.max_dev, r.mean_dev);
+      out["align"][env::kMT10Names[t]] = {{"max_hand_dev_m", r.max_dev},
+                                          {"mean_hand_dev_m", r.mean_dev}};
+      worst = std::max(worst, r.max_dev);
+    }
+    std::printf("  largest deviation %.4f m (target < 0.01)\n", worst);
+    out["align_max_hand_dev_m"] = worst;
+  } else {
+    std::vector<ScriptedResult> res = run_experts(assets, a["seed"].as<uint64_t>(), episodes,
+                                                  max_steps, a["threads"].as<int>());
+    std::printf("scripted experts, MT10-rand, %d episodes x %d steps, scenes: %s\n", episodes,
+                max_steps, assets.empty() ? "ours" : assets.c_str());
+    for (size_t i = 0; i < tasks.size(); ++i) {
+      const char* name = env::kMT10Names[tasks[i]];
+      std::printf("  %-22s success %.2f  mean first-success step %.1f\n", name, res[i].success,
+                  res[i].mean_first_success_step);
+      nlohmann::json j;
+      j["success"] = res[i].success;
+      if (res[i].mean_first_success_step >= 0)
+        j["mean_first_success_step"] = res[i].mean_first_success_step;
+      else
+        j["mean_first_success_step"] = nullptr;
+      out["tasks"][name] = j;
+    }
+  }
+
+  if (a.count("json")) {
+    std::string path = a["json"].as<std::string>();
+    std::ofstream f(path);
+    if (!f) util::fail("scripted: cannot write %s", path.c_str());
+    f << out.dump(2) << "\n";
+  }
+  return 0;
+}
+
 }  // namespace app

@@ -30,7 +30,9 @@ void draw_task_vector(const TaskSpec& spec, Draw&& u01, double* out) {
   for (;;) {
     for (int i = 0; i < spec.vec_dim; ++i) {
       double lo = (double)spec.vec_low[i], hi = (double)spec.vec_high[i];
-      out[i] = lo + (hi - lo) * u01();
+      // volatile: no fused multiply-add (-march=native), numpy rounds the product first
+      volatile double scaled = (hi - lo) * u01();
+      out[i] = lo + scaled;
     }
     if (spec.reject_min_xy <= 0) return;
     // np.linalg.norm(v[0:2] - v[3:5]) < r: redraw the whole vector

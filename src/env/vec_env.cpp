@@ -1,0 +1,324 @@
+#include "env/vec_env.h"
+
+#include <cmath>
+#include <cstring>
+#include <map>
+
+#include "env/registry.h"
+#include "env/task_vectors.h"
+#include "util/error.h"
+
+namespace env {
+
+//---- construction ----
+
+VecEnv::VecEnv(const VecEnvConfig& cfg) : cfg_(cfg) {
+  if (cfg_.max_steps < 1 || cfg_.max_steps > 500)
+    util::fail("env: max steps %d out of range (expected 1..500)", cfg_.max_steps);
+  if (cfg_.threads < 1) cfg_.threads = 1;
+  std::vector<std::string> names = cfg_.tasks;
+  if (names.empty())
+    for (int t : available_tasks()) names.push_back(kMT10Names[t]);
+  if (names.empty()) util::fail("env: no task is available in this build");
+  n_ = (int)names.size();
+
+  // load each scene once, then give every instance its own model copy (tasks edit body_pos)
+  std::map<std::string, mjModel*> loaded;
+  try {
+    for (int i = 0; i < n_; ++i) {
+      std::unique_ptr<Task> task = make_task(names[i]);
+      std::string path = scene_path(*task, cfg_.assets);
+      auto it = loaded.find(path);
+      if (it == loaded.end()) it = loaded.emplace(path, load_model(path)).first;
+      mjModel* copy = mj_copyModel(nullptr, it->second);
+      task_index_.push_back(mt10_index(names[i]));
+      envs_.push_back(std::make_unique<SawyerEnv>(std::move(task), copy, path));
+    }
+  } catch (...) {
+    for (auto& kv : loaded) mj_deleteModel(kv.second);
+    throw;
+  }
+  for (auto& kv : loaded) mj_deleteModel(kv.second);
+
+  // instance streams; the mt10_fixed choice is the first draw of each stream
+  mt10_vectors_ = mt10_task_vectors(0);
+  for (int i = 0; i < n_; ++i) rng_.push_back(util::Rng::stream(cfg_.seed, "env", (uint64_t)i));
+  fixed_index_.assign(n_, 0);
+  if (cfg_.variation == Variation::mt10_fixed)
+    for (int i = 0; i < n_; ++i) fixed_index_[i] = (int32_t)rng_[i].below(kGoalsPerTask);
+
+  // batch buffers, allocated once
+  stats_.assign(n_, InstanceStats{});
+  vec_.assign((size_t)n_ * 6, 0.0);
+  obs_d_.assign((size_t)n_ * kObsDim, 0.0);
+  obs_.assign((size_t)n_ * kObsDim, 0.f);
+  next_obs_.assign((size_t)n_ * kObsDim, 0.f);
+  reward_.assign(n_, 0.f);
+  success_.assign(n_, 0);
+  terminated_.assign(n_, 0);
+  truncated_.assign(n_, 0);
+  ep_success_.assign(n_, 0);
+  ep_return_.assign(n_, 0.0);
+  ep_length_.assign(n_, 0);
+  ep_first_success_.assign(n_, -1);
+  info_.assign(n_, StepInfo{});
+  reset_all();
+}
+
+VecEnv::~VecEnv() = default;
+
+//---- reset ----
+
+void VecEnv::reset_instance(int i) {
+  // the next task vector by the variation mode
+  double* v = vec_.data() + (size_t)i * 6;
+  int t = task_index_[i];
+  const TaskSpec& spec = envs_[i]->task().spec();
+  if (cfg_.variation == Variation::fresh) {
+    fresh_task_vector(spec, rng_[i], v);
+  } else {
+    int g = cfg_.variation == Variation::mt10_rand ? (int)rng_[i].below(kGoalsPerTask)
+                                                   : fixed_index_[i];
+    std::memcpy(v, &mt10_vectors_[((size_t)t * kGoalsPerTask + g) * 6], 6 * sizeof(double));
+  }
+  envs_[i]->reset(v, obs_d_.data() + (size_t)i * kObsDim);
+}
+
+void VecEnv::reset_all() {
+#pragma omp parallel for schedule(static) num_threads(cfg_.threads)
+  for (int i = 0; i < n_; ++i) {
+    reset_instance(i);
+    const double* o = obs_d_.data() + (size_t)i * kObsDim;
+    for (int k = 0; k < kObsDim; ++k) obs_[(size_t)i * kObsDim + k] = next_obs_[(size_t)i * kObsDim + k] = (float)o[k];
+    reward_[i] = 0;
+    success_[i] = terminated_[i] = truncated_[i] = ep_success_[i] = 0;
+    ep_return_[i] = 0;
+    ep_length_[i] = 0;
+    ep_first_success_[i] = -1;
+    info_[i] = StepInfo{};
+  }
+}
+
+//---- step ----
+
+static bool all_finite(const double* x, int n) {
+  for (int k = 0; k < n; ++k)
+    if (!std::isfinite(x[k])) return false;
+  return true;
+}
+
+static int warning_total(const mjData* d) {
+  int s = 0;
+  for (int k = 0; k < mjNWARNING; ++k) s += d->warning[k].number;
+  return s;
+}
+
+void VecEnv::step_instance(int i, const float* act_f) {
+  SawyerEnv& e = *envs_[i];
+  double* obs = obs_d_.data() + (size_t)i * kObsDim;
+
+  // a new episode began at the end of the previous step: restart its bookkeeping
+  if (truncated_[i]) {
+    ep_return_[i] = 0;
+    ep_length_[i] = 0;
+    ep_first_success_[i] = -1;
+    ep_success_[i] = 0;
+  }
+
+  // sanitise: non-finite components -> 0 (counted)
+  double act[4];
+  bool bad = false;
+  for (int k = 0; k < 4; ++k) {
+    double a = act_f[k];
+    if (!std::isfinite(a)) a = 0, bad = true;
+    act[k] = a;
+  }
+  if (bad) ++stats_[i].nan_action_steps;
+
+  // step; a new MuJoCo warning or a non-finite state counts as divergence
+  const mjData* d = e.sim().d;
+  int warnings_before = warning_total(d);
+  double next[kObsDim];
+  StepInfo info;
+  e.step(act, next, &info);
+  const mjModel* m = e.sim().m;
+  bool diverged = warning_total(d) > warnings_before || !all_finite(d->qpos, m->nq) ||
+                  !all_finite(d->qvel, m->nv) || !all_finite(next, kObsDim) ||
+                  !std::isfinite(info.reward);
+
+  float* no = next_obs_.data() + (size_t)i * kObsDim;
+  if (diverged) {
+    // report the last good observation, no reward, and end the episode
+    ++stats_[i].divergences;
+    for (int k = 0; k < kObsDim; ++k) no[k] = (float)obs[k];
+    info = StepInfo{};
+    reward_[i] = 0;
+    success_[i] = 0;
+    ++ep_length_[i];
+    truncated_[i] = 1;
+  } else {
+    for (int k = 0; k < kObsDim; ++k) no[k] = (float)next[k];
+    reward_[i] = (float)info.reward;
+    success_[i] = info.success;
+    ++ep_length_[i];
+    ep_return_[i] += info.reward;
+    if (info.success && !ep_success_[i]) {
+      ep_success_[i] = 1;
+      ep_first_success_[i] = ep_length_[i];
+    }
+    truncated_[i] = ep_length_[i] >= cfg_.max_steps;
+    std::memcpy(obs, next, sizeof(next));
+  }
+  info_[i] = info;
+  terminated_[i] = 0;
+
+  // auto-reset at episode end: obs becomes the new episode's first observation
+  if (truncated_[i]) {
+    ++stats_[i].episodes;
+    reset_instance(i);
+  }
+  float* oo = obs_.data() + (size_t)i * kObsDim;
+  for (int k = 0; k < kObsDim; ++k) oo[k] = (float)obs[k];
+}
+
+void VecEnv::step(const float* actions) {
+#pragma omp parallel for schedule(static) num_threads(cfg_.threads)
+  for (int i = 0; i < n_; ++i) step_instance(i, actions + (size_t)i * kActDim);
+}
+
+//---- checkpoints ----
+
+namespace {
+
+constexpr uint64_t kStateMagic = 0x31564543454f4350ull;  // "PCOECEV1"
+
+struct Writer {
+  std::vector<uint8_t>& out;
+  void bytes(const void* p, size_t n) {
+    const uint8_t* b = (const uint8_t*)p;
+    out.insert(out.end(), b, b + n);
+  }
+  template <typename T>
+  void pod(const T& v) { bytes(&v, sizeof(T)); }
+  void doubles(const double* p, int n) { bytes(p, sizeof(double) * (size_t)n); }
+};
+
+struct Reader {
+  const std::vector<uint8_t>& in;
+  size_t at = 0;
+  void bytes(void* p, size_t n) {
+    if (at + n > in.size()) util::fail("env state: truncated (%zu bytes)", in.size());
+    std::memcpy(p, in.data() + at, n);
+    at += n;
+  }
+  template <typename T>
+  T pod() {
+    T v;
+    bytes(&v, sizeof(T));
+    return v;
+  }
+  void doubles(double* p, int n) { bytes(p, sizeof(double) * (size_t)n); }
+};
+
+}  // namespace
+
+std::vector<uint8_t> VecEnv::save_state() const {
+  std::vector<uint8_t> out;
+  Writer w{out};
+  w.pod(kStateMagic);
+  w.pod((int32_t)n_);
+  for (int i = 0; i < n_; ++i) {
+    SawyerEnv& e = *envs_[i];
+    const mjModel* m = e.sim().m;
+    const mjData* d = e.sim().d;
+    // layout check values
+    int32_t dims[8] = {task_index_[i], m->nq, m->nv, m->na, m->nu, m->nmocap, m->nbody, m->nsite};
+    w.bytes(dims, sizeof(dims));
+    // physics state and the model fields tasks edit at reset
+    w.pod(d->time);
+    w.doubles(d->qpos, m->nq);
+    w.doubles(d->qvel, m->nv);
+    w.doubles(d->act, m->na);
+    w.doubles(d->ctrl, m->nu);
+    w.doubles(d->mocap_pos, 3 * m->nmocap);
+    w.doubles(d->mocap_quat, 4 * m->nmocap);
+    w.doubles(d->qacc_warmstart, m->nv);
+    w.doubles(m->body_pos, 3 * m->nbody);
+    w.doubles(m->body_quat, 4 * m->nbody);
+    w.doubles(m->site_pos, 3 * m->nsite);
+    // base and task episode state
+    w.doubles(e.sim().init_tcp, 3);
+    w.doubles(e.task().target(), 3);
+    EpisodeState es = e.task().episode_state();
+    w.pod((int32_t)es.n);
+    w.doubles(es.data, es.n);
+    w.doubles(const_cast<SawyerEnv&>(e).prev_frame(), 18);
+    w.pod((int32_t)e.path_length());
+    // vec-env bookkeeping
+    w.doubles(obs_d_.data() + (size_t)i * kObsDim, kObsDim);
+    w.doubles(vec_.data() + (size_t)i * 6, 6);
+    w.bytes(rng_[i].s, sizeof(rng_[i].s));
+    w.pod(stats_[i]);
+    w.pod(fixed_index_[i]);
+    w.pod(ep_return_[i]);
+    w.pod(ep_length_[i]);
+    w.pod(ep_first_success_[i]);
+    w.pod(ep_success_[i]);
+    w.pod(truncated_[i]);
+  }
+  return out;
+}
+
+void VecEnv::load_state(const std::vector<uint8_t>& bytes) {
+  Reader r{bytes};
+  if (r.pod<uint64_t>() != kStateMagic) util::fail("env state: not a VecEnv state (bad magic)");
+  int32_t n = r.pod<int32_t>();
+  if (n != n_) util::fail("env state: %d instances, this env has %d", n, n_);
+  for (int i = 0; i < n_; ++i) {
+    SawyerEnv& e = *envs_[i];
+    mjModel* m = e.sim().m;
+    mjData* d = e.sim().d;
+    int32_t dims[8];
+    r.bytes(dims, sizeof(dims));
+    int32_t want[8] = {task_index_[i], m->nq, m->nv, m->na, m->nu, m->nmocap, m->nbody, m->nsite};
+    if (std::memcmp(dims, want, sizeof(dims)) != 0)
+      util::fail("env state: instance %d has another task or scene layout", i);
+    d->time = r.pod<double>();
+    r.doubles(d->qpos, m->nq);
+    r.doubles(d->qvel, m->nv);
+    r.doubles(d->act, m->na);
+    r.doubles(d->ctrl, m->nu);
+    r.doubles(d->mocap_pos, 3 * m->nmocap);
+    r.doubles(d->mocap_quat, 4 * m->nmocap);
+    std::vector<double> warm(m->nv);
+    r.doubles(warm.data(), m->nv);
+    r.doubles(m->body_pos, 3 * m->nbody);
+    r.doubles(m->body_quat, 4 * m->nbody);
+    r.doubles(m->site_pos, 3 * m->nsite);
+    r.doubles(e.sim().init_tcp, 3);
+    r.doubles(e.task().target_mut(), 3);
+    EpisodeState es = e.task().episode_state();
+    if (r.pod<int32_t>() != es.n) util::fail("env state: instance %d task state size differs", i);
+    r.doubles(es.data, es.n);
+    r.doubles(e.prev_frame(), 18);
+    e.set_path_length(r.pod<int32_t>());
+    r.doubles(obs_d_.data() + (size_t)i * kObsDim, kObsDim);
+    r.doubles(vec_.data() + (size_t)i * 6, 6);
+    r.bytes(rng_[i].s, sizeof(rng_[i].s));
+    stats_[i] = r.pod<InstanceStats>();
+    fixed_index_[i] = r.pod<int32_t>();
+    ep_return_[i] = r.pod<double>();
+    ep_length_[i] = r.pod<int32_t>();
+    ep_first_success_[i] = r.pod<int32_t>();
+    ep_success_[i] = r.pod<uint8_t>();
+    truncated_[i] = r.pod<uint8_t>();
+    // derived quantities from the restored state; keep the saved warm start
+    mj_forward(m, d);
+    std::memcpy(d->qacc_warmstart, warm.data(), sizeof(double) * m->nv);
+    const double* o = obs_d_.data() + (size_t)i * kObsDim;
+    for (int k = 0; k < kObsDim; ++k) obs_[(size_t)i * kObsDim + k] = (float)o[k];
+  }
+  if (r.at != bytes.size()) util::fail("env state: %zu trailing bytes", bytes.size() - r.at);
+}
+
+}  // namespace env
