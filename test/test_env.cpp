@@ -559,3 +559,28 @@ TEST_CASE("genuine Meta-World V2 scenes load and run with the same task code") {
     CHECK(obs[3] == doctest::Approx(0.297).epsilon(0.05));
   }
 }
+
+TEST_CASE("cached hand hold: resets equal the full mj_resetData + 50-step hold, bit for bit") {
+  for (const char* name : {"reach", "push", "pick-place"}) {
+    auto cached = make_env(name), full = make_env(name);
+    full->set_cache_hold(false);
+    int t = env::mt10_index(name);
+    std::vector<double> vecs = env::mt10_task_vectors(0);
+    double oc[39], of[39], act[4] = {0.7, -0.4, -0.9, 0.5};
+    env::StepInfo ic, inf;
+    for (int ep = 0; ep < 3; ++ep) {
+      const double* v = &vecs[((size_t)t * 50 + ep) * 6];
+      cached->reset(v, oc);
+      full->reset(v, of);
+      CHECK(std::memcmp(oc, of, sizeof(oc)) == 0);
+      for (int s = 0; s < 30; ++s) {
+        cached->step(act, oc, &ic);
+        full->step(act, of, &inf);
+      }
+      CHECK(std::memcmp(oc, of, sizeof(oc)) == 0);
+      CHECK(ic.reward == inf.reward);
+      const mjModel* m = cached->sim().m;
+      CHECK(std::memcmp(cached->sim().d->qpos, full->sim().d->qpos, sizeof(double) * m->nq) == 0);
+    }
+  }
+}

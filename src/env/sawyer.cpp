@@ -134,6 +134,7 @@ SawyerEnv::SawyerEnv(std::unique_ptr<Task> task, mjModel* model, const std::stri
 }
 
 SawyerEnv::~SawyerEnv() {
+  if (hold_) mj_deleteData(hold_);
   if (sim_.d) mj_deleteData(sim_.d);
   if (sim_.m) mj_deleteModel(sim_.m);
 }
@@ -162,8 +163,19 @@ void SawyerEnv::reset_hand() {
 
 void SawyerEnv::reset(const double* vec, double obs[39]) {
   path_length_ = 0;
-  mj_resetData(sim_.m, sim_.d);
-  reset_hand();
+  if (cache_hold_ && hold_) {
+    // the held state of the first reset (the whole mjData, derived quantities included)
+    mj_copyData(sim_.d, sim_.m, hold_);
+    for (int k = 0; k < 3; ++k) sim_.init_tcp[k] = hold_tcp_[k];
+  } else {
+    mj_resetData(sim_.m, sim_.d);
+    reset_hand();
+    if (cache_hold_) {
+      hold_ = mj_makeData(sim_.m);
+      mj_copyData(hold_, sim_.m, sim_.d);
+      for (int k = 0; k < 3; ++k) hold_tcp_[k] = sim_.init_tcp[k];
+    }
+  }
   task_->reset(sim_, vec);
   // the first observation: previous-frame half = current frame (as v3)
   observe(obs);

@@ -96,8 +96,13 @@ class SawyerEnv {
   SawyerEnv(const SawyerEnv&) = delete;
   SawyerEnv& operator=(const SawyerEnv&) = delete;
 
-  // reset with a task vector; writes the first observation (previous-frame half = current frame)
+  // reset with a task vector; writes the first observation (previous-frame half = current frame).
+  // The 50-step hand hold starts from mj_resetData and its result does not depend on the task
+  // vector, so by default it runs once and later resets copy the held mjData (bit-identical for
+  // scenes whose hold touches no moved object; see set_cache_hold)
   void reset(const double* vec, double obs[39]);
+  // false: run the full mj_resetData + 50-step hold at every reset
+  void set_cache_hold(bool on) { cache_hold_ = on; }
   // one env step (5 mj_steps); writes the next observation and the task's reward/success
   void step(const double act[4], double obs[39], StepInfo* info);
 
@@ -123,6 +128,9 @@ class SawyerEnv {
   std::unique_ptr<Task> task_;
   double prev_frame_[18];  // (18,) obs[0:18] of the previous step
   int path_length_ = 0;
+  bool cache_hold_ = true;
+  mjData* hold_ = nullptr;       // the state right after the hand hold (when cached)
+  double hold_tcp_[3] = {0, 0, 0};  // init_tcp of that state
 };
 
 }  // namespace env

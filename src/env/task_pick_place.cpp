@@ -79,8 +79,9 @@ class PickPlaceTask : public Task {
     info.reward = r;
     info.success = obj_to_target <= 0.07;
     info.near_object = tcp_to_obj <= 0.03;
-    info.grasp_success = touching_both_pads(sim, obj_geom_) && obs[3] > 0 &&
-                         p[2] - 0.02 > ep_.obj_init[2];
+    // cheap conditions first: the contact scan runs only when they hold
+    info.grasp_success = obs[3] > 0 && p[2] - 0.02 > ep_.obj_init[2] &&
+                         touching_both_pads(sim, obj_geom_);
     info.grasp_reward = og;
     info.in_place_reward = in_place;
     info.obj_to_target = obj_to_target;
