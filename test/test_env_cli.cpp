@@ -1,0 +1,57 @@
+// Tests of the env subcommands through the built binary: scripted's JSON interface and its
+// one-line errors.
+#include <doctest/doctest.h>
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+
+#include "env/registry.h"
+
+namespace {
+
+// run the main binary with arguments; returns the exit code, stderr+stdout in *out
+int run(const std::string& args, std::string* out) {
+  std::string cmd = std::string(PACO_MAIN_BINARY) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  REQUIRE(p != nullptr);
+  char buf[4096];
+  out->clear();
+  while (size_t n = fread(buf, 1, sizeof(buf), p)) out->append(buf, n);
+  int st = pclose(p);
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+}  // namespace
+
+TEST_CASE("scripted --episodes N --json FILE writes the per-task success JSON") {
+  std::string json = "/tmp/paco_test_scripted.json", out;
+  std::remove(json.c_str());
+  REQUIRE(run("scripted --episodes 2 --max-steps 120 --json " + json, &out) == 0);
+  std::ifstream f(json);
+  REQUIRE(f.good());
+  nlohmann::json j = nlohmann::json::parse(f);
+  CHECK(j["episodes"] == 2);
+  CHECK(j["assets"] == "ours");
+  for (int t : env::available_tasks()) {
+    const auto& r = j["tasks"][env::kMT10Names[t]];
+    REQUIRE(r.is_object());
+    CHECK(r["success"].get<double>() >= 0.0);
+    CHECK(r["success"].get<double>() <= 1.0);
+    CHECK(r.contains("mean_first_success_step"));
+  }
+  std::remove(json.c_str());
+}
+
+TEST_CASE("scripted: bad flags and missing assets give one-line errors and exit 2") {
+  std::string out;
+  CHECK(run("scripted --episodes 0", &out) == 2);
+  CHECK(out.find("--episodes") != std::string::npos);
+  CHECK(run("scripted --episodes 1 --assets /nonexistent_assets_dir", &out) == 2);
+  CHECK(out.find("/nonexistent_assets_dir") != std::string::npos);
+  CHECK(out.find('\n') == out.size() - 1);
+  CHECK(run("scripted --align --episodes 1", &out) == 2);
+  CHECK(run("scripted --max-steps 900", &out) == 2);
+}
