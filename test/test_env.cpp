@@ -584,3 +584,18 @@ TEST_CASE("cached hand hold: resets equal the full mj_resetData + 50-step hold, 
     }
   }
 }
+
+TEST_CASE("VecEnv: any mix of tasks with copies; copies draw their own vectors") {
+  env::VecEnvConfig cfg;
+  cfg.tasks = {"push", "reach", "push", "push"};
+  cfg.variation = env::Variation::fresh;
+  env::VecEnv venv(cfg);
+  REQUIRE(venv.size() == 4);
+  CHECK(venv.task_index()[0] == 1);
+  CHECK(venv.task_index()[1] == 0);
+  CHECK(venv.task_index()[3] == 1);
+  CHECK(std::memcmp(venv.task_vector(0), venv.task_vector(2), 6 * sizeof(double)) != 0);
+  CHECK(std::memcmp(venv.task_vector(2), venv.task_vector(3), 6 * sizeof(double)) != 0);
+  cfg.tasks = {"reach", "not-a-task"};
+  CHECK_THROWS_AS(env::VecEnv bad(cfg), util::Error);
+}
