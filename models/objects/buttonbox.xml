@@ -1,7 +1,7 @@
 <!-- button-press-topdown objects: a box with a square hole and a spring button sliding down in it.
      authored for paco-mt10 from the facts in spec section 2.7 (primitive geoms only).
      body `box` is unrotated here; its geoms are written in world-aligned offsets from B. -->
-<mujocoinclude>
+<mujoco>
   <default>
     <!-- solid parts: collide with the gripper (contype/conaffinity 1), stiff contacts -->
     <default class="buttonbox_solid">
@@ -41,4 +41,4 @@
       </body>
     </body>
   </worldbody>
-</mujocoinclude>
+</mujoco>

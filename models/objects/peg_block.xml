@@ -1,7 +1,7 @@
 <!-- peg-insert-side objects: a 24 x 3 x 3 cm peg and a block with a 6 x 6 cm tunnel along x.
      authored for paco-mt10 from the facts in spec section 2.8 (primitive geoms only).
      the block body `box` is unrotated here; its geoms are world-aligned offsets from Q. -->
-<mujocoinclude>
+<mujoco>
   <default>
     <!-- block parts: static, stiff contacts -->
     <default class="peg_block_solid">
@@ -45,4 +45,4 @@
       <site name="top_left_corner_collision_box_2" pos="0.17 -0.1 0.19" size="0.0001"/>
     </body>
   </worldbody>
-</mujocoinclude>
+</mujoco>

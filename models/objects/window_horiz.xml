@@ -1,7 +1,7 @@
 <!-- window-open / window-close objects: a frame with one pane that slides along +x (with a handle
      bar 9.5 cm in front of it) beside one fixed pane.
      authored for paco-mt10 from the facts in spec section 2.9 (primitive geoms only). -->
-<mujocoinclude>
+<mujoco>
   <default>
     <!-- solid parts: stiff contacts -->
     <default class="window_solid">
@@ -59,4 +59,4 @@
       </body>
     </body>
   </worldbody>
-</mujocoinclude>
+</mujoco>
