@@ -16,6 +16,10 @@ static Factory factory_of(int index) {
     case 0: return make_reach_task;
     case 1: return make_push_task;
     case 2: return make_pick_place_task;
+    case 6: return make_button_press_topdown_task;
+    case 7: return make_peg_insert_side_task;
+    case 8: return make_window_open_task;
+    case 9: return make_window_close_task;
     default: return nullptr;
   }
 }
