@@ -312,9 +312,12 @@ void VecEnv::load_state(const std::vector<uint8_t>& bytes) {
     ep_first_success_[i] = r.pod<int32_t>();
     ep_success_[i] = r.pod<uint8_t>();
     truncated_[i] = r.pod<uint8_t>();
-    // derived quantities from the restored state; keep the saved warm start
+    // derived quantities from the restored state; keep the saved warm start and the saved qpos
+    // (mj_forward normalises free-joint quaternions in place, which changes their last bits)
+    std::vector<double> qpos(d->qpos, d->qpos + m->nq);
     mj_forward(m, d);
     std::memcpy(d->qacc_warmstart, warm.data(), sizeof(double) * m->nv);
+    std::memcpy(d->qpos, qpos.data(), sizeof(double) * m->nq);
     const double* o = obs_d_.data() + (size_t)i * kObsDim;
     for (int k = 0; k < kObsDim; ++k) obs_[(size_t)i * kObsDim + k] = (float)o[k];
   }
