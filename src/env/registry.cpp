@@ -16,6 +16,9 @@ static Factory factory_of(int index) {
     case 0: return make_reach_task;
     case 1: return make_push_task;
     case 2: return make_pick_place_task;
+    case 3: return make_door_open_task;
+    case 4: return make_drawer_open_task;
+    case 5: return make_drawer_close_task;
     default: return nullptr;
   }
 }
