@@ -167,6 +167,7 @@ TEST_CASE("door-open: observed handle point, quaternion, target and layout") {
   for (int k = 0; k < 18; ++k) CHECK(obs[18 + k] == obs[k]);
 
   // the point rotates with the door about the hinge line at D + (-0.185, -0.1, 0)
+  double q_closed[4] = {obs[7], obs[8], obs[9], obs[10]};
   Sim& sim = e->sim();
   for (double th : {-0.5, -1.2, -1.9}) {
     sim.set_joint_qpos(sim.joint("doorjoint"), th);
@@ -175,9 +176,12 @@ TEST_CASE("door-open: observed handle point, quaternion, target and layout") {
     double c = std::cos(th), sn = std::sin(th);
     CHECK(obs[4] == doctest::Approx(kDoor[0] - 0.185 + 0.3757 * c + 0.1071 * sn).epsilon(1e-4));
     CHECK(obs[5] == doctest::Approx(kDoor[1] - 0.1 + 0.3757 * sn - 0.1071 * c).epsilon(1e-4));
-    // the quaternion turns too: w' (rotation by th about z applied to the closed frame)
-    double qn = norm(obs[7], obs[8], obs[9]);
-    CHECK(qn * qn + obs[10] * obs[10] == doctest::Approx(1.0));
+    // the frame turns with the door: q(th) = rot_z(th) * q(0), compared up to sign
+    double w0 = q_closed[3], x0 = q_closed[0], y0 = q_closed[1], z0 = q_closed[2];
+    double cw = std::cos(th / 2), sz = std::sin(th / 2);
+    double want[4] = {cw * x0 - sz * y0, cw * y0 + sz * x0, cw * z0 + sz * w0, cw * w0 - sz * z0};
+    double sign = want[3] * obs[10] < 0 ? -1 : 1;
+    for (int k = 0; k < 4; ++k) CHECK(obs[7 + k] == doctest::Approx(sign * want[k]).epsilon(1e-6));
   }
 }
 
@@ -564,6 +568,9 @@ TEST_CASE("the same task code runs on the genuine Meta-World scenes") {
   }
   // the experts succeed there too (3 vectors each)
   CHECK(expert_success("door-open", kAssets, 3, "doorjoint") >= 0.66);
-  CHECK(expert_success("drawer-open", kAssets, 3, "goal_slidey") >= 0.66);
+  double min_q = 0;
+  CHECK(expert_success("drawer-open", kAssets, 3, "goal_slidey", &min_q) >= 0.66);
+  // the spec measured q of about -0.203 there (soft-limit penetration)
+  CHECK(min_q == doctest::Approx(-0.203).epsilon(0.05));
   CHECK(expert_success("drawer-close", kAssets, 3, "goal_slidey") >= 0.66);
 }
