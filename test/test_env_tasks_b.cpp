@@ -1,15 +1,20 @@
 // Tests of the door-open, drawer-open and drawer-close tasks (spec §2.4-§2.6, §5.2): scene facts,
 // the observed point and quaternion layout, success thresholds, V2 reward values at hand-set
 // states (the formulas re-derived here from the spec, independently of reward_utils), task-vector
-// ranges, the scripted experts, and the same task code on the genuine Meta-World scenes.
+// ranges, the scripted experts, the same task code on the genuine Meta-World scenes, and our
+// object models on the genuine robot.
 #include <doctest/doctest.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <sstream>
 #include <string>
-#include <sys/stat.h>
 #include <vector>
 
 #include "env/registry.h"
@@ -237,8 +242,8 @@ TEST_CASE("door-open: V2 reward at hand-set states matches the spec formula") {
     double rho = std::hypot(obs[0] - q[0], obs[1] - q[1]);
     double floor = rho <= 0.12 ? 0.0 : 0.04 * std::log(rho - 0.12) + 0.4;
     double above = obs[2] >= floor ? 1.0 : tol_long_tail(floor - obs[2], 0, 0.01, floor / 2);
-    double nearv = tol_long_tail(norm(obs[0] - obs[4], obs[1] - obs[5] - 0.03, obs[2] - obs[6] + 0.01),
-                                 0, 0.06, 0.5);
+    double off = norm(obs[0] - obs[4], obs[1] - obs[5] - 0.03, obs[2] - obs[6] + 0.01);
+    double nearv = tol_long_tail(off, 0, 0.06, 0.5);
     double ready = ham(above, nearv);
     double opened = 0.2 * (c.theta < -M_PI / 90) +
                     0.8 * tol_long_tail(2 * M_PI / 3 + c.theta, 0, 0.5, M_PI / 3);
@@ -414,11 +419,11 @@ TEST_CASE("drawer-close: V2 reward at hand-set states matches the spec formula")
     const double* p = obs + 4;
     const double* g = obs + 36;
     double ptg = norm(p[0] - g[0], p[1] - g[1], p[2] - g[2]);
-    double in_place = tol_long_tail(ptg, 0, 0.05,
-                                    std::fabs(norm(o0[0] - g[0], o0[1] - g[1], o0[2] - g[2]) - 0.05));
+    double o0_to_g = norm(o0[0] - g[0], o0[1] - g[1], o0[2] - g[2]);
+    double in_place = tol_long_tail(ptg, 0, 0.05, std::fabs(o0_to_g - 0.05));
     double ptt = norm(p[0] - tcp[0], p[1] - tcp[1], p[2] - tcp[2]);
-    double reach = tol_gaussian(ptt, 0, 0.005,
-                                std::fabs(norm(o0[0] - t0[0], o0[1] - t0[1], o0[2] - t0[2]) - 0.005));
+    double o0_to_t0 = norm(o0[0] - t0[0], o0[1] - t0[1], o0[2] - t0[2]);
+    double reach = tol_gaussian(ptt, 0, 0.005, std::fabs(o0_to_t0 - 0.005));
     reach = ham(reach, std::fmin(std::fmax(0.0, c.grip), 1.0));
     INFO("q = " << c.q << " grip = " << c.grip);
     REQUIRE_FALSE(info.success);
@@ -495,7 +500,8 @@ TEST_CASE("door/drawer task specs: ranges, goal spaces and the seed-0 vectors") 
     for (int k = 0; k < 3; ++k) {
       std::string cell;
       std::getline(ss, cell, ',');
-      CHECK(vecs[(size_t)(ti * kGoalsPerTask + i) * 6 + k] == doctest::Approx(std::stod(cell)).epsilon(1e-12));
+      double v = vecs[(size_t)(ti * kGoalsPerTask + i) * 6 + k];
+      CHECK(v == doctest::Approx(std::stod(cell)).epsilon(1e-12));
     }
     ++rows;
   }
@@ -573,4 +579,102 @@ TEST_CASE("the same task code runs on the genuine Meta-World scenes") {
   // the spec measured q of about -0.203 there (soft-limit penetration)
   CHECK(min_q == doctest::Approx(-0.203).epsilon(0.05));
   CHECK(expert_success("drawer-close", kAssets, 3, "goal_slidey") >= 0.66);
+}
+
+//---- our objects on the genuine robot ----
+
+namespace {
+
+// a scene folder with the genuine robot, table and includes, but OUR door/drawer object files in
+// place of Meta-World's objects (symlinks to ../shared plus two small top files written here), so
+// that the object models can be compared without the gripper's differences
+std::string make_hybrid_assets() {
+  namespace fs = std::filesystem;
+  fs::path root = fs::temp_directory_path() / ("paco_hybrid_" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  fs::create_directories(root / "sawyer_xyz");
+  fs::create_directories(root / "objects" / "assets");
+  fs::path g = fs::path(kAssets);
+  fs::create_directory_symlink(g / "scene", root / "scene");
+  fs::create_directory_symlink(g / "textures", root / "textures");
+  fs::create_directory_symlink(g / "objects" / "meshes", root / "objects" / "meshes");
+  for (const auto& f : fs::directory_iterator(g / "objects" / "assets"))
+    fs::create_symlink(f.path(), root / "objects" / "assets" / f.path().filename());
+  std::string ours = std::string(PACO_SOURCE_DIR) + "/models/objects/";
+  fs::create_symlink(ours + "door_cabinet.xml", root / "objects" / "assets" / "paco_door.xml");
+  fs::create_symlink(ours + "drawer_cabinet.xml", root / "objects" / "assets" / "paco_drawer.xml");
+  // the top files: genuine base includes, our object, the two finger actuators and the weld
+  auto write_top = [&](const char* file, const char* object) {
+    std::ofstream out(root / "sawyer_xyz" / file);
+    out << "<mujoco>\n"
+           "  <include file=\"../scene/basic_scene.xml\"/>\n"
+           "  <include file=\"../objects/assets/xyz_base_dependencies.xml\"/>\n"
+           "  <worldbody><include file=\"../objects/assets/xyz_base.xml\"/></worldbody>\n"
+        << "  <include file=\"../objects/assets/" << object << "\"/>\n"
+        << "  <actuator>\n"
+           "    <position joint=\"r_close\" kp=\"400\" ctrllimited=\"true\" ctrlrange=\"-1 1\"/>\n"
+           "    <position joint=\"l_close\" kp=\"400\" ctrllimited=\"true\" ctrlrange=\"-1 1\"/>\n"
+           "  </actuator>\n"
+           "  <equality><weld body1=\"mocap\" body2=\"hand\" solref=\"0.02 1\"/></equality>\n"
+           "</mujoco>\n";
+  };
+  write_top("sawyer_door_pull.xml", "paco_door.xml");
+  write_top("sawyer_drawer.xml", "paco_drawer.xml");
+  return root.string();
+}
+
+// expert actions recorded on the genuine scene, replayed on the hybrid one: the largest hand
+// distance and the largest joint (door angle / drawer slide) difference over an episode
+void replay_deviation(const std::string& name, const std::string& hybrid, const double* vec,
+                      const char* joint, double* hand_dev, double* joint_dev) {
+  auto gen = make_env(name, kAssets);
+  auto hyb = make_env(name, hybrid);
+  double og[39], oh[39], act[4];
+  gen->reset(vec, og);
+  hyb->reset(vec, oh);
+  int jg = gen->sim().joint(joint), jh = hyb->sim().joint(joint);
+  *hand_dev = *joint_dev = 0;
+  for (int t = 0; t < 150; ++t) {
+    gen->task().expert(og, act);
+    StepInfo info;
+    gen->step(act, og, &info);
+    hyb->step(act, oh, &info);
+    *hand_dev = std::max(*hand_dev, norm(og[0] - oh[0], og[1] - oh[1], og[2] - oh[2]));
+    *joint_dev = std::max(*joint_dev,
+                          std::fabs(gen->sim().joint_qpos(jg) - hyb->sim().joint_qpos(jh)));
+  }
+}
+
+}  // namespace
+
+TEST_CASE("our door and drawer on the genuine robot follow the genuine objects") {
+  if (!exists(kAssets + "/objects/assets/xyz_base.xml")) {
+    MESSAGE("skipped: " << kAssets << " is absent");
+    return;
+  }
+  std::string hybrid = make_hybrid_assets();
+  auto vecs = mt10_task_vectors(0);
+  struct Case {
+    const char* name;
+    const char* joint;
+    double hand_tol, joint_tol;  // largest allowed deviation over the episode
+  } cases[] = {{"door-open", "doorjoint", 0.03, 0.05},
+               {"drawer-open", "goal_slidey", 0.005, 0.005},
+               {"drawer-close", "goal_slidey", 0.005, 0.005}};
+  for (const Case& c : cases) {
+    int ti = mt10_index(c.name);
+    double worst_hand = 0, worst_joint = 0;
+    // the first five MT10 vectors of the task
+    for (int i = 0; i < 5; ++i) {
+      double hd, jd;
+      replay_deviation(c.name, hybrid, vecs.data() + (size_t)(ti * kGoalsPerTask + i) * 6, c.joint,
+                       &hd, &jd);
+      worst_hand = std::max(worst_hand, hd);
+      worst_joint = std::max(worst_joint, jd);
+    }
+    INFO(c.name << ": hand " << worst_hand << " m, joint " << worst_joint);
+    CHECK(worst_hand < c.hand_tol);
+    CHECK(worst_joint < c.joint_tol);
+  }
+  std::filesystem::remove_all(hybrid);
 }

@@ -1,7 +1,9 @@
-<!-- the cabinet, its hinged door and the handle: defaults and bodies, included at the top level of a scene (spec §2.4) -->
+<!-- the cabinet, its hinged door and the handle (spec §2.4): defaults and bodies,
+     included at the top level of a scene -->
 <mujocoinclude>
   <default>
-    <!-- static or moving collision solids of the cabinet; group 4 gives them mass (density 1000) -->
+    <!-- collision solids of cabinet and door: group 4 gives them mass (density 1000); stiff
+         contacts (solimp 0.99 0.99 0.01, solref 0.01 1) as Meta-World's object solids -->
     <default class="door_solid">
       <geom type="box" group="4" contype="1" conaffinity="1" condim="3"
             solimp="0.99 0.99 0.01" solref="0.01 1" rgba="0.35 0.37 0.4 1"/>

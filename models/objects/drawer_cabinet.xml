@@ -1,7 +1,9 @@
-<!-- the drawer case and the sliding drawer: defaults and bodies, included at the top level of a scene (spec §2.5) -->
+<!-- the drawer case and the sliding drawer (spec §2.5): defaults and bodies,
+     included at the top level of a scene -->
 <mujocoinclude>
   <default>
-    <!-- collision solids of case and drawer; masses are given per geom -->
+    <!-- collision solids of case and drawer, masses given per geom; stiff contacts
+         (solimp 0.99 0.99 0.01, solref 0.01 1) as Meta-World's object solids -->
     <default class="drawer_solid">
       <geom type="box" group="4" contype="1" conaffinity="1" condim="3"
             solimp="0.99 0.99 0.01" solref="0.01 1" rgba="0.4 0.65 0.4 1"/>
