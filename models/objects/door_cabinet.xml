@@ -3,7 +3,7 @@
 <mujocoinclude>
   <default>
     <!-- collision solids of cabinet and door: group 4 gives them mass (density 1000); stiff
-         contacts (solimp 0.99 0.99 0.01, solref 0.01 1) as Meta-World's object solids -->
+         contacts (solimp 0.99 0.99 0.01, solref 0.01 1), the spec's puck settings (§2.1) -->
     <default class="door_solid">
       <geom type="box" group="4" contype="1" conaffinity="1" condim="3"
             solimp="0.99 0.99 0.01" solref="0.01 1" rgba="0.35 0.37 0.4 1"/>

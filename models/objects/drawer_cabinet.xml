@@ -3,7 +3,7 @@
 <mujocoinclude>
   <default>
     <!-- collision solids of case and drawer, masses given per geom; stiff contacts
-         (solimp 0.99 0.99 0.01, solref 0.01 1) as Meta-World's object solids -->
+         (solimp 0.99 0.99 0.01, solref 0.01 1), the spec's puck settings (§2.1) -->
     <default class="drawer_solid">
       <geom type="box" group="4" contype="1" conaffinity="1" condim="3"
             solimp="0.99 0.99 0.01" solref="0.01 1" rgba="0.4 0.65 0.4 1"/>
