@@ -1,0 +1,33 @@
+// Kernel micro-benchmark of the nn hot path on the paper's shapes (T tasks × rows, K sets,
+// 3×400 hidden, actor 39→…→8, critic 43→…→1): GFLOP/s of compose, forward, backward (dX, dΦ/dw),
+// Adam, plus a plain sgemm probe of the same GEMM shapes (what the layer code should approach).
+#pragma once
+#include <string>
+#include <vector>
+
+namespace nn {
+
+struct BenchShapes {
+  int T = 10, rows = 128, K = 5, hidden = 400, layers = 3;
+  int actor_in = 39, actor_out = 8, critic_in = 43, critic_out = 1;
+};
+
+struct KernelResult {
+  std::string name;   // e.g. "critic forward"
+  double flop = 0;    // FLOPs per call (GEMM 2·M·N·K, or elementwise ops for memory-bound kernels)
+  double ms = 0;      // median ms per call
+  double gflops = 0;  // flop / ms / 1e6
+  double gbytes_s = 0;  // memory-bound kernels: bytes moved per second (0 if not meaningful)
+};
+
+// time each kernel `reps` times (median) with the current OpenMP thread count
+std::vector<KernelResult> bench_kernels(const BenchShapes& s = {}, int reps = 20);
+
+// sgemm probe: the forward+backward GEMMs of one actor and one critic pass on these shapes, as
+// bare per-task cblas_sgemm calls (OpenMP over tasks); returns GFLOP/s (median of reps)
+double sgemm_probe_gflops(const BenchShapes& s = {}, int reps = 20);
+
+// print results as a table to stdout
+void print_kernel_results(const std::vector<KernelResult>& r);
+
+}  // namespace nn

@@ -1,0 +1,98 @@
+// The compositional linear layer (PaCo): K parameter sets Φ_k (in, out) and biases b_k (out); task τ
+// uses W_τ = Σ_k w_τk Φ_k and b_τ = Σ_k w_τk b_k. Batches are row-major and grouped by task: task t
+// owns rows [offset[t], offset[t+1]) (a group may be empty), so the forward is one GEMM per task
+// group on the composed weights instead of K GEMMs per row.
+//
+// Three kinds share one code path (the unified baselines of the paper):
+//   compositional: K sets mixed by w (T, K) (PaCo);
+//   shared:        K = 1 and w ≡ 1: one GEMM over all rows (MT-SAC, shared trunks);
+//   per_task:      K = T and a fixed one-hot w: task τ uses set τ directly, nothing is composed
+//                  (single-task SAC, MH-SAC's per-task output layer).
+// Parameter layout (both kinds of weights in one flat buffer owned by the net): phi (K, in, out)
+// then phib (K, out). Composed weights have the per_task layout (T, in, out), (T, out).
+//
+// Gradient semantics (explicit, see LayerGrads): dX is overwritten; dΦ/db are overwritten or
+// accumulated by flag; dw is always accumulated (one w is shared by several nets: zero it once).
+#pragma once
+#include <cstddef>
+#include <vector>
+
+namespace nn {
+
+enum class LayerKind { shared, compositional, per_task };
+
+// immutable shape of one layer
+struct CompLinearShape {
+  int in = 0;                                // input features
+  int out = 0;                               // output features
+  int K = 1;                                 // parameter sets (1 for shared, T for per_task)
+  int T = 1;                                 // tasks (number of row groups)
+  LayerKind kind = LayerKind::shared;
+
+  size_t weight_size() const { return (size_t)K * in * out; }  // phi (K, in, out)
+  size_t bias_size() const { return (size_t)K * out; }         // phib (K, out)
+  size_t param_count() const { return weight_size() + bias_size(); }
+  // the K this kind requires (validates the shape; throws util::Error when inconsistent)
+  void validate() const;
+};
+
+// what backward computes and where it goes (null pointer = not computed)
+struct LayerGrads {
+  float* dX = nullptr;        // (N, in) overwritten; null skips it (first layer)
+  bool dx_relu_mask = false;  // multiply dX by (X > 0): X is the previous layer's ReLU output
+  float* dphi = nullptr;      // (K, in, out) weight grads; null skips dΦ and db
+  float* dphib = nullptr;     // (K, out) bias grads (set together with dphi)
+  bool accumulate = false;    // dphi/dphib: false overwrites (=), true adds (+=)
+  float* dw = nullptr;        // (T, K) grads of w, ALWAYS accumulated (+=); compositional only
+};
+
+// one layer: its shape and its workspace (composed weights, per-task grads), allocated once for
+// all T tasks at construction. Parameters are passed in (they live in the net's flat buffer).
+class CompLinear {
+ public:
+  CompLinear() = default;
+  explicit CompLinear(const CompLinearShape& shape);
+
+  const CompLinearShape& shape() const { return s_; }
+
+  // W_τ = Σ_k w_τk Φ_k, b_τ = Σ_k w_τk b_k for every task into the workspace; phi (K, in, out),
+  // phib (K, out), w (T, K). No-op for shared and per_task (they use phi directly).
+  void compose(const float* phi, const float* phib, const float* w);
+
+  // the weights the forward uses for task t: composed (compositional), phi_t (per_task), phi (shared)
+  const float* task_weight(const float* phi, int t) const;   // (in, out)
+  const float* task_bias(const float* phib, int t) const;    // (out)
+
+  // Y_τ = X_τ W_τ + b_τ (ReLU applied when relu) for every task group; offset (T+1),
+  // X (N, in), Y (N, out), N = offset[T]. Compositional layers need compose() first.
+  void forward(const int* offset, const float* X, const float* phi, const float* phib, float* Y,
+               bool relu) const;
+
+  // gradients from dY (N, out) = dL/d(pre-activation output), X (N, in) the forward's input,
+  // phi/phib/w as in the forward (w only read for compositional; may be null otherwise).
+  // Computes what g asks for: dX_τ = dY_τ W_τᵀ, dW_τ = X_τᵀ dY_τ, db_τ = Σ_rows dY_τ,
+  // dΦ_k = Σ_τ w_τk dW_τ, db_k = Σ_τ w_τk db_τ, dw_τk += ⟨Φ_k, dW_τ⟩ + ⟨b_k, db_τ⟩.
+  void backward(const int* offset, const float* X, const float* dY, const float* phi,
+                const float* phib, const float* w, const LayerGrads& g);
+
+  // GEMM FLOPs (2·M·N·K) of one forward / of one backward with the given parts, for N rows
+  double forward_flops(int N) const;
+  double backward_flops(int N, bool dx, bool dparams) const;
+
+ private:
+  CompLinearShape s_;
+  std::vector<float> W_;           // (T, in, out) composed weights (compositional only)
+  std::vector<float> b_;           // (T, out) composed biases (compositional only)
+  std::vector<float> dW_;          // (T, in, out) per-task weight grads (compositional only)
+  std::vector<float> db_;          // (T, out) per-task bias grads (compositional only)
+  std::vector<float> dw_partial_;  // (chunks, T, K) per-chunk ⟨Φ_k, dW_τ⟩ for a fixed-order sum
+};
+
+// plain reference implementations (per-row loops in double, composing on the fly); same contracts
+void comp_forward_ref(const CompLinearShape& s, const int* offset, const float* X, const float* phi,
+                      const float* phib, const float* w, float* Y, bool relu);
+void comp_backward_ref(const CompLinearShape& s, const int* offset, const float* X,
+                       const float* dY, const float* phi, const float* phib, const float* w,
+                       const LayerGrads& g);
+
+}  // namespace nn
