@@ -29,7 +29,7 @@ class Adam {
   // the same on a sub-range [begin, begin+count) of the buffer with the current step's bias
   // correction (call begin_step() once, then any disjoint ranges): for fusing into other loops
   void begin_step();
-  void step_range(float* params, const float* grads, size_t begin, size_t count) const;
+  void step_range(float* params, const float* grads, size_t begin, size_t count);
   // reset the moments of a sub-range (e.g. a w row after a reset, if configured)
   void reset_range(size_t begin, size_t count);
 
@@ -40,7 +40,7 @@ class Adam {
   int64_t t = 0;         // steps taken (checkpointed)
 
  private:
-  float step_size_ = 0, eps_hat_ = 0, bc1_ = 1, bc2_ = 1;  // per-step constants from begin_step
+  float step_size_ = 0, eps_hat_ = 0;  // per-step constants from begin_step
 };
 
 // the plain reference step (double arithmetic) for tests

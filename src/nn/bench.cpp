@@ -1,0 +1,182 @@
+// Kernel micro-benchmark on the paper's shapes and the bare-sgemm probe.
+#include "nn/bench.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <functional>
+
+#include "nn/adam.h"
+#include "nn/gemm.h"
+#include "nn/mlp.h"
+#include "util/rng.h"
+
+namespace nn {
+
+namespace {
+
+// median milliseconds of reps calls (after one warm-up call)
+double time_ms(const std::function<void()>& f, int reps) {
+  f();
+  std::vector<double> ms;
+  for (int i = 0; i < reps; ++i) {
+    auto t0 = std::chrono::steady_clock::now();
+    f();
+    auto t1 = std::chrono::steady_clock::now();
+    ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+  }
+  std::sort(ms.begin(), ms.end());
+  return ms[ms.size() / 2];
+}
+
+KernelResult result(const std::string& name, double flop, double ms, double bytes = 0) {
+  KernelResult r;
+  r.name = name;
+  r.flop = flop;
+  r.ms = ms;
+  r.gflops = flop / ms / 1e6;
+  r.gbytes_s = bytes > 0 ? bytes / ms / 1e6 : 0;
+  return r;
+}
+
+MlpConfig net_config(const BenchShapes& s, int in, int out, LayerKind kind) {
+  MlpConfig c;
+  c.dims.push_back(in);
+  for (int l = 0; l < s.layers; ++l) c.dims.push_back(s.hidden);
+  c.dims.push_back(out);
+  c.kinds.assign(c.dims.size() - 1, kind);
+  c.K = s.K;
+  c.T = s.T;
+  c.max_rows = s.T * s.rows;
+  return c;
+}
+
+void fill(util::Rng& rng, std::vector<float>& v, float scale) {
+  for (auto& x : v) x = (float)(scale * rng.normal());
+}
+
+}  // namespace
+
+std::vector<KernelResult> bench_kernels(const BenchShapes& s, int reps) {
+  gemm_setup();
+  util::Rng rng = util::Rng::stream(1, "bench_kernels");
+  const int N = s.T * s.rows;
+  std::vector<int> offset(s.T + 1);
+  for (int t = 0; t <= s.T; ++t) offset[t] = t * s.rows;
+  std::vector<float> w((size_t)s.T * s.K), dw(w.size());
+  fill(rng, w, 1.f);
+  std::vector<KernelResult> out;
+
+  // compositional actor and critic, and a shared (MT-SAC) critic for comparison
+  struct Net {
+    const char* name;
+    int in, out;
+    LayerKind kind;
+  };
+  const Net nets[] = {{"actor", s.actor_in, s.actor_out, LayerKind::compositional},
+                      {"critic", s.critic_in, s.critic_out, LayerKind::compositional},
+                      {"mtsac-critic", s.critic_in + s.T, s.critic_out, LayerKind::shared}};
+  size_t total_params = 0;
+  for (const Net& nd : nets) {
+    Mlp net(net_config(s, nd.in, nd.out, nd.kind));
+    util::Rng r2 = util::Rng::stream(2, "bench_kernels_init");
+    std::vector<InitSpec> ws(net.num_layers(), {InitKind::uniform_fan_in, 0}),
+        bs(net.num_layers(), {InitKind::zeros, 0});
+    net.init(r2, ws, bs, true);
+    std::vector<float> x((size_t)N * nd.in), dy((size_t)N * nd.out), dx(x.size());
+    fill(rng, x, 1.f);
+    fill(rng, dy, 1.f);
+    const std::string n = nd.name;
+    if (nd.kind == LayerKind::compositional) total_params += net.num_params();
+    // compose: reads K sets, writes T composed copies
+    double elems = 0;
+    for (int l = 0; l < net.num_layers(); ++l)
+      elems += (double)net.layer_shape(l).in * net.layer_shape(l).out;
+    if (net.uses_w()) {
+      const double flop = 2.0 * s.T * s.K * elems, bytes = 4.0 * (s.K + s.T) * elems;
+      out.push_back(result(n + " compose", flop, time_ms([&] { net.compose(w.data()); }, reps), bytes));
+    }
+    net.compose(w.data());
+    out.push_back(result(n + " forward", net.forward_flops(N),
+                         time_ms([&] { net.forward(offset.data(), x.data()); }, reps)));
+    MlpGrads gdx;  // actor step through a critic: dX only
+    gdx.params = false;
+    gdx.dx = dx.data();
+    out.push_back(result(n + " backward dX only", net.backward_flops(N, false, true),
+                         time_ms([&] { net.backward(offset.data(), x.data(), dy.data(), w.data(), gdx); },
+                                 reps)));
+    MlpGrads gp;  // critic step: weight grads (+ dw), no input grad
+    out.push_back(result(n + " backward dW (no dw)", net.backward_flops(N, true, false),
+                         time_ms([&] { net.backward(offset.data(), x.data(), dy.data(), w.data(), gp); },
+                                 reps)));
+    if (net.uses_w()) {
+      gp.dw = dw.data();
+      const double mixbytes = 4.0 * (2 * s.K + s.T) * elems;
+      out.push_back(result(n + " backward dW + dw", net.backward_flops(N, true, false),
+                           time_ms([&] { net.backward(offset.data(), x.data(), dy.data(), w.data(), gp); },
+                                   reps), mixbytes));
+    }
+  }
+  // Adam over the actor + two critics' parameters
+  {
+    // total_params holds the actor and one critic: add the second critic
+    Mlp critic(net_config(s, s.critic_in, s.critic_out, LayerKind::compositional));
+    const size_t all = total_params + critic.num_params();
+    std::vector<float> p(all, 0.1f), g(all, 0.01f);
+    Adam adam(all, AdamConfig{});
+    out.push_back(result("adam (actor + 2 critics)", 12.0 * all,
+                         time_ms([&] { adam.step(p.data(), g.data()); }, reps), 28.0 * all));
+  }
+  return out;
+}
+
+double sgemm_probe_gflops(const BenchShapes& s, int reps) {
+  gemm_setup();
+  util::Rng rng = util::Rng::stream(3, "sgemm_probe");
+  const int R = s.rows, T = s.T, H = s.hidden;
+  // layer shapes of one actor and one critic pass
+  std::vector<std::pair<int, int>> shapes;
+  for (int net = 0; net < 2; ++net) {
+    const int in = net == 0 ? s.actor_in : s.critic_in, out = net == 0 ? s.actor_out : s.critic_out;
+    shapes.push_back({in, H});
+    for (int l = 1; l < s.layers; ++l) shapes.push_back({H, H});
+    shapes.push_back({H, out});
+  }
+  const size_t big = (size_t)std::max(H, std::max(s.actor_in, s.critic_in)) * H;
+  std::vector<float> X((size_t)T * R * H), Y((size_t)T * R * H), dX(X.size()), Wt((size_t)T * big),
+      dW((size_t)T * big);
+  for (auto& v : X) v = (float)rng.normal();
+  for (auto& v : Y) v = (float)rng.normal();
+  for (auto& v : Wt) v = (float)(0.05 * rng.normal());
+  double flop = 0;
+  for (auto& sh : shapes) flop += 3 * 2.0 * T * R * sh.first * sh.second;
+  // forward, dX and dW GEMMs of every layer, per task, OpenMP over tasks
+  const double ms = time_ms(
+      [&] {
+        for (auto& sh : shapes) {
+          const int in = sh.first, out = sh.second;
+#pragma omp parallel for schedule(static)
+          for (int t = 0; t < T; ++t) {
+            const float* x = X.data() + (size_t)t * R * H;
+            float* y = Y.data() + (size_t)t * R * H;
+            const float* W = Wt.data() + t * big;
+            sgemm(false, false, R, out, in, 1.f, x, in, W, out, 0.f, y, out);
+            sgemm(false, true, R, in, out, 1.f, y, out, W, out, 0.f, dX.data() + (size_t)t * R * H, in);
+            sgemm(true, false, in, out, R, 1.f, x, in, y, out, 0.f, dW.data() + t * big, out);
+          }
+        }
+      },
+      reps);
+  return flop / ms / 1e6;
+}
+
+void print_kernel_results(const std::vector<KernelResult>& r) {
+  std::printf("%-34s %10s %9s %9s %8s\n", "kernel", "MFLOP", "ms", "GFLOP/s", "GB/s");
+  for (const auto& k : r)
+    std::printf("%-34s %10.1f %9.3f %9.1f %8.1f\n", k.name.c_str(), k.flop / 1e6, k.ms, k.gflops,
+                k.gbytes_s);
+}
+
+}  // namespace nn

@@ -1,0 +1,373 @@
+// The compositional linear layer: compose, per-task-group GEMM forward, backward with the fused
+// dΦ/dw mixing pass, and the plain reference versions.
+#include "nn/comp_linear.h"
+
+#include <algorithm>
+#include <cstring>
+
+#include "nn/gemm.h"
+#include "util/error.h"
+
+namespace nn {
+
+namespace {
+
+// elements per chunk of the memory-bound compose / mixing passes: Φ, W and dW chunks of all sets
+// and tasks stay in L2 while they are combined. Fixed (not thread-dependent) for determinism.
+constexpr size_t kChunk = 4096;
+// row tile of shared layers (one GEMM per tile, OpenMP over tiles)
+constexpr int kRowTile = 128;
+
+size_t num_chunks(size_t n) { return (n + kChunk - 1) / kChunk; }
+
+// mixing coefficient of set k for task t: w for compositional, 1 for shared, one-hot for per_task
+double coef(const CompLinearShape& s, const float* w, int t, int k) {
+  switch (s.kind) {
+    case LayerKind::compositional: return w[(size_t)t * s.K + k];
+    case LayerKind::shared: return 1.0;
+    case LayerKind::per_task: return k == t ? 1.0 : 0.0;
+  }
+  return 0.0;
+}
+
+// Y (rows, out) += bias, then ReLU if asked
+void add_bias_relu(float* Y, int rows, int out, const float* b, bool relu) {
+  for (int r = 0; r < rows; ++r) {
+    float* y = Y + (size_t)r * out;
+    if (relu)
+      for (int j = 0; j < out; ++j) y[j] = std::max(y[j] + b[j], 0.f);
+    else
+      for (int j = 0; j < out; ++j) y[j] += b[j];
+  }
+}
+
+// db (out) = (or +=) column sums of dY (rows, out)
+void col_sums(const float* dY, int rows, int out, float* db, bool accumulate) {
+  if (!accumulate) std::fill(db, db + out, 0.f);
+  for (int r = 0; r < rows; ++r) {
+    const float* d = dY + (size_t)r * out;
+    for (int j = 0; j < out; ++j) db[j] += d[j];
+  }
+}
+
+}  // namespace
+
+void CompLinearShape::validate() const {
+  if (in <= 0 || out <= 0 || T <= 0 || K <= 0)
+    util::fail("comp linear: bad shape in=%d out=%d K=%d T=%d", in, out, K, T);
+  if (kind == LayerKind::shared && K != 1) util::fail("comp linear: shared layer needs K=1 (got %d)", K);
+  if (kind == LayerKind::per_task && K != T)
+    util::fail("comp linear: per_task layer needs K=T=%d (got K=%d)", T, K);
+}
+
+CompLinear::CompLinear(const CompLinearShape& shape) : s_(shape) {
+  s_.validate();
+  if (s_.kind == LayerKind::compositional) {
+    const size_t E = (size_t)s_.in * s_.out;
+    W_.assign((size_t)s_.T * E, 0.f);
+    b_.assign((size_t)s_.T * s_.out, 0.f);
+    dW_.assign((size_t)s_.T * E, 0.f);
+    db_.assign((size_t)s_.T * s_.out, 0.f);
+    dw_partial_.assign(num_chunks(E) * s_.T * s_.K, 0.f);
+  }
+}
+
+const float* CompLinear::task_weight(const float* phi, int t) const {
+  const size_t E = (size_t)s_.in * s_.out;
+  switch (s_.kind) {
+    case LayerKind::compositional: return W_.data() + t * E;
+    case LayerKind::per_task: return phi + t * E;
+    case LayerKind::shared: return phi;
+  }
+  return phi;
+}
+
+const float* CompLinear::task_bias(const float* phib, int t) const {
+  switch (s_.kind) {
+    case LayerKind::compositional: return b_.data() + (size_t)t * s_.out;
+    case LayerKind::per_task: return phib + (size_t)t * s_.out;
+    case LayerKind::shared: return phib;
+  }
+  return phib;
+}
+
+void CompLinear::compose(const float* phi, const float* phib, const float* w) {
+  if (s_.kind != LayerKind::compositional) return;
+  const int T = s_.T, K = s_.K;
+  const size_t E = (size_t)s_.in * s_.out;
+  const int nc = (int)num_chunks(E);
+  float* W = W_.data();
+  // W_τ = Σ_k w_τk Φ_k, chunk by chunk so the K Φ chunks are read from memory once
+#pragma omp parallel for schedule(static)
+  for (int c = 0; c < nc; ++c) {
+    const size_t e0 = (size_t)c * kChunk, e1 = std::min(E, e0 + kChunk);
+    for (int t = 0; t < T; ++t) {
+      float* dst = W + t * E;
+      const float w0 = w[(size_t)t * K];
+      const float* p0 = phi;
+      for (size_t e = e0; e < e1; ++e) dst[e] = w0 * p0[e];
+      for (int k = 1; k < K; ++k) {
+        const float wk = w[(size_t)t * K + k];
+        const float* pk = phi + k * E;
+        for (size_t e = e0; e < e1; ++e) dst[e] += wk * pk[e];
+      }
+    }
+  }
+  // biases: T·K·out, small
+  for (int t = 0; t < T; ++t) {
+    float* dst = b_.data() + (size_t)t * s_.out;
+    for (int j = 0; j < s_.out; ++j) dst[j] = w[(size_t)t * K] * phib[j];
+    for (int k = 1; k < K; ++k)
+      for (int j = 0; j < s_.out; ++j) dst[j] += w[(size_t)t * K + k] * phib[(size_t)k * s_.out + j];
+  }
+}
+
+void CompLinear::forward(const int* offset, const float* X, const float* phi, const float* phib,
+                         float* Y, bool relu) const {
+  const int in = s_.in, out = s_.out;
+  if (s_.kind == LayerKind::shared) {
+    // one weight for all rows: fixed row tiles, one GEMM each
+    const int N = offset[s_.T];
+    const int ntiles = (N + kRowTile - 1) / kRowTile;
+#pragma omp parallel for schedule(static)
+    for (int i = 0; i < ntiles; ++i) {
+      const int r0 = i * kRowTile, rows = std::min(N, r0 + kRowTile) - r0;
+      float* y = Y + (size_t)r0 * out;
+      sgemm(false, false, rows, out, in, 1.f, X + (size_t)r0 * in, in, phi, out, 0.f, y, out);
+      add_bias_relu(y, rows, out, phib, relu);
+    }
+    return;
+  }
+  // one GEMM per task group on that task's weights
+#pragma omp parallel for schedule(static)
+  for (int t = 0; t < s_.T; ++t) {
+    const int r0 = offset[t], rows = offset[t + 1] - r0;
+    if (rows <= 0) continue;
+    float* y = Y + (size_t)r0 * out;
+    sgemm(false, false, rows, out, in, 1.f, X + (size_t)r0 * in, in, task_weight(phi, t), out, 0.f,
+          y, out);
+    add_bias_relu(y, rows, out, task_bias(phib, t), relu);
+  }
+}
+
+void CompLinear::backward(const int* offset, const float* X, const float* dY, const float* phi,
+                          const float* phib, const float* w, const LayerGrads& g) {
+  const int in = s_.in, out = s_.out, T = s_.T, K = s_.K;
+  const size_t E = (size_t)in * out;
+  const int N = offset[T];
+  const bool want_dw = g.dw != nullptr && s_.kind == LayerKind::compositional;
+  const bool want_dparams = g.dphi != nullptr;
+  PACO_CHECK(!want_dparams || g.dphib != nullptr, "dphi and dphib go together");
+
+  // dX_τ = dY_τ W_τᵀ (masked by the ReLU of X when X is a ReLU output)
+  if (g.dX) {
+    const bool shared = s_.kind == LayerKind::shared;
+    const int ntiles = shared ? (N + kRowTile - 1) / kRowTile : T;
+#pragma omp parallel for schedule(static)
+    for (int i = 0; i < ntiles; ++i) {
+      const int r0 = shared ? i * kRowTile : offset[i];
+      const int rows = shared ? std::min(N, r0 + kRowTile) - r0 : offset[i + 1] - r0;
+      if (rows <= 0) continue;
+      float* dx = g.dX + (size_t)r0 * in;
+      sgemm(false, true, rows, in, out, 1.f, dY + (size_t)r0 * out, out,
+            task_weight(phi, shared ? 0 : i), out, 0.f, dx, in);
+      if (g.dx_relu_mask) {
+        const float* x = X + (size_t)r0 * in;
+        for (size_t e = 0; e < (size_t)rows * in; ++e) dx[e] = x[e] > 0.f ? dx[e] : 0.f;
+      }
+    }
+  }
+  if (!want_dparams && !want_dw) return;
+  const float beta = g.accumulate ? 1.f : 0.f;
+
+  if (s_.kind == LayerKind::shared) {
+    // dΦ = Xᵀ dY over all rows, tiled over Φ's rows (fixed tiling: thread-count independent)
+    const int ntiles = std::min(8, (in + 15) / 16), ib = (in + ntiles - 1) / ntiles;
+#pragma omp parallel for schedule(static)
+    for (int i = 0; i < ntiles; ++i) {
+      const int i0 = i * ib, rows = std::min(in, i0 + ib) - i0;
+      if (rows <= 0) continue;
+      sgemm(true, false, rows, out, N, 1.f, X + i0, in, dY, out, beta, g.dphi + (size_t)i0 * out,
+            out);
+    }
+    col_sums(dY, N, out, g.dphib, g.accumulate);
+    return;
+  }
+
+  if (s_.kind == LayerKind::per_task) {
+    // task τ's set gets its group's gradient directly (an empty group gets 0, or keeps its value)
+#pragma omp parallel for schedule(static)
+    for (int t = 0; t < T; ++t) {
+      const int r0 = offset[t], rows = offset[t + 1] - r0;
+      float* dphi = g.dphi + t * E;
+      float* dphib = g.dphib + (size_t)t * out;
+      if (rows <= 0) {
+        if (!g.accumulate) {
+          std::fill(dphi, dphi + E, 0.f);
+          std::fill(dphib, dphib + out, 0.f);
+        }
+        continue;
+      }
+      sgemm(true, false, in, out, rows, 1.f, X + (size_t)r0 * in, in, dY + (size_t)r0 * out, out,
+            beta, dphi, out);
+      col_sums(dY + (size_t)r0 * out, rows, out, dphib, g.accumulate);
+    }
+    return;
+  }
+
+  // compositional: per-task dW_τ = X_τᵀ dY_τ and db_τ (empty groups: zero)
+  float* dW = dW_.data();
+  float* db = db_.data();
+#pragma omp parallel for schedule(static)
+  for (int t = 0; t < T; ++t) {
+    const int r0 = offset[t], rows = offset[t + 1] - r0;
+    if (rows <= 0) continue;
+    sgemm(true, false, in, out, rows, 1.f, X + (size_t)r0 * in, in, dY + (size_t)r0 * out, out, 0.f,
+          dW + t * E, out);
+    col_sums(dY + (size_t)r0 * out, rows, out, db + (size_t)t * out, false);
+  }
+  // tasks with rows (the others have dW_τ = 0 and are skipped)
+  int active[256];
+  int na = 0;
+  PACO_CHECK(T <= 256, "at most 256 tasks");
+  for (int t = 0; t < T; ++t)
+    if (offset[t + 1] > offset[t]) active[na++] = t;
+
+  // fused mixing, chunk by chunk so each dW_τ chunk is read once from memory:
+  // dΦ_k = Σ_τ w_τk dW_τ and the per-chunk partials of ⟨Φ_k, dW_τ⟩
+  const int nc = (int)num_chunks(E);
+  float* part = dw_partial_.data();  // (nc, T, K)
+#pragma omp parallel for schedule(static)
+  for (int c = 0; c < nc; ++c) {
+    const size_t e0 = (size_t)c * kChunk, e1 = std::min(E, e0 + kChunk);
+    if (want_dparams) {
+      for (int k = 0; k < K; ++k) {
+        float* dst = g.dphi + k * E;
+        if (!g.accumulate)
+          for (size_t e = e0; e < e1; ++e) dst[e] = 0.f;
+        for (int a = 0; a < na; ++a) {
+          const int t = active[a];
+          const float wk = w[(size_t)t * K + k];
+          const float* src = dW + t * E;
+          for (size_t e = e0; e < e1; ++e) dst[e] += wk * src[e];
+        }
+      }
+    }
+    if (want_dw) {
+      float* pc = part + (size_t)c * T * K;
+      for (int a = 0; a < na; ++a) {
+        const int t = active[a];
+        const float* src = dW + t * E;
+        for (int k = 0; k < K; ++k) {
+          const float* pk = phi + k * E;
+          float acc = 0.f;
+          for (size_t e = e0; e < e1; ++e) acc += pk[e] * src[e];
+          pc[t * K + k] = acc;
+        }
+      }
+    }
+  }
+  // biases: db_k = Σ_τ w_τk db_τ
+  if (want_dparams) {
+    for (int k = 0; k < K; ++k) {
+      float* dst = g.dphib + (size_t)k * out;
+      if (!g.accumulate) std::fill(dst, dst + out, 0.f);
+      for (int a = 0; a < na; ++a) {
+        const int t = active[a];
+        const float wk = w[(size_t)t * K + k];
+        for (int j = 0; j < out; ++j) dst[j] += wk * db[(size_t)t * out + j];
+      }
+    }
+  }
+  // dw_τk += Σ_chunks partial + ⟨b_k, db_τ⟩, summed in a fixed order
+  if (want_dw) {
+    for (int a = 0; a < na; ++a) {
+      const int t = active[a];
+      for (int k = 0; k < K; ++k) {
+        float acc = 0.f;
+        for (int c = 0; c < nc; ++c) acc += part[((size_t)c * T + t) * K + k];
+        const float* bk = phib + (size_t)k * out;
+        for (int j = 0; j < out; ++j) acc += bk[j] * db[(size_t)t * out + j];
+        g.dw[(size_t)t * K + k] += acc;
+      }
+    }
+  }
+}
+
+double CompLinear::forward_flops(int N) const { return 2.0 * N * s_.in * s_.out; }
+
+double CompLinear::backward_flops(int N, bool dx, bool dparams) const {
+  return (dx ? 2.0 : 0.0) * N * s_.in * s_.out + (dparams ? 2.0 : 0.0) * N * s_.in * s_.out;
+}
+
+void comp_forward_ref(const CompLinearShape& s, const int* offset, const float* X, const float* phi,
+                      const float* phib, const float* w, float* Y, bool relu) {
+  const size_t E = (size_t)s.in * s.out;
+  for (int t = 0; t < s.T; ++t)
+    for (int r = offset[t]; r < offset[t + 1]; ++r)
+      for (int j = 0; j < s.out; ++j) {
+        double y = 0;
+        for (int k = 0; k < s.K; ++k) {
+          const double c = coef(s, w, t, k);
+          if (c == 0.0) continue;
+          double acc = phib[(size_t)k * s.out + j];
+          for (int i = 0; i < s.in; ++i)
+            acc += (double)X[(size_t)r * s.in + i] * phi[k * E + (size_t)i * s.out + j];
+          y += c * acc;
+        }
+        Y[(size_t)r * s.out + j] = (float)(relu && y < 0 ? 0.0 : y);
+      }
+}
+
+void comp_backward_ref(const CompLinearShape& s, const int* offset, const float* X,
+                       const float* dY, const float* phi, const float* phib, const float* w,
+                       const LayerGrads& g) {
+  const int in = s.in, out = s.out, T = s.T, K = s.K;
+  const size_t E = (size_t)in * out;
+  std::vector<double> Wt(E), dWt(E), dbt(out);
+  std::vector<double> dphi(s.weight_size(), 0.0), dphib(s.bias_size(), 0.0);
+  for (int t = 0; t < T; ++t) {
+    // this task's composed weights
+    std::fill(Wt.begin(), Wt.end(), 0.0);
+    for (int k = 0; k < K; ++k) {
+      const double c = coef(s, w, t, k);
+      for (size_t e = 0; e < E; ++e) Wt[e] += c * phi[k * E + e];
+    }
+    // dX and the task's dW, db
+    std::fill(dWt.begin(), dWt.end(), 0.0);
+    std::fill(dbt.begin(), dbt.end(), 0.0);
+    for (int r = offset[t]; r < offset[t + 1]; ++r) {
+      const float* x = X + (size_t)r * in;
+      const float* dy = dY + (size_t)r * out;
+      for (int i = 0; i < in; ++i) {
+        double acc = 0;
+        for (int j = 0; j < out; ++j) {
+          acc += (double)dy[j] * Wt[(size_t)i * out + j];
+          dWt[(size_t)i * out + j] += (double)x[i] * dy[j];
+        }
+        if (g.dX) g.dX[(size_t)r * in + i] = (float)(g.dx_relu_mask && x[i] <= 0.f ? 0.0 : acc);
+      }
+      for (int j = 0; j < out; ++j) dbt[j] += dy[j];
+    }
+    // mix into the sets and into dw
+    for (int k = 0; k < K; ++k) {
+      const double c = coef(s, w, t, k);
+      for (size_t e = 0; e < E; ++e) dphi[k * E + e] += c * dWt[e];
+      for (int j = 0; j < out; ++j) dphib[(size_t)k * out + j] += c * dbt[j];
+      if (g.dw && s.kind == LayerKind::compositional) {
+        double acc = 0;
+        for (size_t e = 0; e < E; ++e) acc += (double)phi[k * E + e] * dWt[e];
+        for (int j = 0; j < out; ++j) acc += (double)phib[(size_t)k * out + j] * dbt[j];
+        g.dw[(size_t)t * K + k] += (float)acc;
+      }
+    }
+  }
+  if (g.dphi) {
+    for (size_t e = 0; e < dphi.size(); ++e)
+      g.dphi[e] = (float)((g.accumulate ? g.dphi[e] : 0.0) + dphi[e]);
+    for (size_t e = 0; e < dphib.size(); ++e)
+      g.dphib[e] = (float)((g.accumulate ? g.dphib[e] : 0.0) + dphib[e]);
+  }
+}
+
+}  // namespace nn
