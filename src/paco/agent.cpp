@@ -1,0 +1,528 @@
+#include "paco/agent.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+
+#include "sac/losses.h"
+#include "util/error.h"
+
+namespace paco {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// the layer kinds of one net (L layers) under a layout; `critic` picks the critic column
+std::vector<nn::LayerKind> layer_kinds(const std::string& layout, int L, bool critic) {
+  using K = nn::LayerKind;
+  std::vector<K> k(L, K::shared);
+  if (layout == "ac-shared" || (layout == "actor-only" && !critic)) {
+    std::fill(k.begin(), k.end(), K::compositional);
+  } else if (layout == "output-only") {
+    k.back() = K::compositional;
+  } else if (layout == "multi-head") {
+    k.back() = K::per_task;
+  } else if (layout == "single-task") {
+    std::fill(k.begin(), k.end(), K::per_task);
+  }
+  return k;
+}
+
+nn::AdamConfig adam_cfg(const Config& c, double lr) {
+  nn::AdamConfig a;
+  a.lr = (float)lr;
+  a.eps = (float)c.adam_eps;
+  a.tf_eps = c.adam_tf_eps;
+  return a;
+}
+
+// checkpoint sections: a tag, a float count, then the floats
+const uint64_t kAgentMagic = 0x31304547414f4350ull;  // "PCOAGE01"
+void put(std::ostream& out, const void* p, size_t n) {
+  out.write(static_cast<const char*>(p), (std::streamsize)n);
+  if (!out) util::fail("agent save: write failed");
+}
+void get(std::istream& in, void* p, size_t n) {
+  in.read(static_cast<char*>(p), (std::streamsize)n);
+  if ((size_t)in.gcount() != n) util::fail("agent load: stream ended early (truncated checkpoint?)");
+}
+void put_floats(std::ostream& out, const char* tag, const float* p, size_t n) {
+  char t[8] = {0};
+  std::memcpy(t, tag, std::min<size_t>(8, std::strlen(tag)));
+  uint64_t cnt = n;
+  put(out, t, 8);
+  put(out, &cnt, 8);
+  put(out, p, n * sizeof(float));
+}
+void get_floats(std::istream& in, const char* tag, float* p, size_t n) {
+  char t[8] = {0}, want[8] = {0};
+  std::memcpy(want, tag, std::min<size_t>(8, std::strlen(tag)));
+  uint64_t cnt = 0;
+  get(in, t, 8);
+  get(in, &cnt, 8);
+  if (std::memcmp(t, want, 8) != 0)
+    util::fail("agent load: expected section '%.8s', found '%.8s'", want, t);
+  if (cnt != n)
+    util::fail("agent load: section '%.8s' has %llu values, this agent needs %llu (config mismatch)",
+               want, (unsigned long long)cnt, (unsigned long long)n);
+  get(in, p, n * sizeof(float));
+}
+void put_adam(std::ostream& out, const char* tag, const nn::Adam& a) {
+  put_floats(out, tag, a.m.data(), a.m.size());
+  put_floats(out, tag, a.v.data(), a.v.size());
+  put(out, &a.t, sizeof(a.t));
+}
+void get_adam(std::istream& in, const char* tag, nn::Adam* a) {
+  get_floats(in, tag, a->m.data(), a->m.size());
+  get_floats(in, tag, a->v.data(), a->v.size());
+  get(in, &a->t, sizeof(a->t));
+}
+
+}  // namespace
+
+Agent::Agent(const Config& cfg) : cfg_(cfg) {
+  validate(cfg_);
+  T_ = cfg_.num_tasks;
+  Bt_ = cfg_.batch_per_task;
+  N_ = T_ * Bt_;
+  A_ = cfg_.act_dim;
+  obs_dim_ = cfg_.obs_dim;
+  actor_onehot_ = cfg_.append_task_id;
+  critic_onehot_ = cfg_.append_task_id || cfg_.layout == "actor-only";
+  actor_in_ = obs_dim_ + (actor_onehot_ ? T_ : 0);
+  critic_in_ = obs_dim_ + (critic_onehot_ ? T_ : 0) + A_;
+  const int L = cfg_.hidden_layers + 1;
+
+  // the nets: actor obs -> 2A (mean | raw log-std), critics obs+act -> 1
+  nn::MlpConfig ac, cc;
+  ac.dims.push_back(actor_in_);
+  cc.dims.push_back(critic_in_);
+  for (int l = 0; l < cfg_.hidden_layers; ++l) {
+    ac.dims.push_back(cfg_.hidden);
+    cc.dims.push_back(cfg_.hidden);
+  }
+  ac.dims.push_back(2 * A_);
+  cc.dims.push_back(1);
+  ac.kinds = layer_kinds(cfg_.layout, L, false);
+  cc.kinds = layer_kinds(cfg_.layout, L, true);
+  ac.K = cc.K = cfg_.K;
+  ac.T = cc.T = T_;
+  ac.max_rows = cc.max_rows = N_;
+  actor_ = nn::Mlp(ac);
+  for (int i = 0; i < 2; ++i) {
+    critic_[i] = nn::Mlp(cc);
+    target_[i] = nn::Mlp(cc);
+  }
+  K_w_ = (actor_.uses_w() || critic_[0].uses_w()) ? cfg_.K : 0;
+
+  // initialisers of the reference (paco_reference.md §1.3): actor hidden xavier, heads truncated
+  // normal gain 0.3; critic hidden U(+-1/sqrt(in)), output U(+-0.003); biases 0
+  std::vector<nn::InitSpec> aw(L), cw(L), zb(L);
+  for (int l = 0; l < L; ++l) {
+    aw[l] = {nn::InitKind::xavier_uniform, 1.0f};
+    cw[l] = {nn::InitKind::uniform_fan_in, 1.0f};
+  }
+  aw[L - 1] = {nn::InitKind::truncnormal_fan_in, 0.3f};
+  cw[L - 1] = {nn::InitKind::uniform, 0.003f};
+  util::Rng ra = util::Rng::stream(cfg_.seed, "init-actor");
+  actor_.init(ra, aw, zb, cfg_.identical_init);
+  for (int i = 0; i < 2; ++i) {
+    util::Rng rc = util::Rng::stream(cfg_.seed, "init-critic", i);
+    critic_[i].init(rc, cw, zb, cfg_.identical_init);
+    std::memcpy(target_[i].params(), critic_[i].params(), sizeof(float) * critic_[i].num_params());
+  }
+
+  // w: N(0, 1) (reference) or one-hot (K = T); the critics' own draw if separate_w
+  auto init_w = [&](std::vector<float>& w, int index) {
+    w.assign((size_t)T_ * std::max(K_w_, 1), 0.f);
+    if (K_w_ == 0) return;
+    util::Rng rw = util::Rng::stream(cfg_.seed, "init-w", index);
+    for (int t = 0; t < T_; ++t)
+      for (int k = 0; k < K_w_; ++k)
+        w[t * K_w_ + k] = cfg_.w_init == "onehot" ? (t == k ? 1.f : 0.f) : (float)rw.normal();
+  };
+  init_w(w_actor_, 0);
+  dw_actor_.assign(w_actor_.size(), 0.f);
+  if (separate()) {
+    init_w(w_critic_, 1);
+    dw_critic_.assign(w_critic_.size(), 0.f);
+  }
+  if (cfg_.polyak_w) w_target_ = separate() ? w_critic_ : w_actor_;
+  log_alpha_.assign(T_, (float)cfg_.log_alpha_init);
+  dlog_alpha_.assign(T_, 0.f);
+  alpha_.assign(T_, 0.f);
+  task_tmp_.assign(T_, 0.f);
+
+  // optimisers
+  actor_opt_ = nn::Adam(actor_.num_params(), adam_cfg(cfg_, cfg_.actor_lr));
+  for (int i = 0; i < 2; ++i)
+    critic_opt_[i] = nn::Adam(critic_[i].num_params(), adam_cfg(cfg_, cfg_.critic_lr));
+  w_actor_opt_ = nn::Adam(w_actor_.size(), adam_cfg(cfg_, cfg_.w_lr));
+  if (separate()) w_critic_opt_ = nn::Adam(w_critic_.size(), adam_cfg(cfg_, cfg_.w_lr));
+  alpha_opt_ = nn::Adam(T_, adam_cfg(cfg_, cfg_.alpha_lr));
+
+  head_cfg_.A = A_;
+  head_cfg_.log_std_min = (float)cfg_.log_std_min;
+  head_cfg_.log_std_max = (float)cfg_.log_std_max;
+  head_cfg_.tanh_log_std = false;
+
+  // workspace
+  offset_.resize(T_ + 1);
+  for (int t = 0; t <= T_; ++t) offset_[t] = t * Bt_;
+  x_obs_.assign((size_t)N_ * actor_in_, 0.f);
+  x_next_.assign((size_t)N_ * actor_in_, 0.f);
+  x_critic_.assign((size_t)N_ * critic_in_, 0.f);
+  dx_critic_.assign((size_t)N_ * critic_in_, 0.f);
+  eps_next_.assign((size_t)N_ * A_, 0.f);
+  eps_cur_.assign((size_t)N_ * A_, 0.f);
+  a_.assign((size_t)N_ * A_, 0.f);
+  da_.assign((size_t)N_ * A_, 0.f);
+  dhead_.assign((size_t)N_ * 2 * A_, 0.f);
+  for (auto* v : {&logp_, &y_, &q_[0], &q_[1], &dq_[0], &dq_[1], &dlogp_, &row_mask_})
+    v->assign(N_, 0.f);
+  J_.assign(T_, 0.f);
+  extreme_.assign(T_, 0);
+  beta_.assign(T_, 0.0);
+  stats_.task.resize(T_);
+
+  rng_ = util::Rng::stream(cfg_.seed, "update-noise");
+  reset_rng_ = util::Rng::stream(cfg_.seed, "w-reset");
+}
+
+float Agent::alpha_of(int t) const {
+  float la = log_alpha_[t];
+  if (cfg_.log_alpha_floor) la = std::max(la, -10.f);
+  return std::exp(la);
+}
+
+void Agent::build_actor_input(const float* obs, const int* offset, float* out) const {
+  for (int t = 0; t < T_; ++t)
+    for (int r = offset[t]; r < offset[t + 1]; ++r) {
+      float* o = out + (size_t)r * actor_in_;
+      std::memcpy(o, obs + (size_t)r * obs_dim_, sizeof(float) * obs_dim_);
+      if (actor_onehot_)
+        for (int j = 0; j < T_; ++j) o[obs_dim_ + j] = j == t ? 1.f : 0.f;
+    }
+}
+
+void Agent::build_critic_input(const float* obs, const float* a, const int* offset,
+                               float* out) const {
+  const int oh = critic_onehot_ ? T_ : 0;
+  for (int t = 0; t < T_; ++t)
+    for (int r = offset[t]; r < offset[t + 1]; ++r) {
+      float* o = out + (size_t)r * critic_in_;
+      std::memcpy(o, obs + (size_t)r * obs_dim_, sizeof(float) * obs_dim_);
+      for (int j = 0; j < oh; ++j) o[obs_dim_ + j] = j == t ? 1.f : 0.f;
+      std::memcpy(o + obs_dim_ + oh, a + (size_t)r * A_, sizeof(float) * A_);
+    }
+}
+
+void Agent::act(const float* obs, const int* offset, bool deterministic, util::Rng* rng,
+                float* actions) {
+  const int B = offset[T_];
+  if (B < 0 || B > N_) util::fail("act: %d rows exceed the agent's capacity %d", B, N_);
+  // the actor's input, composed weights and forward (no gradient kept beyond the net's buffers)
+  build_actor_input(obs, offset, x_obs_.data());
+  if (!actor_composed_) {
+    actor_.compose(w_actor_.data());
+    actor_composed_ = true;
+  }
+  actor_.forward(offset, x_obs_.data());
+  if (deterministic) {
+    nn::tanh_gaussian_mode(head_cfg_, B, actor_.output(), actions);
+    return;
+  }
+  for (int i = 0; i < B * A_; ++i) eps_cur_[i] = (float)rng->normal();
+  nn::tanh_gaussian_sample(head_cfg_, B, actor_.output(), eps_cur_.data(), actions, nullptr);
+}
+
+const UpdateStats& Agent::update(const sac::Batch& b, const float* eps_next, const float* eps_cur) {
+  if (b.num_tasks != T_ || b.rows_per_task != Bt_ || b.obs_dim != obs_dim_ || b.act_dim != A_)
+    util::fail("update: batch is %d tasks x %d rows (obs %d, act %d), the agent needs %d x %d "
+               "(obs %d, act %d)", b.num_tasks, b.rows_per_task, b.obs_dim, b.act_dim, T_, Bt_,
+               obs_dim_, A_);
+  const auto t_start = Clock::now();
+  const int* off = offset_.data();
+  const float gamma = (float)cfg_.gamma;
+  float* wa = w_actor_.data();
+  float* wc = w_critic();
+  float* wt = w_target();
+
+  // policy noise for both passes, drawn in a fixed order from the update stream
+  if (!eps_next)
+    for (int i = 0; i < N_ * A_; ++i) eps_next_[i] = (float)rng_.normal();
+  else
+    std::memcpy(eps_next_.data(), eps_next, sizeof(float) * N_ * A_);
+  if (!eps_cur)
+    for (int i = 0; i < N_ * A_; ++i) eps_cur_[i] = (float)rng_.normal();
+  else
+    std::memcpy(eps_cur_.data(), eps_cur, sizeof(float) * N_ * A_);
+
+  // inputs and composed weights of every net
+  auto t0 = Clock::now();
+  build_actor_input(b.obs.data(), off, x_obs_.data());
+  build_actor_input(b.next_obs.data(), off, x_next_.data());
+  actor_.compose(wa);
+  for (int i = 0; i < 2; ++i) {
+    critic_[i].compose(wc);
+    target_[i].compose(wt);
+  }
+  times_.compose = ms_since(t0);
+
+  // ---- critic step
+  t0 = Clock::now();
+  // TD target y = r + gamma (1 - term) (min target q(s', a') - alpha log pi(a'|s'))
+  actor_.forward(off, x_next_.data());
+  nn::tanh_gaussian_sample(head_cfg_, N_, actor_.output(), eps_next_.data(), a_.data(),
+                           logp_.data());
+  build_critic_input(b.next_obs.data(), a_.data(), off, x_critic_.data());
+  target_[0].forward(off, x_critic_.data());
+  target_[1].forward(off, x_critic_.data());
+  for (int t = 0; t < T_; ++t) alpha_[t] = alpha_of(t);
+  sac::td_target(T_, off, b.reward.data(), b.terminal.data(), target_[0].output(),
+                 target_[1].output(), logp_.data(), alpha_.data(), gamma, y_.data());
+  // the entropy part of the maskout statistic: mean alpha_t log pi(a'|s')
+  for (int t = 0; t < T_; ++t) {
+    double ent = 0;
+    for (int r = off[t]; r < off[t + 1]; ++r) ent += (double)alpha_[t] * logp_[r];
+    J_[t] = (float)(ent / Bt_);
+  }
+  // critic forward on the batch (s, a)
+  build_critic_input(b.obs.data(), b.act.data(), off, x_critic_.data());
+  for (int i = 0; i < 2; ++i) {
+    critic_[i].forward(off, x_critic_.data());
+    std::memcpy(q_[i].data(), critic_[i].output(), sizeof(float) * N_);
+  }
+  // the maskout statistic J_t = 1/2 critic term + entropy term, then the masks
+  for (int t = 0; t < T_; ++t) {
+    double c = 0, qm = 0;
+    for (int r = off[t]; r < off[t + 1]; ++r) {
+      const double d0 = (double)q_[0][r] - y_[r], d1 = (double)q_[1][r] - y_[r];
+      c += d0 * d0 + d1 * d1;
+      qm += q_[0][r];
+    }
+    stats_.task[t].q_mean = (float)(qm / Bt_);
+    J_[t] += (float)(0.5 * c / Bt_);
+  }
+  const int n_extreme = mark_extreme(J_.data(), T_, cfg_.loss_threshold, extreme_.data());
+  int n_masked = 0;
+  for (int t = 0; t < T_; ++t) {
+    const bool masked = cfg_.maskout && extreme_[t];
+    n_masked += masked;
+    for (int r = off[t]; r < off[t + 1]; ++r) row_mask_[r] = masked ? 0.f : 1.f;
+  }
+  // critic loss and its gradient wrt q0, q1
+  sac::critic_loss(T_, off, q_[0].data(), q_[1].data(), y_.data(), row_mask_.data(),
+                   dq_[0].data(), dq_[1].data(), task_tmp_.data());
+  for (int t = 0; t < T_; ++t) stats_.task[t].critic_loss = task_tmp_[t];
+  std::fill(dw_actor_.begin(), dw_actor_.end(), 0.f);
+  std::fill(dw_critic_.begin(), dw_critic_.end(), 0.f);
+  float* dwc = cfg_.learn_w && K_w_ > 0 ? (separate() ? dw_critic_.data() : dw_actor_.data())
+                                        : nullptr;
+  for (int i = 0; i < 2; ++i) {
+    nn::MlpGrads g;
+    g.params = true;
+    g.accumulate = false;
+    g.dw = critic_[i].uses_w() ? dwc : nullptr;
+    critic_[i].backward(off, x_critic_.data(), dq_[i].data(), wc, g);
+    critic_opt_[i].step(critic_[i].params(), critic_[i].grads());
+  }
+  times_.critic = ms_since(t0);
+
+  // ---- actor step: gradient through the (updated) critics into the action only
+  t0 = Clock::now();
+  actor_.forward(off, x_obs_.data());
+  nn::tanh_gaussian_sample(head_cfg_, N_, actor_.output(), eps_cur_.data(), a_.data(),
+                           logp_.data());
+  build_critic_input(b.obs.data(), a_.data(), off, x_critic_.data());
+  for (int i = 0; i < 2; ++i) {
+    critic_[i].compose(wc);
+    critic_[i].forward(off, x_critic_.data());
+    std::memcpy(q_[i].data(), critic_[i].output(), sizeof(float) * N_);
+  }
+  // actor loss (min Q: only the smaller critic gets the gradient) and the alpha loss
+  sac::actor_loss(T_, off, q_[0].data(), q_[1].data(), logp_.data(), alpha_.data(),
+                  row_mask_.data(), dq_[0].data(), dq_[1].data(), dlogp_.data(), task_tmp_.data());
+  sac::alpha_loss(T_, off, logp_.data(), log_alpha_.data(), (float)cfg_.target_entropy,
+                  dlog_alpha_.data());
+  for (int t = 0; t < T_; ++t) {
+    double lp = 0;
+    for (int r = off[t]; r < off[t + 1]; ++r) lp += logp_[r];
+    stats_.task[t].actor_loss = task_tmp_[t];
+    stats_.task[t].entropy = (float)(-lp / Bt_);
+    stats_.task[t].alpha = alpha_[t];
+  }
+  // dL/da = sum over the critics of dq_i * dq_i/da (critic parameters get no gradient)
+  std::fill(da_.begin(), da_.end(), 0.f);
+  const int a_col = critic_in_ - A_;
+  for (int i = 0; i < 2; ++i) {
+    nn::MlpGrads g;
+    g.params = false;
+    g.dw = nullptr;
+    g.dx = dx_critic_.data();
+    critic_[i].backward(off, x_critic_.data(), dq_[i].data(), wc, g);
+    for (int r = 0; r < N_; ++r)
+      for (int j = 0; j < A_; ++j) da_[r * A_ + j] += dx_critic_[(size_t)r * critic_in_ + a_col + j];
+  }
+  // through the tanh-Gaussian head and the actor
+  nn::tanh_gaussian_backward(head_cfg_, N_, actor_.output(), eps_cur_.data(), da_.data(),
+                             dlogp_.data(), dhead_.data());
+  {
+    nn::MlpGrads g;
+    g.params = true;
+    g.accumulate = false;
+    g.dw = cfg_.learn_w && actor_.uses_w() ? dw_actor_.data() : nullptr;
+    actor_.backward(off, x_obs_.data(), dhead_.data(), wa, g);
+  }
+  actor_opt_.step(actor_.params(), actor_.grads());
+  // w: one Adam step on the rows of the tasks that took part
+  if (cfg_.learn_w && K_w_ > 0) {
+    auto step_w = [&](nn::Adam& opt, float* w, const float* dw) {
+      opt.begin_step();
+      for (int t = 0; t < T_; ++t)
+        if (!(cfg_.maskout && extreme_[t])) opt.step_range(w, dw, (size_t)t * K_w_, K_w_);
+    };
+    step_w(w_actor_opt_, wa, dw_actor_.data());
+    if (separate()) step_w(w_critic_opt_, w_critic_.data(), dw_critic_.data());
+  }
+  times_.actor = ms_since(t0);
+
+  // ---- alpha step (per task; masked tasks take no step)
+  t0 = Clock::now();
+  alpha_opt_.begin_step();
+  for (int t = 0; t < T_; ++t) {
+    if (cfg_.maskout && extreme_[t]) continue;
+    alpha_opt_.step_range(log_alpha_.data(), dlog_alpha_.data(), t, 1);
+    if (cfg_.log_alpha_cap) log_alpha_[t] = std::min(log_alpha_[t], 0.f);
+  }
+  times_.alpha = ms_since(t0);
+
+  // ---- Polyak target critics (and the target w copy if configured)
+  t0 = Clock::now();
+  const float tau = (float)cfg_.tau, keep = 1.f - tau;
+  for (int i = 0; i < 2; ++i) {
+    float* pt = target_[i].params();
+    const float* p = critic_[i].params();
+    const long n = (long)critic_[i].num_params();
+#pragma omp parallel for schedule(static)
+    for (long j = 0; j < n; ++j) pt[j] = keep * pt[j] + tau * p[j];
+  }
+  if (cfg_.polyak_w)
+    for (size_t j = 0; j < w_target_.size(); ++j) w_target_[j] = keep * w_target_[j] + tau * wc[j];
+  times_.target = ms_since(t0);
+
+  // ---- w-reset of the masked tasks (after the optimiser steps)
+  t0 = Clock::now();
+  ResetOutcome ro;
+  if (cfg_.reset && n_extreme > 0 && K_w_ > 0) {
+    const ResetBeta kind = parse_reset_beta(cfg_.reset_beta.c_str());
+    util::Rng same = reset_rng_;  // separate_w: the critics' w uses the same beta draws
+    ro = reset_extreme_w(wa, T_, K_w_, extreme_.data(), kind, &reset_rng_, beta_.data());
+    if (separate()) reset_extreme_w(w_critic_.data(), T_, K_w_, extreme_.data(), kind, &same,
+                                    beta_.data());
+    if (ro.num_reset > 0) {
+      for (int t = 0; t < T_; ++t) {
+        if (!extreme_[t]) continue;
+        if (cfg_.polyak_w) std::memcpy(&w_target_[t * K_w_], &wc[t * K_w_], sizeof(float) * K_w_);
+        if (cfg_.reset_adam) {
+          w_actor_opt_.reset_range((size_t)t * K_w_, K_w_);
+          if (separate()) w_critic_opt_.reset_range((size_t)t * K_w_, K_w_);
+        }
+      }
+    }
+  }
+  times_.reset = ms_since(t0);
+  actor_composed_ = false;
+
+  // ---- statistics
+  ++updates_;
+  stats_.num_extreme = n_extreme;
+  stats_.num_masked = n_masked;
+  stats_.num_reset = ro.num_reset;
+  stats_.all_exploded = n_extreme == T_;
+  stats_.stop_relaunch = cfg_.stop_relaunch && n_extreme > 0;
+  stats_.update_index = updates_;
+  for (int t = 0; t < T_; ++t) {
+    TaskStats& s = stats_.task[t];
+    s.J = J_[t];
+    s.extreme = extreme_[t] != 0;
+    s.masked = cfg_.maskout && extreme_[t];
+    s.reset = cfg_.reset && extreme_[t] && ro.num_reset > 0;
+  }
+  times_.total = ms_since(t_start);
+  return stats_;
+}
+
+double Agent::gemm_flops_per_update() const {
+  const double fa = actor_.forward_flops(N_), fc = critic_[0].forward_flops(N_);
+  // critic step: actor fwd, 2 target fwd, 2 critic fwd, 2 critic bwd (params)
+  double f = fa + 2 * fc + 2 * fc + 2 * critic_[0].backward_flops(N_, true, false);
+  // actor step: actor fwd, 2 critic fwd, 2 critic bwd (input grad only), actor bwd (params)
+  f += fa + 2 * fc + 2 * critic_[0].backward_flops(N_, false, true) +
+       actor_.backward_flops(N_, true, false);
+  return f;
+}
+
+void Agent::save(std::ostream& out) const {
+  put(out, &kAgentMagic, sizeof(kAgentMagic));
+  int32_t shape[4] = {T_, Bt_, K_w_, (int32_t)actor_.num_params()};
+  put(out, shape, sizeof(shape));
+  put(out, &updates_, sizeof(updates_));
+  put_floats(out, "actor", actor_.params(), actor_.num_params());
+  put_adam(out, "actoradm", actor_opt_);
+  for (int i = 0; i < 2; ++i) {
+    put_floats(out, "critic", critic_[i].params(), critic_[i].num_params());
+    put_adam(out, "critadm", critic_opt_[i]);
+    put_floats(out, "target", target_[i].params(), target_[i].num_params());
+  }
+  put_floats(out, "w", w_actor_.data(), w_actor_.size());
+  put_adam(out, "wadam", w_actor_opt_);
+  if (separate()) {
+    put_floats(out, "wcritic", w_critic_.data(), w_critic_.size());
+    put_adam(out, "wcadam", w_critic_opt_);
+  }
+  if (cfg_.polyak_w) put_floats(out, "wtarget", w_target_.data(), w_target_.size());
+  put_floats(out, "logalpha", log_alpha_.data(), log_alpha_.size());
+  put_adam(out, "alphaadm", alpha_opt_);
+  put(out, rng_.s, sizeof(rng_.s));
+  put(out, reset_rng_.s, sizeof(reset_rng_.s));
+}
+
+void Agent::load(std::istream& in) {
+  uint64_t magic = 0;
+  get(in, &magic, sizeof(magic));
+  if (magic != kAgentMagic) util::fail("agent load: not an agent section (bad magic)");
+  int32_t shape[4];
+  get(in, shape, sizeof(shape));
+  if (shape[0] != T_ || shape[1] != Bt_ || shape[2] != K_w_ || shape[3] != (int32_t)actor_.num_params())
+    util::fail("agent load: saved agent has tasks=%d batch_per_task=%d K=%d actor params=%d, this "
+               "config has %d/%d/%d/%d", shape[0], shape[1], shape[2], shape[3], T_, Bt_, K_w_,
+               (int)actor_.num_params());
+  get(in, &updates_, sizeof(updates_));
+  get_floats(in, "actor", actor_.params(), actor_.num_params());
+  get_adam(in, "actoradm", &actor_opt_);
+  for (int i = 0; i < 2; ++i) {
+    get_floats(in, "critic", critic_[i].params(), critic_[i].num_params());
+    get_adam(in, "critadm", &critic_opt_[i]);
+    get_floats(in, "target", target_[i].params(), target_[i].num_params());
+  }
+  get_floats(in, "w", w_actor_.data(), w_actor_.size());
+  get_adam(in, "wadam", &w_actor_opt_);
+  if (separate()) {
+    get_floats(in, "wcritic", w_critic_.data(), w_critic_.size());
+    get_adam(in, "wcadam", &w_critic_opt_);
+  }
+  if (cfg_.polyak_w) get_floats(in, "wtarget", w_target_.data(), w_target_.size());
+  get_floats(in, "logalpha", log_alpha_.data(), log_alpha_.size());
+  get_adam(in, "alphaadm", &alpha_opt_);
+  get(in, rng_.s, sizeof(rng_.s));
+  get(in, reset_rng_.s, sizeof(reset_rng_.s));
+  actor_composed_ = false;
+}
+
+}  // namespace paco

@@ -1,0 +1,177 @@
+// The PaCo-SAC agent: twin critics with Polyak targets, a tanh-Gaussian actor, per-task temperature,
+// the compositional parameter layout (paco::Config::layout), loss maskout and w-reset. Every
+// baseline of the paper (MT-SAC, MH-SAC, single-task SAC) is a layout of the same agent.
+//
+// One update() = critic step -> actor step -> alpha step -> Polyak targets -> w-reset, on a
+// task-grouped batch, with no allocation inside (every buffer is sized at construction).
+//
+// Choices (documented here, see also paco_reference.md §1-§2):
+//  * w: one (T, K) matrix shared by the actor and both critics (the paper's theta_tau = Phi w_tau
+//    over all parameters); separate_w gives the actor and the critics their own. w takes ONE Adam
+//    step per update on the sum of its critic-loss and actor-loss gradients (like the reference's
+//    single combined loss). The actor loss reaches w only through the actor (dQ/da is treated as
+//    a constant w.r.t. critic parameters and w, as the reference's surrogate does).
+//  * target critics read the LIVE w (as the reference) unless polyak_w, which Polyak-averages a
+//    target copy of w with the same tau.
+//  * the maskout statistic J_tau (per-task mean over the task's rows of the batch):
+//      J_tau = 1/2 mean[(q1 - y)^2 + (q2 - y)^2] + mean[alpha_tau log pi(a'|s')]
+//    i.e. the reference's time-averaged critic term (its critic loss enters with weight 1/2) plus
+//    the entropy part of its actor term, evaluated on the next states the target pass already
+//    sampled. The reference's 1/2 |dQ/da|^2 surrogate value is NOT included (it needs a critic
+//    backward before the critic step; paco_reference.md §6.4 advises matching the critic part).
+//    J_tau is computed before any gradient, so masking happens in the same update.
+//  * a masked task contributes nothing: its rows get zero weight in the critic and actor losses
+//    (they still count in the 1/N batch-mean denominator, as the reference), its w row and its
+//    alpha take no Adam step (their moments stay as they were).
+//  * losses optimised (N rows, m_r = 0 for rows of masked tasks, 1 otherwise):
+//      critic: 1/N sum_r m_r [(q1 - y)^2 + (q2 - y)^2],  y = r + gamma (1 - term)(min q' - alpha log pi')
+//      actor:  1/N sum_r m_r [alpha_tau log pi(a|s) - min(q1, q2)(s, a)]  (critics after their step)
+//      alpha:  per task, -log alpha_tau * mean(log pi + target_entropy)
+#pragma once
+#include <cstdint>
+#include <istream>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "nn/adam.h"
+#include "nn/mlp.h"
+#include "nn/tanh_gaussian.h"
+#include "paco/config.h"
+#include "paco/stability.h"
+#include "sac/replay.h"
+#include "util/rng.h"
+
+namespace paco {
+
+// per-task statistics of one update
+struct TaskStats {
+  float critic_loss = 0;  // mean (q1 - y)^2 + (q2 - y)^2 over the task's rows
+  float actor_loss = 0;   // mean alpha log pi - min Q
+  float alpha = 0;        // alpha used in this update (before the alpha step)
+  float entropy = 0;      // -mean log pi(a|s)
+  float q_mean = 0;       // mean q1(s, a) of the batch actions
+  float J = 0;            // the maskout statistic (see the header comment)
+  bool extreme = false;   // J > epsilon (or not finite)
+  bool masked = false;    // left out of this update
+  bool reset = false;     // w-reset after this update
+};
+
+struct UpdateStats {
+  std::vector<TaskStats> task;  // (T)
+  int num_extreme = 0;
+  int num_masked = 0;
+  int num_reset = 0;
+  bool all_exploded = false;      // every task extreme: no w was reset
+  bool stop_relaunch = false;     // a baseline's task loss exceeded epsilon (CARE's detector)
+  int64_t update_index = 0;       // updates done including this one
+};
+
+// wall time of each phase of the last update, milliseconds
+struct PhaseTimes {
+  double compose = 0, critic = 0, actor = 0, alpha = 0, target = 0, reset = 0, total = 0;
+};
+
+class Agent {
+ public:
+  // builds and initialises every net from named rng streams of cfg.seed; validates cfg
+  explicit Agent(const Config& cfg);
+
+  const Config& config() const { return cfg_; }
+  int num_tasks() const { return T_; }
+  int batch_rows() const { return N_; }  // T * batch_per_task: the update's batch and act's max
+
+  // actions (B, A) for obs (B, obs_dim) grouped by task: offset (T+1), B = offset[T] <= batch_rows;
+  // deterministic = tanh(mean); otherwise noise from *rng. No gradient, no allocation.
+  void act(const float* obs, const int* offset, bool deterministic, util::Rng* rng, float* actions);
+
+  // one full update on a task-grouped batch (shape must match: T tasks x batch_per_task rows).
+  // eps_next / eps_cur (N, A): the policy noise for the target pass and the actor step; null
+  // draws them from the agent's update stream (tests pass fixed noise).
+  const UpdateStats& update(const sac::Batch& batch, const float* eps_next = nullptr,
+                            const float* eps_cur = nullptr);
+
+  const UpdateStats& last_stats() const { return stats_; }
+  const PhaseTimes& last_phase_times() const { return times_; }
+  int64_t num_updates() const { return updates_; }
+  // GEMM FLOPs of one update (2 M N K per GEMM, composing excluded)
+  double gemm_flops_per_update() const;
+
+  // checkpoint: every parameter, Adam moment, alpha, w, counters and rng state
+  void save(std::ostream& out) const;
+  // restore what save() wrote from an agent of the same config; mismatch/short -> util::Error
+  void load(std::istream& in);
+
+  // the nets and parameters (for tests, the trainer's logs and checkpoints)
+  nn::Mlp& actor() { return actor_; }
+  nn::Mlp& critic(int i) { return critic_[i]; }
+  nn::Mlp& target(int i) { return target_[i]; }
+  bool has_w() const { return K_w_ > 0; }
+  int w_cols() const { return K_w_; }                   // K of w (0 if no net uses w)
+  float* w_actor() { return w_actor_.data(); }          // (T, K) the actor's w
+  float* w_critic() { return separate() ? w_critic_.data() : w_actor_.data(); }  // (T, K)
+  float* w_target() { return cfg_.polyak_w ? w_target_.data() : w_critic(); }   // (T, K)
+  float* log_alpha() { return log_alpha_.data(); }      // (T)
+  const float* dw_actor() const { return dw_actor_.data(); }   // (T, K) last update's w grads
+  const float* dw_critic() const { return separate() ? dw_critic_.data() : dw_actor_.data(); }
+  util::Rng& update_rng() { return rng_; }
+  // mark parameters as changed from outside (tests writing params or w): recompose before use
+  void invalidate() { actor_composed_ = false; }
+
+ private:
+  bool separate() const { return cfg_.separate_w; }
+  float alpha_of(int t) const;
+  // actor input rows (obs [| one-hot]) and critic input rows (obs [| one-hot] | action)
+  void build_actor_input(const float* obs, const int* offset, float* out) const;
+  void build_critic_input(const float* obs, const float* a, const int* offset, float* out) const;
+
+  Config cfg_;
+  int T_, Bt_, N_, A_, obs_dim_;
+  int actor_in_, critic_in_;  // input widths (obs [+ one-hot]) and (actor-style input + action)
+  bool actor_onehot_, critic_onehot_;
+  int K_w_ = 0;               // columns of w (0: no compositional layer anywhere)
+
+  nn::Mlp actor_, critic_[2], target_[2];
+  nn::TanhGaussianConfig head_cfg_;
+  nn::Adam actor_opt_, critic_opt_[2], w_actor_opt_, w_critic_opt_, alpha_opt_;
+
+  std::vector<float> w_actor_;    // (T, K) the w (shared by every net unless separate_w)
+  std::vector<float> w_critic_;   // (T, K) the critics' w (separate_w only)
+  std::vector<float> w_target_;   // (T, K) Polyak copy read by the target critics (polyak_w only)
+  std::vector<float> dw_actor_;   // (T, K) grads of w_actor_ (both losses when shared)
+  std::vector<float> dw_critic_;  // (T, K) grads of w_critic_ (separate_w only)
+  std::vector<float> log_alpha_;  // (T)
+  std::vector<float> dlog_alpha_; // (T)
+  std::vector<float> alpha_;      // (T) alpha used by this update
+  std::vector<float> task_tmp_;   // (T) per-task loss scratch
+
+  // workspace (all (N, ...) for the update; act uses the first B rows)
+  std::vector<int> offset_;       // (T+1) row offsets of the update batch
+  std::vector<float> x_obs_;      // (N, actor_in) actor input of s
+  std::vector<float> x_next_;     // (N, actor_in) actor input of s'
+  std::vector<float> x_critic_;   // (N, critic_in) critic input
+  std::vector<float> eps_next_;   // (N, A) policy noise of the target pass
+  std::vector<float> eps_cur_;    // (N, A) policy noise of the actor step
+  std::vector<float> a_;          // (N, A) sampled actions
+  std::vector<float> logp_;       // (N) log pi
+  std::vector<float> y_;          // (N) TD target
+  std::vector<float> q_[2];       // (N) critic outputs
+  std::vector<float> dq_[2];      // (N) grads wrt the critic outputs
+  std::vector<float> dx_critic_;  // (N, critic_in) grad of the critic input
+  std::vector<float> da_;         // (N, A) dL/da
+  std::vector<float> dlogp_;      // (N) dL/dlog pi
+  std::vector<float> dhead_;      // (N, 2A)
+  std::vector<float> row_mask_;   // (N) 1 = row counts, 0 = its task is masked
+  std::vector<float> J_;          // (T) maskout statistic
+  std::vector<uint8_t> extreme_;  // (T)
+  std::vector<double> beta_;      // (T) reset workspace
+
+  util::Rng rng_;        // policy noise of updates
+  util::Rng reset_rng_;  // w-reset draws
+  bool actor_composed_ = false;
+  int64_t updates_ = 0;
+  UpdateStats stats_;
+  PhaseTimes times_;
+};
+
+}  // namespace paco

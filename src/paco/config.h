@@ -1,0 +1,82 @@
+// The learner's configuration: one flat struct of plain values (immutable once the agent is built),
+// the paper's defaults, and the named presets of every experiment. Each field has a "key" for
+// key=value configs (set_value / to_pairs), so the trainer can expose all of them by name.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace paco {
+
+struct Config {
+  // problem shape (MT10: 10 tasks, 39-d observation, 4-d action)
+  int num_tasks = 10;
+  int obs_dim = 39;
+  int act_dim = 4;
+
+  // networks: actor and both critics are `hidden_layers` x `hidden` ReLU MLPs
+  int hidden = 400;
+  int hidden_layers = 3;
+
+  // parameter-set layout. layout: "ac-shared" (every layer of actor and critics compositional),
+  // "actor-only" (critics are MT-SAC nets), "output-only" (only the output layers compositional),
+  // "shared" (K = 1, w = 1: MT-SAC), "multi-head" (shared trunk, per-task output layer: MH-SAC),
+  // "single-task" (K = T, fixed one-hot w: T independent nets)
+  std::string layout = "ac-shared";
+  int K = 5;                    // parameter sets per compositional layer
+  std::string w_init = "normal";  // "normal" N(0,1) (reference), "onehot" (needs K == T)
+  bool learn_w = true;          // false: w stays at its init (single-task SAC, MH-SAC)
+  bool separate_w = false;      // true: actor and critics each own a w (default: one shared w)
+  bool polyak_w = false;        // true: target critics read a Polyak copy of w (default: live w)
+  bool identical_init = true;   // the K sets of every layer start as copies of one init
+  bool append_task_id = false;  // one-hot task id appended to the network inputs (MT-SAC)
+
+  // stability: loss maskout, w-reset, CARE's stop-relaunch detector
+  bool maskout = true;
+  bool reset = true;
+  double loss_threshold = 3e3;           // epsilon: a task with J_tau > epsilon is "extreme"
+  std::string reset_beta = "dirichlet";  // "dirichlet" (paper) or "uniform-normalised" (reference)
+  bool reset_adam = false;               // zero the reset task's Adam moments of w (ref: no)
+  bool stop_relaunch = false;            // report (never mask) when a task loss exceeds epsilon
+
+  // SAC
+  int batch_per_task = 128;
+  double gamma = 0.99;
+  double tau = 0.005;
+  double actor_lr = 3e-4;
+  double critic_lr = 3e-4;
+  double w_lr = 3e-4;
+  double alpha_lr = 3e-4;        // the reference uses 1e-4
+  bool adam_tf_eps = false;      // TF-style epsilon (eps-hat inside the step) as the reference
+  double adam_eps = 1e-8;        // 1e-7 with the TF-style variant in the reference
+  double target_entropy = -4.0;  // -|A|; the reference ALF default is 4 ln 0.2 = -6.44
+  double log_alpha_init = 0.0;
+  bool log_alpha_cap = false;    // clamp log alpha <= 0 after each step (reference)
+  bool log_alpha_floor = false;  // read alpha as exp(max(log alpha, -10)) (reference)
+  double log_std_min = -10.0;    // the policy log-std is clipped to [min, max]
+  double log_std_max = 2.0;
+
+  // replay
+  int64_t replay_capacity = 1000000;  // transitions in total, split evenly over tasks
+
+  uint64_t seed = 1;
+};
+
+// the preset names, in a stable order
+const std::vector<std::string>& preset_names();
+// set `cfg` to the paper defaults with the named preset applied; unknown name -> util::Error
+void apply_preset(const std::string& name, Config* cfg);
+// one-line description of a preset (what it sets and why)
+std::string preset_description(const std::string& name);
+
+// every key, in a stable order
+const std::vector<std::string>& config_keys();
+// set one field from text; unknown key or unparsable / out-of-range value -> util::Error
+void set_value(Config* cfg, const std::string& key, const std::string& value);
+// (key, value-as-text) of every field, for writing the resolved config
+std::vector<std::pair<std::string, std::string>> to_pairs(const Config& cfg);
+// range and consistency checks (e.g. onehot w needs K == T); failure -> util::Error
+void validate(const Config& cfg);
+
+}  // namespace paco
