@@ -1,7 +1,219 @@
-// placeholder until bench update lands (see its issue)
+// bench update: updates/s of the PaCo-SAC update on the paper's MT10 shapes (10 tasks x 128 rows,
+// 3 x 400 hidden, K = 5 AC-shared) and of the MT-SAC preset, at each thread count, with the time
+// per phase, achieved GEMM GFLOP/s, peak RSS, and a bare sgemm probe of the same shapes measured
+// in the same run (what the GEMM work could reach).
+#include <omp.h>
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <cxxopts.hpp>
+
 #include "app/commands.h"
+#include "nn/bench.h"
+#include "paco/agent.h"
+#include "paco/config.h"
+#include "sac/replay.h"
 #include "util/error.h"
 
 namespace app {
-int bench_update(int argc, char** argv) { util::fail("bench update: not implemented yet"); }
+
+namespace {
+
+double peak_rss_mb() {
+  struct rusage ru;
+  getrusage(RUSAGE_SELF, &ru);
+  return ru.ru_maxrss / 1024.0;  // kilobytes on Linux
+}
+
+std::vector<std::string> split_list(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+struct Result {
+  std::string preset;
+  int threads = 1;
+  double updates_per_s = 0, ms_per_update = 0, gemm_gflop = 0, achieved = 0, probe = 0, rss = 0;
+  double ms_min = 0, ms_max = 0;
+  paco::PhaseTimes phases;  // mean per update
+  double sample_ms = 0;     // replay sampling (not part of update())
+};
+
+Result run_one(const std::string& preset, int threads, int updates, int warmup, uint64_t seed) {
+  omp_set_num_threads(threads);
+  paco::Config cfg;
+  paco::apply_preset(preset, &cfg);
+  cfg.seed = seed;
+  paco::Agent agent(cfg);
+  // a small replay of random transitions (sampling is timed as its own phase)
+  sac::Replay replay(cfg.num_tasks, cfg.obs_dim, cfg.act_dim, 20000, seed);
+  {
+    util::Rng r = util::Rng::stream(seed, "bench-data");
+    std::vector<float> o(cfg.obs_dim), a(cfg.act_dim), o2(cfg.obs_dim);
+    for (int t = 0; t < cfg.num_tasks; ++t)
+      for (int i = 0; i < 2000; ++i) {
+        for (auto& x : o) x = (float)r.normal();
+        for (auto& x : o2) x = (float)r.normal();
+        for (auto& x : a) x = (float)r.uniform(-1, 1);
+        replay.add(t, o.data(), a.data(), (float)r.uniform(0, 10), o2.data(), false);
+      }
+  }
+  sac::Batch batch;
+  batch.resize(cfg.num_tasks, cfg.batch_per_task, cfg.obs_dim, cfg.act_dim);
+  for (int i = 0; i < warmup; ++i) {
+    replay.sample(&batch);
+    agent.update(batch);
+  }
+  Result res;
+  res.preset = preset;
+  res.threads = threads;
+  std::vector<double> per;
+  paco::PhaseTimes sum;
+  double sample_sum = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < updates; ++i) {
+    const auto s0 = std::chrono::steady_clock::now();
+    replay.sample(&batch);
+    sample_sum += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - s0).count();
+    agent.update(batch);
+    const paco::PhaseTimes& p = agent.last_phase_times();
+    sum.compose += p.compose;
+    sum.critic += p.critic;
+    sum.actor += p.actor;
+    sum.alpha += p.alpha;
+    sum.target += p.target;
+    sum.reset += p.reset;
+    sum.total += p.total;
+    per.push_back(p.total);
+  }
+  const double wall_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  // updates/s over the update() calls alone (sampling reported separately)
+  res.ms_per_update = sum.total / updates;
+  res.updates_per_s = 1000.0 / res.ms_per_update;
+  std::sort(per.begin(), per.end());
+  res.ms_min = per.front();
+  res.ms_max = per.back();
+  res.phases.compose = sum.compose / updates;
+  res.phases.critic = sum.critic / updates;
+  res.phases.actor = sum.actor / updates;
+  res.phases.alpha = sum.alpha / updates;
+  res.phases.target = sum.target / updates;
+  res.phases.reset = sum.reset / updates;
+  res.phases.total = sum.total / updates;
+  res.sample_ms = sample_sum / updates;
+  (void)wall_ms;
+  res.gemm_gflop = agent.gemm_flops_per_update() / 1e9;
+  res.achieved = res.gemm_gflop * res.updates_per_s;
+  // the bare sgemm probe on this preset's shapes, same thread count
+  nn::BenchShapes sh;
+  sh.T = cfg.num_tasks;
+  sh.rows = cfg.batch_per_task;
+  sh.K = cfg.K;
+  sh.hidden = cfg.hidden;
+  sh.layers = cfg.hidden_layers;
+  sh.actor_in = agent.actor().layer_shape(0).in;
+  sh.actor_out = 2 * cfg.act_dim;
+  sh.critic_in = agent.critic(0).layer_shape(0).in;
+  sh.critic_out = 1;
+  res.probe = nn::sgemm_probe_gflops(sh, 10);
+  res.rss = peak_rss_mb();
+  return res;
+}
+
+}  // namespace
+
+int bench_update(int argc, char** argv) {
+  cxxopts::Options opts("paco_mt10 bench update",
+                        "updates/s of the PaCo-SAC update on the paper's MT10 shapes");
+  opts.add_options()("json", "write the results as JSON to FILE", cxxopts::value<std::string>())(
+      "presets", "comma-separated presets", cxxopts::value<std::string>()->default_value("paco,mt-sac"))(
+      "threads", "comma-separated OpenMP thread counts", cxxopts::value<std::string>()->default_value("1,2"))(
+      "updates", "timed updates per configuration", cxxopts::value<int>()->default_value("30"))(
+      "warmup", "untimed updates first", cxxopts::value<int>()->default_value("3"))(
+      "seed", "seed", cxxopts::value<uint64_t>()->default_value("1"))("h,help", "this help");
+  cxxopts::ParseResult a;
+  try {
+    a = opts.parse(argc, argv);
+  } catch (const std::exception& e) {
+    util::fail("bench update: %s", e.what());
+  }
+  if (a.count("help")) {
+    std::printf("%s\n", opts.help().c_str());
+    return 0;
+  }
+  const int updates = a["updates"].as<int>(), warmup = a["warmup"].as<int>();
+  if (updates < 1 || warmup < 0) util::fail("bench update: --updates must be >= 1, --warmup >= 0");
+  std::vector<int> threads;
+  for (const auto& s : split_list(a["threads"].as<std::string>())) {
+    int t = 0;
+    try {
+      t = std::stoi(s);
+    } catch (...) {
+      util::fail("bench update: --threads '%s' is not a list of integers", s.c_str());
+    }
+    if (t < 1 || t > 256) util::fail("bench update: thread count %d out of range [1, 256]", t);
+    threads.push_back(t);
+  }
+  const auto presets = split_list(a["presets"].as<std::string>());
+  for (const auto& p : presets) {
+    paco::Config probe;
+    paco::apply_preset(p, &probe);  // unknown names fail before any timing
+  }
+
+  std::printf("# bench update: %d timed updates (+%d warm-up) per configuration; batch 10 x 128, "
+              "3 x 400 hidden; numbers are noisy on a shared machine\n", updates, warmup);
+  std::printf("%-16s %3s %9s %8s %8s %9s %9s %8s | %7s %7s %7s %6s %6s %6s %6s\n", "preset", "thr",
+              "upd/s", "ms/upd", "GFLOP/u", "GFLOP/s", "probe", "rss_MB", "compose", "critic",
+              "actor", "alpha", "target", "reset", "sample");
+  nlohmann::json out;
+  out["results"] = nlohmann::json::array();
+  for (const auto& p : presets)
+    for (int t : threads) {
+      const Result r = run_one(p, t, updates, warmup, a["seed"].as<uint64_t>());
+      std::printf("%-16s %3d %9.2f %8.2f %8.3f %9.1f %9.1f %8.0f | %7.2f %7.2f %7.2f %6.3f %6.2f "
+                  "%6.3f %6.2f\n", r.preset.c_str(), r.threads, r.updates_per_s, r.ms_per_update,
+                  r.gemm_gflop, r.achieved, r.probe, r.rss, r.phases.compose, r.phases.critic,
+                  r.phases.actor, r.phases.alpha, r.phases.target, r.phases.reset, r.sample_ms);
+      std::fflush(stdout);
+      nlohmann::json j;
+      j["preset"] = r.preset;
+      j["threads"] = r.threads;
+      j["updates_per_s"] = r.updates_per_s;
+      j["ms_per_update"] = r.ms_per_update;
+      j["ms_per_update_min"] = r.ms_min;
+      j["ms_per_update_max"] = r.ms_max;
+      j["gemm_gflop_per_update"] = r.gemm_gflop;
+      j["achieved_gflops"] = r.achieved;
+      j["sgemm_probe_gflops"] = r.probe;
+      j["peak_rss_mb"] = r.rss;
+      j["phases_ms"] = {{"compose", r.phases.compose}, {"critic", r.phases.critic},
+                        {"actor", r.phases.actor},     {"alpha", r.phases.alpha},
+                        {"target", r.phases.target},   {"reset", r.phases.reset},
+                        {"replay_sample", r.sample_ms}};
+      out["results"].push_back(j);
+    }
+  if (a.count("json")) {
+    const std::string path = a["json"].as<std::string>();
+    std::ofstream f(path);
+    if (!f) util::fail("bench update: cannot write %s", path.c_str());
+    f << out.dump(2) << "\n";
+    if (!f) util::fail("bench update: write to %s failed", path.c_str());
+    std::printf("# wrote %s\n", path.c_str());
+  }
+  return 0;
+}
+
 }  // namespace app
