@@ -1,0 +1,555 @@
+// Tests of src/nn: GEMM wrapper, compositional layer, MLP, tanh-Gaussian head, Adam, initialisers.
+// Finite-difference checks run the optimised float code and difference a double loss.
+// The kernel benchmark is a skipped case: test_nn -tc="bench*" --no-skip
+#include <doctest/doctest.h>
+#include <omp.h>
+
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+#include "nn/adam.h"
+#include "nn/bench.h"
+#include "nn/comp_linear.h"
+#include "nn/gemm.h"
+#include "nn/init.h"
+#include "nn/mlp.h"
+#include "nn/tanh_gaussian.h"
+#include "util/error.h"
+#include "util/rng.h"
+
+using namespace nn;
+
+namespace {
+
+std::vector<float> randn(util::Rng& r, size_t n, double scale = 1.0) {
+  std::vector<float> v(n);
+  for (auto& x : v) x = (float)(scale * r.normal());
+  return v;
+}
+
+double dot(const float* a, const std::vector<float>& b) {
+  double s = 0;
+  for (size_t i = 0; i < b.size(); ++i) s += (double)a[i] * b[i];
+  return s;
+}
+
+// max |a - b| / (1 + |b|) over the elements
+double max_rel(const float* a, const float* b, size_t n) {
+  double m = 0;
+  for (size_t i = 0; i < n; ++i) m = std::max(m, std::fabs((double)a[i] - b[i]) / (1.0 + std::fabs(b[i])));
+  return m;
+}
+
+// uneven task groups, task 1 and the last one empty
+const std::vector<int> kOffsets = {0, 3, 3, 10, 11, 11};  // T = 5, N = 11
+
+MlpConfig small_config(std::vector<LayerKind> kinds, int K, std::vector<int> dims = {5, 6, 7, 3}) {
+  MlpConfig c;
+  c.dims = dims;
+  c.kinds = kinds;
+  c.K = K;
+  c.T = (int)kOffsets.size() - 1;
+  c.max_rows = kOffsets.back() + 4;
+  return c;
+}
+
+void init_random(Mlp& net, util::Rng& r, float scale = 0.5f) {
+  for (size_t i = 0; i < net.num_params(); ++i) net.params()[i] = (float)(scale * r.normal());
+}
+
+}  // namespace
+
+TEST_CASE("sgemm matches the reference for every transpose combination") {
+  gemm_setup();
+  util::Rng r = util::Rng::stream(1, "test_gemm");
+  const int M = 13, N = 9, Kd = 17;
+  for (int ta = 0; ta < 2; ++ta)
+    for (int tb = 0; tb < 2; ++tb) {
+      auto A = randn(r, (size_t)M * Kd), B = randn(r, (size_t)Kd * N), C0 = randn(r, (size_t)M * N);
+      auto C1 = C0, C2 = C0;
+      const int lda = ta ? M : Kd, ldb = tb ? Kd : N;
+      sgemm(ta, tb, M, N, Kd, 0.7f, A.data(), lda, B.data(), ldb, 0.5f, C1.data(), N);
+      sgemm_ref(ta, tb, M, N, Kd, 0.7f, A.data(), lda, B.data(), ldb, 0.5f, C2.data(), N);
+      CHECK(max_rel(C1.data(), C2.data(), C1.size()) < 1e-5);
+    }
+  // beta = 0 ignores NaN in C, Kd = 0 gives beta·C
+  std::vector<float> A(6, 1.f), B(6, 1.f), C(4, NAN);
+  sgemm(false, false, 2, 2, 3, 1.f, A.data(), 3, B.data(), 2, 0.f, C.data(), 2);
+  CHECK(C[0] == 3.f);
+  sgemm(false, false, 2, 2, 0, 1.f, A.data(), 3, B.data(), 2, 2.f, C.data(), 2);
+  CHECK(C[3] == 6.f);
+}
+
+TEST_CASE("comp layer: optimised forward/backward equal the reference (all kinds, empty groups)") {
+  gemm_setup();
+  util::Rng r = util::Rng::stream(2, "test_layer_ref");
+  const int T = (int)kOffsets.size() - 1, N = kOffsets.back();
+  for (LayerKind kind : {LayerKind::compositional, LayerKind::shared, LayerKind::per_task})
+    for (int acc = 0; acc < 2; ++acc) {
+      CAPTURE((int)kind);
+      CAPTURE(acc);
+      CompLinearShape s{9, 6, kind == LayerKind::shared ? 1 : kind == LayerKind::per_task ? T : 3, T, kind};
+      CompLinear layer(s);
+      auto phi = randn(r, s.weight_size()), phib = randn(r, s.bias_size()), w = randn(r, (size_t)T * 3);
+      auto X = randn(r, (size_t)N * s.in), dY = randn(r, (size_t)N * s.out);
+      for (size_t i = 0; i < X.size(); i += 3) X[i] = -std::fabs(X[i]);  // some ReLU-masked inputs
+      for (int relu = 0; relu < 2; ++relu) {
+        std::vector<float> Y1((size_t)N * s.out), Y2(Y1.size());
+        layer.compose(phi.data(), phib.data(), w.data());
+        layer.forward(kOffsets.data(), X.data(), phi.data(), phib.data(), Y1.data(), relu);
+        comp_forward_ref(s, kOffsets.data(), X.data(), phi.data(), phib.data(), w.data(), Y2.data(), relu);
+        CHECK(max_rel(Y1.data(), Y2.data(), Y1.size()) < 1e-5);
+      }
+      // backward: start grads from a nonzero value to check overwrite vs accumulate
+      std::vector<float> dX1(X.size()), dX2(X.size());
+      auto dphi1 = randn(r, s.weight_size()), dphib1 = randn(r, s.bias_size()), dw1 = randn(r, w.size());
+      auto dphi2 = dphi1, dphib2 = dphib1, dw2 = dw1;
+      LayerGrads g1{dX1.data(), true, dphi1.data(), dphib1.data(), acc == 1, dw1.data()};
+      LayerGrads g2{dX2.data(), true, dphi2.data(), dphib2.data(), acc == 1, dw2.data()};
+      layer.backward(kOffsets.data(), X.data(), dY.data(), phi.data(), phib.data(), w.data(), g1);
+      comp_backward_ref(s, kOffsets.data(), X.data(), dY.data(), phi.data(), phib.data(), w.data(), g2);
+      CHECK(max_rel(dX1.data(), dX2.data(), dX1.size()) < 1e-5);
+      CHECK(max_rel(dphi1.data(), dphi2.data(), dphi1.size()) < 1e-5);
+      CHECK(max_rel(dphib1.data(), dphib2.data(), dphib1.size()) < 1e-5);
+      CHECK(max_rel(dw1.data(), dw2.data(), dw1.size()) < 1e-5);
+    }
+}
+
+TEST_CASE("comp layer: finite differences of dX, dPhi, db, dw") {
+  gemm_setup();
+  util::Rng r = util::Rng::stream(3, "test_layer_fd");
+  const int T = (int)kOffsets.size() - 1, N = kOffsets.back(), K = 3;
+  CompLinearShape s{7, 5, K, T, LayerKind::compositional};
+  CompLinear layer(s);
+  auto phi = randn(r, s.weight_size()), phib = randn(r, s.bias_size()), w = randn(r, (size_t)T * K);
+  auto X = randn(r, (size_t)N * s.in), G = randn(r, (size_t)N * s.out);
+  std::vector<float> Y((size_t)N * s.out);
+  // L = Σ G ⊙ Y (linear: central differences are exact up to rounding)
+  auto loss = [&]() {
+    layer.compose(phi.data(), phib.data(), w.data());
+    layer.forward(kOffsets.data(), X.data(), phi.data(), phib.data(), Y.data(), false);
+    return dot(Y.data(), G);
+  };
+  loss();
+  std::vector<float> dX(X.size()), dphi(phi.size()), dphib(phib.size()), dw(w.size(), 0.f);
+  layer.backward(kOffsets.data(), X.data(), G.data(), phi.data(), phib.data(), w.data(),
+                 LayerGrads{dX.data(), false, dphi.data(), dphib.data(), false, dw.data()});
+  auto check = [&](std::vector<float>& p, const std::vector<float>& grad, const char* what) {
+    for (size_t i = 0; i < p.size(); ++i) {
+      const float keep = p[i], h = 1e-2f;
+      p[i] = keep + h;
+      const double lp = loss();
+      p[i] = keep - h;
+      const double lm = loss();
+      p[i] = keep;
+      const double fd = (lp - lm) / (2.0 * h);
+      CAPTURE(what);
+      CAPTURE(i);
+      CHECK(grad[i] == doctest::Approx(fd).epsilon(2e-3).scale(1.0));
+    }
+  };
+  check(X, dX, "dX");
+  check(phi, dphi, "dphi");
+  check(phib, dphib, "db");
+  check(w, dw, "dw");
+  // rows of empty tasks contribute nothing: their dw is exactly 0
+  for (int k = 0; k < K; ++k) CHECK(dw[1 * K + k] == 0.f);
+}
+
+TEST_CASE("mlp: finite differences for compositional, shared and mixed stacks") {
+  gemm_setup();
+  util::Rng r = util::Rng::stream(4, "test_mlp_fd");
+  using LK = LayerKind;
+  const std::vector<std::vector<LK>> variants = {
+      {LK::compositional, LK::compositional, LK::compositional},
+      {LK::shared, LK::shared, LK::shared},
+      {LK::shared, LK::shared, LK::per_task},       // MH-SAC
+      {LK::shared, LK::compositional, LK::compositional}};
+  const int N = kOffsets.back();
+  for (size_t vi = 0; vi < variants.size(); ++vi) {
+    CAPTURE(vi);
+    Mlp net(small_config(variants[vi], 2));
+    init_random(net, r);
+    const int T = net.config().T, K = net.config().K;
+    auto w = randn(r, (size_t)T * K, 0.8);
+    for (auto& x : w) x += 0.5f;
+    auto x = randn(r, (size_t)N * 5), G = randn(r, (size_t)N * 3);
+    auto loss = [&]() {
+      net.compose(w.data());
+      net.forward(kOffsets.data(), x.data());
+      return dot(net.output(), G);
+    };
+    loss();
+    std::vector<float> dx(x.size()), dw(w.size(), 0.f);
+    MlpGrads g;
+    g.dx = dx.data();
+    g.dw = net.uses_w() ? dw.data() : nullptr;
+    net.backward(kOffsets.data(), x.data(), G.data(), w.data(), g);
+    std::vector<float> grads(net.grads(), net.grads() + net.num_params());
+    const float h = 1e-3f;
+    auto fd_at = [&](float* p) {
+      const float keep = *p;
+      *p = keep + h;
+      const double lp = loss();
+      *p = keep - h;
+      const double lm = loss();
+      *p = keep;
+      return (lp - lm) / (2.0 * h);
+    };
+    for (size_t i = 0; i < x.size(); i += 2)
+      CHECK(dx[i] == doctest::Approx(fd_at(&x[i])).epsilon(1e-2).scale(1.0));
+    for (size_t i = 0; i < net.num_params(); i += 7)
+      CHECK(grads[i] == doctest::Approx(fd_at(net.params() + i)).epsilon(1e-2).scale(1.0));
+    if (net.uses_w())
+      for (size_t i = 0; i < w.size(); ++i)
+        CHECK(dw[i] == doctest::Approx(fd_at(&w[i])).epsilon(1e-2).scale(1.0));
+    // accumulate adds to the previous gradient
+    g.accumulate = true;
+    g.dw = nullptr;
+    net.backward(kOffsets.data(), x.data(), G.data(), w.data(), g);
+    for (size_t i = 0; i < net.num_params(); i += 5)
+      CHECK(net.grads()[i] == doctest::Approx(2.0 * grads[i]).epsilon(1e-5));
+  }
+}
+
+TEST_CASE("mlp: forward equals the reference stack") {
+  util::Rng r = util::Rng::stream(5, "test_mlp_ref");
+  Mlp net(small_config({LayerKind::compositional, LayerKind::shared, LayerKind::per_task}, 3));
+  init_random(net, r);
+  auto w = randn(r, (size_t)net.config().T * 3);
+  auto x = randn(r, (size_t)kOffsets.back() * 5);
+  net.compose(w.data());
+  net.forward(kOffsets.data(), x.data());
+  std::vector<std::vector<float>> ys;
+  mlp_forward_ref(net, kOffsets.data(), x.data(), w.data(), ys);
+  for (int l = 0; l < net.num_layers(); ++l)
+    CHECK(max_rel(net.activation(l), ys[l].data(), ys[l].size()) < 1e-5);
+}
+
+TEST_CASE("identical init: W_tau = (sum_k w_tau,k) Phi_0 for every task") {
+  util::Rng r = util::Rng::stream(6, "test_identical");
+  Mlp net(small_config({LayerKind::compositional, LayerKind::compositional, LayerKind::compositional}, 4));
+  std::vector<InitSpec> ws = {{InitKind::xavier_uniform, 1.f}, {InitKind::uniform_fan_in, 0},
+                              {InitKind::truncnormal_fan_in, 0.3f}};
+  std::vector<InitSpec> bs = {{InitKind::uniform, 0.1f}, {InitKind::uniform, 0.1f}, {InitKind::zeros, 0}};
+  net.init(r, ws, bs, true);
+  const int T = net.config().T, K = 4;
+  auto w = randn(r, (size_t)T * K);
+  net.compose(w.data());
+  // the composed layer weights are visible through a forward on unit inputs: compare directly
+  for (int l = 0; l < net.num_layers(); ++l) {
+    const auto& s = net.layer_shape(l);
+    const size_t E = (size_t)s.in * s.out;
+    for (int k = 1; k < K; ++k) {
+      CHECK(std::memcmp(net.layer_phi(l), net.layer_phi(l) + k * E, E * sizeof(float)) == 0);
+      CHECK(std::memcmp(net.layer_phib(l), net.layer_phib(l) + k * s.out, s.out * sizeof(float)) == 0);
+    }
+    CompLinear layer(s);
+    layer.compose(net.layer_phi(l), net.layer_phib(l), w.data());
+    for (int t = 0; t < T; ++t) {
+      double st = 0;
+      for (int k = 0; k < K; ++k) st += w[(size_t)t * K + k];
+      const float* Wt = layer.task_weight(net.layer_phi(l), t);
+      for (size_t e = 0; e < E; ++e)
+        REQUIRE(Wt[e] == doctest::Approx(st * net.layer_phi(l)[e]).epsilon(1e-5).scale(1e-6));
+    }
+  }
+  // without identical init the sets differ
+  net.init(r, ws, bs, false);
+  CHECK(std::memcmp(net.layer_phi(1), net.layer_phi(1) + 42, 42 * sizeof(float)) != 0);
+}
+
+TEST_CASE("K = 1 equals a plain dense MLP with the same weights") {
+  gemm_setup();
+  util::Rng r = util::Rng::stream(7, "test_k1");
+  const std::vector<int> dims = {5, 6, 7, 3};
+  Mlp shared(small_config({LayerKind::shared, LayerKind::shared, LayerKind::shared}, 1));
+  Mlp comp(small_config({LayerKind::compositional, LayerKind::compositional, LayerKind::compositional}, 1));
+  init_random(shared, r);
+  std::memcpy(comp.params(), shared.params(), shared.num_params() * sizeof(float));
+  const int T = shared.config().T, N = kOffsets.back();
+  std::vector<float> w(T, 1.f);
+  auto x = randn(r, (size_t)N * 5);
+  shared.forward(kOffsets.data(), x.data());
+  comp.compose(w.data());
+  comp.forward(kOffsets.data(), x.data());
+  // the plain MLP: h = relu(x W + b) with the reference GEMM
+  std::vector<float> h = x, y;
+  for (int l = 0; l < 3; ++l) {
+    y.assign((size_t)N * dims[l + 1], 0.f);
+    for (int i = 0; i < N; ++i)
+      std::memcpy(&y[(size_t)i * dims[l + 1]], shared.layer_phib(l), dims[l + 1] * sizeof(float));
+    sgemm_ref(false, false, N, dims[l + 1], dims[l], 1.f, h.data(), dims[l], shared.layer_phi(l),
+              dims[l + 1], 1.f, y.data(), dims[l + 1]);
+    if (l < 2)
+      for (auto& v : y) v = std::max(v, 0.f);
+    h = y;
+  }
+  CHECK(max_rel(shared.output(), h.data(), h.size()) < 1e-5);
+  CHECK(max_rel(comp.output(), h.data(), h.size()) < 1e-5);
+}
+
+TEST_CASE("one-hot w with K = T equals T independent nets (and the per_task kind)") {
+  gemm_setup();
+  util::Rng r = util::Rng::stream(8, "test_onehot");
+  using LK = LayerKind;
+  const int T = (int)kOffsets.size() - 1, N = kOffsets.back();
+  Mlp comp(small_config({LK::compositional, LK::compositional, LK::compositional}, T));
+  Mlp pert(small_config({LK::per_task, LK::per_task, LK::per_task}, T));
+  init_random(comp, r);
+  std::memcpy(pert.params(), comp.params(), comp.num_params() * sizeof(float));
+  std::vector<float> w((size_t)T * T, 0.f);
+  for (int t = 0; t < T; ++t) w[(size_t)t * T + t] = 1.f;
+  auto x = randn(r, (size_t)N * 5), G = randn(r, (size_t)N * 3);
+  comp.compose(w.data());
+  comp.forward(kOffsets.data(), x.data());
+  pert.forward(kOffsets.data(), x.data());
+  std::vector<float> dxc(x.size()), dxp(x.size()), dw(w.size(), 0.f);
+  MlpGrads gc;
+  gc.dx = dxc.data();
+  gc.dw = dw.data();
+  comp.backward(kOffsets.data(), x.data(), G.data(), w.data(), gc);
+  MlpGrads gp;
+  gp.dx = dxp.data();
+  pert.backward(kOffsets.data(), x.data(), G.data(), nullptr, gp);
+  CHECK(max_rel(comp.output(), pert.output(), (size_t)N * 3) < 1e-6);
+  CHECK(max_rel(dxc.data(), dxp.data(), dxc.size()) < 1e-6);
+  CHECK(max_rel(comp.grads(), pert.grads(), comp.num_params()) < 1e-6);
+  // each task's rows through an independent single-task net with that task's sets
+  for (int t = 0; t < T; ++t) {
+    const int rows = kOffsets[t + 1] - kOffsets[t];
+    if (rows == 0) continue;
+    MlpConfig c = small_config({LK::shared, LK::shared, LK::shared}, 1);
+    c.T = 1;
+    Mlp single(c);
+    for (int l = 0; l < 3; ++l) {
+      const auto& s = comp.layer_shape(l);
+      std::memcpy(single.layer_phi(l), comp.layer_phi(l) + (size_t)t * s.in * s.out,
+                  (size_t)s.in * s.out * sizeof(float));
+      std::memcpy(single.layer_phib(l), comp.layer_phib(l) + (size_t)t * s.out, s.out * sizeof(float));
+    }
+    const int off1[2] = {0, rows};
+    single.forward(off1, x.data() + (size_t)kOffsets[t] * 5);
+    CHECK(max_rel(single.output(), pert.output() + (size_t)kOffsets[t] * 3, (size_t)rows * 3) < 1e-6);
+    std::vector<float> dxs((size_t)rows * 5);
+    MlpGrads gs;
+    gs.dx = dxs.data();
+    single.backward(off1, x.data() + (size_t)kOffsets[t] * 5, G.data() + (size_t)kOffsets[t] * 3,
+                    nullptr, gs);
+    CHECK(max_rel(dxs.data(), dxp.data() + (size_t)kOffsets[t] * 5, dxs.size()) < 1e-6);
+    const auto& s0 = comp.layer_shape(0);
+    CHECK(max_rel(single.grads(), pert.grads() + (size_t)t * s0.in * s0.out, (size_t)s0.in * s0.out) < 1e-6);
+  }
+}
+
+TEST_CASE("1 vs 2 OpenMP threads give bit-identical results") {
+  gemm_setup();
+  using LK = LayerKind;
+  // big enough for several mixing chunks and row tiles: T = 10, 3×90 hidden
+  std::vector<int> offs = {0};
+  for (int t = 0; t < 10; ++t) offs.push_back(offs.back() + 60 + 17 * (t % 4) - (t == 3 ? 60 : 0));
+  const int N = offs.back();
+  for (LK kind : {LK::compositional, LK::shared}) {
+    MlpConfig c;
+    c.dims = {39, 90, 90, 90, 8};
+    c.kinds.assign(4, kind);
+    c.K = 5;
+    c.T = 10;
+    c.max_rows = N;
+    std::vector<std::vector<float>> results[2];
+    for (int th = 1; th <= 2; ++th) {
+      omp_set_num_threads(th);
+      util::Rng r = util::Rng::stream(9, "test_threads");
+      Mlp net(c);
+      std::vector<InitSpec> ws(4, {InitKind::uniform_fan_in, 0}), bs(4, {InitKind::uniform, 0.1f});
+      net.init(r, ws, bs, false);
+      auto w = randn(r, 50), x = randn(r, (size_t)N * 39), G = randn(r, (size_t)N * 8);
+      std::vector<float> dx(x.size()), dw(w.size(), 0.f);
+      net.compose(w.data());
+      net.forward(offs.data(), x.data());
+      MlpGrads g;
+      g.dx = dx.data();
+      g.dw = net.uses_w() ? dw.data() : nullptr;
+      net.backward(offs.data(), x.data(), G.data(), w.data(), g);
+      Adam adam(net.num_params(), AdamConfig{});
+      adam.step(net.params(), net.grads());
+      auto& res = results[th - 1];
+      res.emplace_back(net.output(), net.output() + (size_t)N * 8);
+      res.push_back(dx);
+      res.push_back(dw);
+      res.emplace_back(net.grads(), net.grads() + net.num_params());
+      res.emplace_back(net.params(), net.params() + net.num_params());
+    }
+    omp_set_num_threads(2);
+    for (size_t i = 0; i < results[0].size(); ++i) {
+      CAPTURE(i);
+      REQUIRE(results[0][i].size() == results[1][i].size());
+      CHECK(std::memcmp(results[0][i].data(), results[1][i].data(), results[0][i].size() * 4) == 0);
+    }
+  }
+}
+
+TEST_CASE("tanh-Gaussian: log-prob formula, mode, and finite differences of the backward") {
+  util::Rng r = util::Rng::stream(10, "test_tanh_gauss");
+  const int N = 6, A = 4;
+  for (int tl = 0; tl < 2; ++tl) {
+    TanhGaussianConfig c;
+    c.A = A;
+    c.tanh_log_std = tl == 1;
+    auto head = randn(r, (size_t)N * 2 * A), eps = randn(r, (size_t)N * A);
+    // raw log-stds on both sides of the clip range, and the rest inside it
+    head[A + 0] = -12.f;
+    head[A + 1] = 3.f;
+    std::vector<float> a((size_t)N * A), logp(N);
+    tanh_gaussian_sample(c, N, head.data(), eps.data(), a.data(), logp.data());
+    // log-prob against the textbook form for row 2
+    {
+      double lp = 0;
+      for (int i = 0; i < A; ++i) {
+        const double raw = head[2 * 2 * A + A + i];
+        const double ls = tl ? -10 + 6 * (std::tanh(raw) + 1) : std::min(2.0, std::max(-10.0, raw));
+        const double mu = head[2 * 2 * A + i], e = eps[2 * A + i], sd = std::exp(ls);
+        const double u = mu + sd * e, au = std::tanh(u);
+        lp += -0.5 * ((u - mu) / sd) * ((u - mu) / sd) - ls - 0.5 * std::log(2 * M_PI) - std::log(1 - au * au);
+        CHECK(a[2 * A + i] == doctest::Approx(au).epsilon(1e-6));
+      }
+      CHECK(logp[2] == doctest::Approx(lp).epsilon(1e-5));
+    }
+    // large |u|: the stable form stays finite where log(1 - a²) in float would be -inf
+    {
+      std::vector<float> h2 = {20.f, -20.f, 0.f, 0.f, 0.f, 0.f, 0.f, 0.f}, e2(4, 0.f), a2(4), l2(1);
+      tanh_gaussian_sample(c, 1, h2.data(), e2.data(), a2.data(), l2.data());
+      CHECK(std::isfinite(l2[0]));
+      CHECK(l2[0] > 70.f);  // -log(1 - tanh²20) ≈ 38.6 each
+    }
+    std::vector<float> mode((size_t)N * A);
+    tanh_gaussian_mode(c, N, head.data(), mode.data());
+    CHECK(mode[5] == doctest::Approx(std::tanh(head[2 * A + 1])));
+    // L = Σ ga ⊙ a + Σ gl ⊙ logp
+    auto ga = randn(r, (size_t)N * A), gl = randn(r, N);
+    auto loss = [&]() {
+      tanh_gaussian_sample(c, N, head.data(), eps.data(), a.data(), logp.data());
+      double s = 0;
+      for (size_t i = 0; i < a.size(); ++i) s += (double)ga[i] * a[i];
+      for (int i = 0; i < N; ++i) s += (double)gl[i] * logp[i];
+      return s;
+    };
+    std::vector<float> dhead(head.size());
+    tanh_gaussian_backward(c, N, head.data(), eps.data(), ga.data(), gl.data(), dhead.data());
+    for (size_t i = 0; i < head.size(); ++i) {
+      const float keep = head[i], h = 1e-3f;
+      head[i] = keep + h;
+      const double lp = loss();
+      head[i] = keep - h;
+      const double lm = loss();
+      head[i] = keep;
+      CAPTURE(tl);
+      CAPTURE(i);
+      CHECK(dhead[i] == doctest::Approx((lp - lm) / (2 * h)).epsilon(1e-2).scale(1.0));
+    }
+    if (!c.tanh_log_std) {
+      CHECK(dhead[A + 0] == 0.f);  // clipped below
+      CHECK(dhead[A + 1] == 0.f);  // clipped above
+    }
+    // null grads mean zero
+    tanh_gaussian_backward(c, N, head.data(), eps.data(), nullptr, nullptr, dhead.data());
+    for (float d : dhead) CHECK(d == 0.f);
+  }
+}
+
+TEST_CASE("adam: hand-computed steps and agreement with the reference, both epsilon forms") {
+  // step 1 with g: m = 0.1 g, v = 0.001 g², m̂ = g, v̂ = g² → θ -= lr g / (|g| + ε)
+  AdamConfig c;
+  c.lr = 0.1f;
+  Adam adam(2, c);
+  std::vector<float> p = {1.f, -2.f}, g = {0.5f, -4.f};
+  adam.step(p.data(), g.data());
+  CHECK(p[0] == doctest::Approx(1.0 - 0.1 * 0.5 / (0.5 + 1e-8)));
+  CHECK(p[1] == doctest::Approx(-2.0 + 0.1 * 4 / (4 + 1e-8)));
+  CHECK(adam.m[0] == doctest::Approx(0.05));
+  CHECK(adam.v[1] == doctest::Approx(0.016));
+  CHECK(adam.t == 1);
+  // step 2 with g' = 1: m = 0.045 + 0.1, v = 0.00025·0.999 + 0.001; m̂ = m/0.19, v̂ = v/0.001999
+  g = {1.f, 1.f};
+  const double m2 = 0.9 * 0.05 + 0.1, v2 = 0.999 * 0.00025 + 0.001;
+  const double expect = p[0] - 0.1 * (m2 / 0.19) / (std::sqrt(v2 / (1 - 0.999 * 0.999)) + 1e-8);
+  adam.step(p.data(), g.data());
+  CHECK(p[0] == doctest::Approx(expect).epsilon(1e-6));
+  // TF form: step 1 with a tiny gradient differs by the epsilon placement
+  for (int tf = 0; tf < 2; ++tf) {
+    AdamConfig ct;
+    ct.tf_eps = tf == 1;
+    ct.eps = tf ? 1e-7f : 1e-8f;
+    util::Rng r = util::Rng::stream(11, "test_adam");
+    const size_t n = 40000;
+    auto p1 = randn(r, n), p2 = p1;
+    std::vector<float> m(n, 0.f), v(n, 0.f);
+    Adam a(n, ct);
+    for (int s = 1; s <= 5; ++s) {
+      auto gg = randn(r, n, 1e-3);
+      a.step(p1.data(), gg.data());
+      adam_step_ref(ct, n, s, p2.data(), gg.data(), m.data(), v.data());
+    }
+    CHECK(max_rel(p1.data(), p2.data(), n) < 1e-6);
+    CHECK(max_rel(a.v.data(), v.data(), n) < 1e-5);
+  }
+  {
+    AdamConfig ct;
+    ct.tf_eps = true;
+    ct.eps = 1e-7f;
+    ct.lr = 1.f;
+    Adam a(1, ct);
+    float q = 0.f, gq = 1e-7f;
+    a.step(&q, &gq);
+    // lr_t = √0.001/0.1, m = 1e-8, √v = √0.001·1e-7
+    const double lr_t = std::sqrt(0.001) / 0.1, expect_tf = -lr_t * 1e-8 / (std::sqrt(0.001) * 1e-7 + 1e-7);
+    CHECK(q == doctest::Approx(expect_tf).epsilon(1e-5));
+  }
+  CHECK_THROWS_AS(Adam(3, AdamConfig{-1.f}), util::Error);
+}
+
+TEST_CASE("initialisers: ranges, spread, determinism") {
+  util::Rng r = util::Rng::stream(12, "test_init");
+  const int in = 400, out = 300;
+  std::vector<float> W((size_t)in * out);
+  init_xavier_uniform(r, W.data(), in, out);
+  const float xb = std::sqrt(6.f / (in + out));
+  double s2 = 0;
+  for (float x : W) {
+    REQUIRE(std::fabs(x) <= xb);
+    s2 += x * x;
+  }
+  CHECK(std::sqrt(s2 / W.size()) == doctest::Approx(xb / std::sqrt(3.0)).epsilon(0.02));
+  init_matrix(r, {InitKind::truncnormal_fan_in, 0.3f}, W.data(), in, out);
+  s2 = 0;
+  const double sd = 0.3 / std::sqrt(400.0);
+  for (float x : W) {
+    REQUIRE(std::fabs(x) <= 2.0 * sd / 0.8796 + 1e-6);
+    s2 += x * x;
+  }
+  CHECK(std::sqrt(s2 / W.size()) == doctest::Approx(sd).epsilon(0.02));
+  init_matrix(r, {InitKind::uniform, 0.003f}, W.data(), in, out);
+  for (float x : W) REQUIRE(std::fabs(x) <= 0.003f);
+  // same stream, same numbers
+  util::Rng a = util::Rng::stream(5, "x"), b = util::Rng::stream(5, "x");
+  std::vector<float> u1(100), u2(100);
+  init_uniform(a, u1.data(), 100, 1.f);
+  init_uniform(b, u2.data(), 100, 1.f);
+  CHECK(u1 == u2);
+}
+
+TEST_CASE("bad shapes are rejected with util::Error") {
+  MlpConfig c = small_config({LayerKind::shared, LayerKind::shared}, 1);
+  CHECK_THROWS_AS(Mlp{c}, util::Error);  // 3 layers, 2 kinds
+  CHECK_THROWS_AS(CompLinear(CompLinearShape{4, 4, 2, 3, LayerKind::shared}), util::Error);
+  CHECK_THROWS_AS(CompLinear(CompLinearShape{4, 4, 2, 3, LayerKind::per_task}), util::Error);
+  c = small_config({LayerKind::shared, LayerKind::shared, LayerKind::shared}, 1);
+  c.max_rows = 0;
+  CHECK_THROWS_AS(Mlp{c}, util::Error);
+}
+
+TEST_CASE("bench kernels (run explicitly)" * doctest::skip()) {
+  print_kernel_results(bench_kernels());
+  std::printf("sgemm probe: %.1f GFLOP/s\n", sgemm_probe_gflops());
+}
