@@ -14,7 +14,7 @@ namespace {
 
 // elements per chunk of the memory-bound compose / mixing passes: Φ, W and dW chunks of all sets
 // and tasks stay in L2 while they are combined. Fixed (not thread-dependent) for determinism.
-constexpr size_t kChunk = 4096;
+constexpr size_t kChunk = 2048;
 // row tile of shared layers (one GEMM per tile, OpenMP over tiles)
 constexpr int kRowTile = 128;
 
@@ -233,35 +233,39 @@ void CompLinear::backward(const int* offset, const float* X, const float* dY, co
   for (int t = 0; t < T; ++t)
     if (offset[t + 1] > offset[t]) active[na++] = t;
 
-  // fused mixing, chunk by chunk so each dW_τ chunk is read once from memory:
-  // dΦ_k = Σ_τ w_τk dW_τ and the per-chunk partials of ⟨Φ_k, dW_τ⟩
+  // fused mixing, chunk by chunk so each dW_τ chunk is read from memory once and reused from L1/L2:
+  // dΦ_k = Σ_τ w_τk dW_τ (tasks in a fixed order) and the per-chunk partials of ⟨Φ_k, dW_τ⟩
+  // (omp simd lets the dot products vectorise without -ffast-math; the order is fixed per binary)
   const int nc = (int)num_chunks(E);
   float* part = dw_partial_.data();  // (nc, T, K)
 #pragma omp parallel for schedule(static)
   for (int c = 0; c < nc; ++c) {
-    const size_t e0 = (size_t)c * kChunk, e1 = std::min(E, e0 + kChunk);
-    if (want_dparams) {
+    const size_t e0 = (size_t)c * kChunk, n = std::min(E, e0 + kChunk) - e0;
+    if (want_dparams && !g.accumulate)
+      for (int k = 0; k < K; ++k) std::fill(g.dphi + k * E + e0, g.dphi + k * E + e0 + n, 0.f);
+    float* pc = part + (size_t)c * T * K;
+    for (int a = 0; a < na; ++a) {
+      const int t = active[a];
+      const float* src = dW + t * E + e0;
       for (int k = 0; k < K; ++k) {
-        float* dst = g.dphi + k * E;
-        if (!g.accumulate)
-          for (size_t e = e0; e < e1; ++e) dst[e] = 0.f;
-        for (int a = 0; a < na; ++a) {
-          const int t = active[a];
-          const float wk = w[(size_t)t * K + k];
-          const float* src = dW + t * E;
-          for (size_t e = e0; e < e1; ++e) dst[e] += wk * src[e];
-        }
-      }
-    }
-    if (want_dw) {
-      float* pc = part + (size_t)c * T * K;
-      for (int a = 0; a < na; ++a) {
-        const int t = active[a];
-        const float* src = dW + t * E;
-        for (int k = 0; k < K; ++k) {
-          const float* pk = phi + k * E;
+        const float* pk = phi + k * E + e0;
+        float* dst = g.dphi ? g.dphi + k * E + e0 : nullptr;
+        const float wk = w[(size_t)t * K + k];
+        if (want_dparams && want_dw) {
           float acc = 0.f;
-          for (size_t e = e0; e < e1; ++e) acc += pk[e] * src[e];
+#pragma omp simd reduction(+ : acc)
+          for (size_t e = 0; e < n; ++e) {
+            dst[e] += wk * src[e];
+            acc += pk[e] * src[e];
+          }
+          pc[t * K + k] = acc;
+        } else if (want_dparams) {
+#pragma omp simd
+          for (size_t e = 0; e < n; ++e) dst[e] += wk * src[e];
+        } else {
+          float acc = 0.f;
+#pragma omp simd reduction(+ : acc)
+          for (size_t e = 0; e < n; ++e) acc += pk[e] * src[e];
           pc[t * K + k] = acc;
         }
       }
