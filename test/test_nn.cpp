@@ -60,10 +60,14 @@ void init_random(Mlp& net, util::Rng& r, float scale = 0.5f) {
 
 }  // namespace
 
-TEST_CASE("sgemm matches the reference for every transpose combination") {
+TEST_CASE("sgemm matches the reference for every transpose combination and backend") {
   gemm_setup();
   util::Rng r = util::Rng::stream(1, "test_gemm");
   const int M = 13, N = 9, Kd = 17;
+  const GemmBackend keep = gemm_backend();
+  for (GemmBackend be : {GemmBackend::openblas, GemmBackend::eigen}) {
+  gemm_set_backend(be);
+  CAPTURE(gemm_backend_name());
   for (int ta = 0; ta < 2; ++ta)
     for (int tb = 0; tb < 2; ++tb) {
       auto A = randn(r, (size_t)M * Kd), B = randn(r, (size_t)Kd * N), C0 = randn(r, (size_t)M * N);
@@ -79,6 +83,12 @@ TEST_CASE("sgemm matches the reference for every transpose combination") {
   CHECK(C[0] == 3.f);
   sgemm(false, false, 2, 2, 0, 1.f, A.data(), 3, B.data(), 2, 2.f, C.data(), 2);
   CHECK(C[3] == 6.f);
+  // a strided (lda > cols) sub-block
+  std::vector<float> big(8 * 10, 1.f), Bs(10 * 3, 2.f), Cs(8 * 3);
+  sgemm(false, false, 4, 3, 5, 1.f, big.data() + 2, 10, Bs.data(), 3, 0.f, Cs.data(), 3);
+  CHECK(Cs[0] == 10.f);
+  }
+  gemm_set_backend(keep);
 }
 
 TEST_CASE("comp layer: optimised forward/backward equal the reference (all kinds, empty groups)") {
@@ -113,6 +123,20 @@ TEST_CASE("comp layer: optimised forward/backward equal the reference (all kinds
       CHECK(max_rel(dphi1.data(), dphi2.data(), dphi1.size()) < 1e-5);
       CHECK(max_rel(dphib1.data(), dphib2.data(), dphib1.size()) < 1e-5);
       CHECK(max_rel(dw1.data(), dw2.data(), dw1.size()) < 1e-5);
+      // dw alone (no dX, no dΦ), and dΦ alone
+      auto dw3 = dw1, dw4 = dw1;
+      layer.backward(kOffsets.data(), X.data(), dY.data(), phi.data(), phib.data(), w.data(),
+                     LayerGrads{nullptr, false, nullptr, nullptr, false, dw3.data()});
+      comp_backward_ref(s, kOffsets.data(), X.data(), dY.data(), phi.data(), phib.data(), w.data(),
+                        LayerGrads{nullptr, false, nullptr, nullptr, false, dw4.data()});
+      CHECK(max_rel(dw3.data(), dw4.data(), dw3.size()) < 1e-5);
+      auto dphi3 = dphi1, dphib3 = dphib1;
+      layer.backward(kOffsets.data(), X.data(), dY.data(), phi.data(), phib.data(), w.data(),
+                     LayerGrads{nullptr, false, dphi3.data(), dphib3.data(), true, nullptr});
+      comp_backward_ref(s, kOffsets.data(), X.data(), dY.data(), phi.data(), phib.data(), w.data(),
+                        LayerGrads{nullptr, false, dphi1.data(), dphib1.data(), true, nullptr});
+      CHECK(max_rel(dphi3.data(), dphi1.data(), dphi1.size()) < 1e-5);
+      CHECK(max_rel(dphib3.data(), dphib1.data(), dphib1.size()) < 1e-5);
     }
 }
 
@@ -350,7 +374,10 @@ TEST_CASE("1 vs 2 OpenMP threads give bit-identical results") {
   std::vector<int> offs = {0};
   for (int t = 0; t < 10; ++t) offs.push_back(offs.back() + 60 + 17 * (t % 4) - (t == 3 ? 60 : 0));
   const int N = offs.back();
+  const GemmBackend keep = gemm_backend();
+  for (GemmBackend be : {GemmBackend::openblas, GemmBackend::eigen})
   for (LK kind : {LK::compositional, LK::shared}) {
+    gemm_set_backend(be);
     MlpConfig c;
     c.dims = {39, 90, 90, 90, 8};
     c.kinds.assign(4, kind);
@@ -388,6 +415,7 @@ TEST_CASE("1 vs 2 OpenMP threads give bit-identical results") {
       CHECK(std::memcmp(results[0][i].data(), results[1][i].data(), results[0][i].size() * 4) == 0);
     }
   }
+  gemm_set_backend(keep);
 }
 
 TEST_CASE("tanh-Gaussian: log-prob formula, mode, and finite differences of the backward") {
@@ -544,12 +572,17 @@ TEST_CASE("bad shapes are rejected with util::Error") {
   CHECK_THROWS_AS(Mlp{c}, util::Error);  // 3 layers, 2 kinds
   CHECK_THROWS_AS(CompLinear(CompLinearShape{4, 4, 2, 3, LayerKind::shared}), util::Error);
   CHECK_THROWS_AS(CompLinear(CompLinearShape{4, 4, 2, 3, LayerKind::per_task}), util::Error);
+  CHECK_THROWS_AS(CompLinear(CompLinearShape{4, 4, 2, 300, LayerKind::compositional}), util::Error);
   c = small_config({LayerKind::shared, LayerKind::shared, LayerKind::shared}, 1);
   c.max_rows = 0;
   CHECK_THROWS_AS(Mlp{c}, util::Error);
 }
 
 TEST_CASE("bench kernels (run explicitly)" * doctest::skip()) {
-  print_kernel_results(bench_kernels());
-  std::printf("sgemm probe: %.1f GFLOP/s\n", sgemm_probe_gflops());
+  for (GemmBackend be : {GemmBackend::openblas, GemmBackend::eigen}) {
+    gemm_set_backend(be);
+    std::printf("== %s, %d OpenMP threads\n", gemm_backend_name(), omp_get_max_threads());
+    print_kernel_results(bench_kernels());
+    std::printf("sgemm probe: %.1f GFLOP/s\n", sgemm_probe_gflops());
+  }
 }

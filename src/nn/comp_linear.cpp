@@ -55,6 +55,7 @@ void col_sums(const float* dY, int rows, int out, float* db, bool accumulate) {
 void CompLinearShape::validate() const {
   if (in <= 0 || out <= 0 || T <= 0 || K <= 0)
     util::fail("comp linear: bad shape in=%d out=%d K=%d T=%d", in, out, K, T);
+  if (T > 256) util::fail("comp linear: at most 256 tasks (got %d)", T);
   if (kind == LayerKind::shared && K != 1) util::fail("comp linear: shared layer needs K=1 (got %d)", K);
   if (kind == LayerKind::per_task && K != T)
     util::fail("comp linear: per_task layer needs K=T=%d (got K=%d)", T, K);
@@ -227,9 +228,8 @@ void CompLinear::backward(const int* offset, const float* X, const float* dY, co
     col_sums(dY + (size_t)r0 * out, rows, out, db + (size_t)t * out, false);
   }
   // tasks with rows (the others have dW_τ = 0 and are skipped)
-  int active[256];
+  int active[256];  // T <= 256 (validated)
   int na = 0;
-  PACO_CHECK(T <= 256, "at most 256 tasks");
   for (int t = 0; t < T; ++t)
     if (offset[t + 1] > offset[t]) active[na++] = t;
 

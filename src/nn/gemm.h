@@ -6,9 +6,24 @@
 
 namespace nn {
 
-// once per process (idempotent, thread-safe): pins OpenBLAS to one thread so that BLAS calls made
-// inside OpenMP regions do not oversubscribe the cores
+// which kernel library runs sgemm. Measured on this machine (AMD EPYC Zen 5, 1 thread, 128-row
+// per-task GEMMs): OpenBLAS's AVX-512 (Cooperlake) kernels and Eigen 3.4 are within ±10% on
+// 400×400, OpenBLAS is ~1.7× faster on the thin 39→400 / 400→8 shapes, but with
+// OPENBLAS_CORETYPE=Haswell (AVX2 kernels) OpenBLAS halves while Eigen is unaffected.
+enum class GemmBackend {
+  automatic,  // eigen when OpenBLAS runs without AVX-512 kernels on an AVX-512 CPU, else openblas
+  openblas,
+  eigen,
+};
+
+// once per process (idempotent, thread-safe): pins OpenBLAS and Eigen to one thread so that GEMMs
+// called inside OpenMP regions do not oversubscribe the cores, and resolves the automatic backend
+// (a fixed rule on the OpenBLAS core name and the CPU, never a timing: results stay reproducible)
 void gemm_setup();
+// choose the backend (automatic resolves as above); call before the hot loop, not inside it
+void gemm_set_backend(GemmBackend b);
+GemmBackend gemm_backend();          // the resolved backend in use
+const char* gemm_backend_name();     // "openblas (Cooperlake)", "eigen", ...
 
 // C (M, N) = alpha * op(A) op(B) + beta * C, row-major; op(A) is (M, Kd), op(B) is (Kd, N).
 // trans_a: A stored (Kd, M); trans_b: B stored (N, Kd). beta == 0 ignores C's old contents (NaN-safe).
