@@ -37,7 +37,8 @@ double dot(const float* a, const std::vector<float>& b) {
 // max |a - b| / (1 + |b|) over the elements
 double max_rel(const float* a, const float* b, size_t n) {
   double m = 0;
-  for (size_t i = 0; i < n; ++i) m = std::max(m, std::fabs((double)a[i] - b[i]) / (1.0 + std::fabs(b[i])));
+  for (size_t i = 0; i < n; ++i)
+    m = std::max(m, std::fabs((double)a[i] - b[i]) / (1.0 + std::fabs(b[i])));
   return m;
 }
 
@@ -66,27 +67,28 @@ TEST_CASE("sgemm matches the reference for every transpose combination and backe
   const int M = 13, N = 9, Kd = 17;
   const GemmBackend keep = gemm_backend();
   for (GemmBackend be : {GemmBackend::openblas, GemmBackend::eigen}) {
-  gemm_set_backend(be);
-  CAPTURE(gemm_backend_name());
-  for (int ta = 0; ta < 2; ++ta)
-    for (int tb = 0; tb < 2; ++tb) {
-      auto A = randn(r, (size_t)M * Kd), B = randn(r, (size_t)Kd * N), C0 = randn(r, (size_t)M * N);
-      auto C1 = C0, C2 = C0;
-      const int lda = ta ? M : Kd, ldb = tb ? Kd : N;
-      sgemm(ta, tb, M, N, Kd, 0.7f, A.data(), lda, B.data(), ldb, 0.5f, C1.data(), N);
-      sgemm_ref(ta, tb, M, N, Kd, 0.7f, A.data(), lda, B.data(), ldb, 0.5f, C2.data(), N);
-      CHECK(max_rel(C1.data(), C2.data(), C1.size()) < 1e-5);
-    }
-  // beta = 0 ignores NaN in C, Kd = 0 gives beta·C
-  std::vector<float> A(6, 1.f), B(6, 1.f), C(4, NAN);
-  sgemm(false, false, 2, 2, 3, 1.f, A.data(), 3, B.data(), 2, 0.f, C.data(), 2);
-  CHECK(C[0] == 3.f);
-  sgemm(false, false, 2, 2, 0, 1.f, A.data(), 3, B.data(), 2, 2.f, C.data(), 2);
-  CHECK(C[3] == 6.f);
-  // a strided (lda > cols) sub-block
-  std::vector<float> big(8 * 10, 1.f), Bs(10 * 3, 2.f), Cs(8 * 3);
-  sgemm(false, false, 4, 3, 5, 1.f, big.data() + 2, 10, Bs.data(), 3, 0.f, Cs.data(), 3);
-  CHECK(Cs[0] == 10.f);
+    gemm_set_backend(be);
+    CAPTURE(gemm_backend_name());
+    for (int ta = 0; ta < 2; ++ta)
+      for (int tb = 0; tb < 2; ++tb) {
+        auto A = randn(r, (size_t)M * Kd), B = randn(r, (size_t)Kd * N),
+             C0 = randn(r, (size_t)M * N);
+        auto C1 = C0, C2 = C0;
+        const int lda = ta ? M : Kd, ldb = tb ? Kd : N;
+        sgemm(ta, tb, M, N, Kd, 0.7f, A.data(), lda, B.data(), ldb, 0.5f, C1.data(), N);
+        sgemm_ref(ta, tb, M, N, Kd, 0.7f, A.data(), lda, B.data(), ldb, 0.5f, C2.data(), N);
+        CHECK(max_rel(C1.data(), C2.data(), C1.size()) < 1e-5);
+      }
+    // beta = 0 ignores NaN in C, Kd = 0 gives beta·C
+    std::vector<float> A(6, 1.f), B(6, 1.f), C(4, NAN);
+    sgemm(false, false, 2, 2, 3, 1.f, A.data(), 3, B.data(), 2, 0.f, C.data(), 2);
+    CHECK(C[0] == 3.f);
+    sgemm(false, false, 2, 2, 0, 1.f, A.data(), 3, B.data(), 2, 2.f, C.data(), 2);
+    CHECK(C[3] == 6.f);
+    // a strided (lda > cols) sub-block
+    std::vector<float> big(8 * 10, 1.f), Bs(10 * 3, 2.f), Cs(8 * 3);
+    sgemm(false, false, 4, 3, 5, 1.f, big.data() + 2, 10, Bs.data(), 3, 0.f, Cs.data(), 3);
+    CHECK(Cs[0] == 10.f);
   }
   gemm_set_backend(keep);
 }
@@ -99,26 +101,34 @@ TEST_CASE("comp layer: optimised forward/backward equal the reference (all kinds
     for (int acc = 0; acc < 2; ++acc) {
       CAPTURE((int)kind);
       CAPTURE(acc);
-      CompLinearShape s{9, 6, kind == LayerKind::shared ? 1 : kind == LayerKind::per_task ? T : 3, T, kind};
+      CompLinearShape s{9, 6,
+                        kind == LayerKind::shared     ? 1
+                        : kind == LayerKind::per_task ? T
+                                                      : 3,
+                        T, kind};
       CompLinear layer(s);
-      auto phi = randn(r, s.weight_size()), phib = randn(r, s.bias_size()), w = randn(r, (size_t)T * 3);
+      auto phi = randn(r, s.weight_size()), phib = randn(r, s.bias_size()),
+           w = randn(r, (size_t)T * 3);
       auto X = randn(r, (size_t)N * s.in), dY = randn(r, (size_t)N * s.out);
       for (size_t i = 0; i < X.size(); i += 3) X[i] = -std::fabs(X[i]);  // some ReLU-masked inputs
       for (int relu = 0; relu < 2; ++relu) {
         std::vector<float> Y1((size_t)N * s.out), Y2(Y1.size());
         layer.compose(phi.data(), phib.data(), w.data());
         layer.forward(kOffsets.data(), X.data(), phi.data(), phib.data(), Y1.data(), relu);
-        comp_forward_ref(s, kOffsets.data(), X.data(), phi.data(), phib.data(), w.data(), Y2.data(), relu);
+        comp_forward_ref(s, kOffsets.data(), X.data(), phi.data(), phib.data(), w.data(), Y2.data(),
+                         relu);
         CHECK(max_rel(Y1.data(), Y2.data(), Y1.size()) < 1e-5);
       }
       // backward: start grads from a nonzero value to check overwrite vs accumulate
       std::vector<float> dX1(X.size()), dX2(X.size());
-      auto dphi1 = randn(r, s.weight_size()), dphib1 = randn(r, s.bias_size()), dw1 = randn(r, w.size());
+      auto dphi1 = randn(r, s.weight_size()), dphib1 = randn(r, s.bias_size()),
+           dw1 = randn(r, w.size());
       auto dphi2 = dphi1, dphib2 = dphib1, dw2 = dw1;
       LayerGrads g1{dX1.data(), true, dphi1.data(), dphib1.data(), acc == 1, dw1.data()};
       LayerGrads g2{dX2.data(), true, dphi2.data(), dphib2.data(), acc == 1, dw2.data()};
       layer.backward(kOffsets.data(), X.data(), dY.data(), phi.data(), phib.data(), w.data(), g1);
-      comp_backward_ref(s, kOffsets.data(), X.data(), dY.data(), phi.data(), phib.data(), w.data(), g2);
+      comp_backward_ref(s, kOffsets.data(), X.data(), dY.data(), phi.data(), phib.data(), w.data(),
+                        g2);
       CHECK(max_rel(dX1.data(), dX2.data(), dX1.size()) < 1e-5);
       CHECK(max_rel(dphi1.data(), dphi2.data(), dphi1.size()) < 1e-5);
       CHECK(max_rel(dphib1.data(), dphib2.data(), dphib1.size()) < 1e-5);
@@ -188,7 +198,7 @@ TEST_CASE("mlp: finite differences for compositional, shared and mixed stacks") 
   const std::vector<std::vector<LK>> variants = {
       {LK::compositional, LK::compositional, LK::compositional},
       {LK::shared, LK::shared, LK::shared},
-      {LK::shared, LK::shared, LK::per_task},       // MH-SAC
+      {LK::shared, LK::shared, LK::per_task},  // MH-SAC
       {LK::shared, LK::compositional, LK::compositional}};
   const int N = kOffsets.back();
   for (size_t vi = 0; vi < variants.size(); ++vi) {
@@ -253,10 +263,13 @@ TEST_CASE("mlp: forward equals the reference stack") {
 
 TEST_CASE("identical init: W_tau = (sum_k w_tau,k) Phi_0 for every task") {
   util::Rng r = util::Rng::stream(6, "test_identical");
-  Mlp net(small_config({LayerKind::compositional, LayerKind::compositional, LayerKind::compositional}, 4));
-  std::vector<InitSpec> ws = {{InitKind::xavier_uniform, 1.f}, {InitKind::uniform_fan_in, 0},
+  Mlp net(small_config(
+      {LayerKind::compositional, LayerKind::compositional, LayerKind::compositional}, 4));
+  std::vector<InitSpec> ws = {{InitKind::xavier_uniform, 1.f},
+                              {InitKind::uniform_fan_in, 0},
                               {InitKind::truncnormal_fan_in, 0.3f}};
-  std::vector<InitSpec> bs = {{InitKind::uniform, 0.1f}, {InitKind::uniform, 0.1f}, {InitKind::zeros, 0}};
+  std::vector<InitSpec> bs = {
+      {InitKind::uniform, 0.1f}, {InitKind::uniform, 0.1f}, {InitKind::zeros, 0}};
   net.init(r, ws, bs, true);
   const int T = net.config().T, K = 4;
   auto w = randn(r, (size_t)T * K);
@@ -267,7 +280,8 @@ TEST_CASE("identical init: W_tau = (sum_k w_tau,k) Phi_0 for every task") {
     const size_t E = (size_t)s.in * s.out;
     for (int k = 1; k < K; ++k) {
       CHECK(std::memcmp(net.layer_phi(l), net.layer_phi(l) + k * E, E * sizeof(float)) == 0);
-      CHECK(std::memcmp(net.layer_phib(l), net.layer_phib(l) + k * s.out, s.out * sizeof(float)) == 0);
+      CHECK(std::memcmp(net.layer_phib(l), net.layer_phib(l) + k * s.out, s.out * sizeof(float)) ==
+            0);
     }
     CompLinear layer(s);
     layer.compose(net.layer_phi(l), net.layer_phib(l), w.data());
@@ -289,7 +303,8 @@ TEST_CASE("K = 1 equals a plain dense MLP with the same weights") {
   util::Rng r = util::Rng::stream(7, "test_k1");
   const std::vector<int> dims = {5, 6, 7, 3};
   Mlp shared(small_config({LayerKind::shared, LayerKind::shared, LayerKind::shared}, 1));
-  Mlp comp(small_config({LayerKind::compositional, LayerKind::compositional, LayerKind::compositional}, 1));
+  Mlp comp(small_config(
+      {LayerKind::compositional, LayerKind::compositional, LayerKind::compositional}, 1));
   init_random(shared, r);
   std::memcpy(comp.params(), shared.params(), shared.num_params() * sizeof(float));
   const int T = shared.config().T, N = kOffsets.back();
@@ -351,11 +366,13 @@ TEST_CASE("one-hot w with K = T equals T independent nets (and the per_task kind
       const auto& s = comp.layer_shape(l);
       std::memcpy(single.layer_phi(l), comp.layer_phi(l) + (size_t)t * s.in * s.out,
                   (size_t)s.in * s.out * sizeof(float));
-      std::memcpy(single.layer_phib(l), comp.layer_phib(l) + (size_t)t * s.out, s.out * sizeof(float));
+      std::memcpy(single.layer_phib(l), comp.layer_phib(l) + (size_t)t * s.out,
+                  s.out * sizeof(float));
     }
     const int off1[2] = {0, rows};
     single.forward(off1, x.data() + (size_t)kOffsets[t] * 5);
-    CHECK(max_rel(single.output(), pert.output() + (size_t)kOffsets[t] * 3, (size_t)rows * 3) < 1e-6);
+    CHECK(max_rel(single.output(), pert.output() + (size_t)kOffsets[t] * 3, (size_t)rows * 3) <
+          1e-6);
     std::vector<float> dxs((size_t)rows * 5);
     MlpGrads gs;
     gs.dx = dxs.data();
@@ -363,7 +380,8 @@ TEST_CASE("one-hot w with K = T equals T independent nets (and the per_task kind
                     nullptr, gs);
     CHECK(max_rel(dxs.data(), dxp.data() + (size_t)kOffsets[t] * 5, dxs.size()) < 1e-6);
     const auto& s0 = comp.layer_shape(0);
-    CHECK(max_rel(single.grads(), pert.grads() + (size_t)t * s0.in * s0.out, (size_t)s0.in * s0.out) < 1e-6);
+    CHECK(max_rel(single.grads(), pert.grads() + (size_t)t * s0.in * s0.out,
+                  (size_t)s0.in * s0.out) < 1e-6);
   }
 }
 
@@ -376,45 +394,47 @@ TEST_CASE("1 vs 2 OpenMP threads give bit-identical results") {
   const int N = offs.back();
   const GemmBackend keep = gemm_backend();
   for (GemmBackend be : {GemmBackend::openblas, GemmBackend::eigen})
-  for (LK kind : {LK::compositional, LK::shared}) {
-    gemm_set_backend(be);
-    MlpConfig c;
-    c.dims = {39, 90, 90, 90, 8};
-    c.kinds.assign(4, kind);
-    c.K = 5;
-    c.T = 10;
-    c.max_rows = N;
-    std::vector<std::vector<float>> results[2];
-    for (int th = 1; th <= 2; ++th) {
-      omp_set_num_threads(th);
-      util::Rng r = util::Rng::stream(9, "test_threads");
-      Mlp net(c);
-      std::vector<InitSpec> ws(4, {InitKind::uniform_fan_in, 0}), bs(4, {InitKind::uniform, 0.1f});
-      net.init(r, ws, bs, false);
-      auto w = randn(r, 50), x = randn(r, (size_t)N * 39), G = randn(r, (size_t)N * 8);
-      std::vector<float> dx(x.size()), dw(w.size(), 0.f);
-      net.compose(w.data());
-      net.forward(offs.data(), x.data());
-      MlpGrads g;
-      g.dx = dx.data();
-      g.dw = net.uses_w() ? dw.data() : nullptr;
-      net.backward(offs.data(), x.data(), G.data(), w.data(), g);
-      Adam adam(net.num_params(), AdamConfig{});
-      adam.step(net.params(), net.grads());
-      auto& res = results[th - 1];
-      res.emplace_back(net.output(), net.output() + (size_t)N * 8);
-      res.push_back(dx);
-      res.push_back(dw);
-      res.emplace_back(net.grads(), net.grads() + net.num_params());
-      res.emplace_back(net.params(), net.params() + net.num_params());
+    for (LK kind : {LK::compositional, LK::shared}) {
+      gemm_set_backend(be);
+      MlpConfig c;
+      c.dims = {39, 90, 90, 90, 8};
+      c.kinds.assign(4, kind);
+      c.K = 5;
+      c.T = 10;
+      c.max_rows = N;
+      std::vector<std::vector<float>> results[2];
+      for (int th = 1; th <= 2; ++th) {
+        omp_set_num_threads(th);
+        util::Rng r = util::Rng::stream(9, "test_threads");
+        Mlp net(c);
+        std::vector<InitSpec> ws(4, {InitKind::uniform_fan_in, 0}),
+            bs(4, {InitKind::uniform, 0.1f});
+        net.init(r, ws, bs, false);
+        auto w = randn(r, 50), x = randn(r, (size_t)N * 39), G = randn(r, (size_t)N * 8);
+        std::vector<float> dx(x.size()), dw(w.size(), 0.f);
+        net.compose(w.data());
+        net.forward(offs.data(), x.data());
+        MlpGrads g;
+        g.dx = dx.data();
+        g.dw = net.uses_w() ? dw.data() : nullptr;
+        net.backward(offs.data(), x.data(), G.data(), w.data(), g);
+        Adam adam(net.num_params(), AdamConfig{});
+        adam.step(net.params(), net.grads());
+        auto& res = results[th - 1];
+        res.emplace_back(net.output(), net.output() + (size_t)N * 8);
+        res.push_back(dx);
+        res.push_back(dw);
+        res.emplace_back(net.grads(), net.grads() + net.num_params());
+        res.emplace_back(net.params(), net.params() + net.num_params());
+      }
+      omp_set_num_threads(2);
+      for (size_t i = 0; i < results[0].size(); ++i) {
+        CAPTURE(i);
+        REQUIRE(results[0][i].size() == results[1][i].size());
+        CHECK(std::memcmp(results[0][i].data(), results[1][i].data(), results[0][i].size() * 4) ==
+              0);
+      }
     }
-    omp_set_num_threads(2);
-    for (size_t i = 0; i < results[0].size(); ++i) {
-      CAPTURE(i);
-      REQUIRE(results[0][i].size() == results[1][i].size());
-      CHECK(std::memcmp(results[0][i].data(), results[1][i].data(), results[0][i].size() * 4) == 0);
-    }
-  }
   gemm_set_backend(keep);
 }
 
@@ -439,7 +459,8 @@ TEST_CASE("tanh-Gaussian: log-prob formula, mode, and finite differences of the 
         const double ls = tl ? -10 + 6 * (std::tanh(raw) + 1) : std::min(2.0, std::max(-10.0, raw));
         const double mu = head[2 * 2 * A + i], e = eps[2 * A + i], sd = std::exp(ls);
         const double u = mu + sd * e, au = std::tanh(u);
-        lp += -0.5 * ((u - mu) / sd) * ((u - mu) / sd) - ls - 0.5 * std::log(2 * M_PI) - std::log(1 - au * au);
+        lp += -0.5 * ((u - mu) / sd) * ((u - mu) / sd) - ls - 0.5 * std::log(2 * M_PI) -
+              std::log(1 - au * au);
         CHECK(a[2 * A + i] == doctest::Approx(au).epsilon(1e-6));
       }
       CHECK(logp[2] == doctest::Approx(lp).epsilon(1e-5));
@@ -531,7 +552,8 @@ TEST_CASE("adam: hand-computed steps and agreement with the reference, both epsi
     float q = 0.f, gq = 1e-7f;
     a.step(&q, &gq);
     // lr_t = √0.001/0.1, m = 1e-8, √v = √0.001·1e-7
-    const double lr_t = std::sqrt(0.001) / 0.1, expect_tf = -lr_t * 1e-8 / (std::sqrt(0.001) * 1e-7 + 1e-7);
+    const double lr_t = std::sqrt(0.001) / 0.1,
+                 expect_tf = -lr_t * 1e-8 / (std::sqrt(0.001) * 1e-7 + 1e-7);
     CHECK(q == doctest::Approx(expect_tf).epsilon(1e-5));
   }
   CHECK_THROWS_AS(Adam(3, AdamConfig{-1.f}), util::Error);

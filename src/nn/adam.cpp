@@ -4,6 +4,10 @@
 #include <algorithm>
 #include <cmath>
 
+// GCC 12 flags its own <avx512fintrin.h> set1 helpers with -Wmaybe-uninitialized
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <immintrin.h>
+
 #include "util/error.h"
 
 namespace nn {
@@ -13,7 +17,8 @@ constexpr size_t kChunk = 16384;  // fixed chunks for the OpenMP loop
 }
 
 Adam::Adam(size_t n, const AdamConfig& c) : cfg(c), m(n, 0.f), v(n, 0.f) {
-  const bool ok = c.lr > 0 && c.beta1 >= 0 && c.beta1 < 1 && c.beta2 >= 0 && c.beta2 < 1 && c.eps > 0;
+  const bool ok =
+      c.lr > 0 && c.beta1 >= 0 && c.beta1 < 1 && c.beta2 >= 0 && c.beta2 < 1 && c.eps > 0;
   if (!ok)
     util::fail("adam: bad config lr=%g beta1=%g beta2=%g eps=%g", c.lr, c.beta1, c.beta2, c.eps);
 }
@@ -35,7 +40,25 @@ void Adam::step_range(float* params, const float* grads, size_t begin, size_t co
   float* vv = v.data() + begin;
   float* p = params + begin;
   const float* g = grads + begin;
-  for (size_t i = 0; i < count; ++i) {
+  size_t i = 0;
+#ifdef __AVX512F__
+  // GCC does not vectorise std::sqrt without -fno-math-errno: spell the exact IEEE vector sqrt
+  const __m512 vb1 = _mm512_set1_ps(b1), vb2 = _mm512_set1_ps(b2), va1 = _mm512_set1_ps(a1);
+  const __m512 va2 = _mm512_set1_ps(a2), vss = _mm512_set1_ps(ss), veh = _mm512_set1_ps(eh);
+  for (; i + 16 <= count; i += 16) {
+    const __m512 gi = _mm512_loadu_ps(g + i);
+    const __m512 mi = _mm512_fmadd_ps(vb1, _mm512_loadu_ps(mm + i), _mm512_mul_ps(va1, gi));
+    const __m512 vi =
+        _mm512_fmadd_ps(vb2, _mm512_loadu_ps(vv + i), _mm512_mul_ps(va2, _mm512_mul_ps(gi, gi)));
+    _mm512_storeu_ps(mm + i, mi);
+    _mm512_storeu_ps(vv + i, vi);
+    const __m512 den = _mm512_add_ps(_mm512_sqrt_ps(vi), veh);
+    const __m512 upd = _mm512_div_ps(_mm512_mul_ps(vss, mi), den);
+    _mm512_storeu_ps(p + i, _mm512_sub_ps(_mm512_loadu_ps(p + i), upd));
+  }
+#endif
+  // the tail (or everything without AVX-512)
+  for (; i < count; ++i) {
     const float gi = g[i];
     const float mi = b1 * mm[i] + a1 * gi;
     const float vi = b2 * vv[i] + a2 * gi * gi;

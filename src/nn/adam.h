@@ -1,7 +1,7 @@
 // Adam over one flat float buffer (β1 0.9, β2 0.999, bias correction), no allocation in step().
 // Two epsilon conventions:
-//   standard (PyTorch):  θ -= lr · m̂ / (√v̂ + ε),  m̂ = m/(1−β1ᵗ), v̂ = v/(1−β2ᵗ)   (ε default 1e-8)
-//   tf (TF / ALF AdamTF): θ -= lr_t · m / (√v + ε̂), lr_t = lr·√(1−β2ᵗ)/(1−β1ᵗ)       (ε̂ default 1e-7)
+//   standard (PyTorch):   θ -= lr · m̂ / (√v̂ + ε),  m̂ = m/(1−β1ᵗ), v̂ = v/(1−β2ᵗ)  (ε 1e-8)
+//   tf (TF / ALF AdamTF): θ -= lr_t · m / (√v + ε̂), lr_t = lr·√(1−β2ᵗ)/(1−β1ᵗ)  (ALF: ε̂ 1e-7)
 // i.e. TF adds ε̂ to the uncorrected √v, which equals the standard form with ε = ε̂/√(1−β2ᵗ):
 // a larger effective ε early in training. Elementwise, OpenMP over fixed chunks (deterministic).
 #pragma once
@@ -15,8 +15,8 @@ struct AdamConfig {
   float lr = 3e-4f;
   float beta1 = 0.9f;
   float beta2 = 0.999f;
-  float eps = 1e-8f;     // 1e-7 is ALF's AdamTF value with tf_eps
-  bool tf_eps = false;   // see the header comment
+  float eps = 1e-8f;    // 1e-7 is ALF's AdamTF value with tf_eps
+  bool tf_eps = false;  // see the header comment
 };
 
 class Adam {

@@ -96,7 +96,8 @@ std::vector<KernelResult> bench_kernels(const BenchShapes& s, int reps) {
       elems += (double)net.layer_shape(l).in * net.layer_shape(l).out;
     if (net.uses_w()) {
       const double flop = 2.0 * s.T * s.K * elems, bytes = 4.0 * (s.K + s.T) * elems;
-      out.push_back(result(n + " compose", flop, time_ms([&] { net.compose(w.data()); }, reps), bytes));
+      out.push_back(
+          result(n + " compose", flop, time_ms([&] { net.compose(w.data()); }, reps), bytes));
     }
     net.compose(w.data());
     out.push_back(result(n + " forward", net.forward_flops(N),
@@ -104,19 +105,20 @@ std::vector<KernelResult> bench_kernels(const BenchShapes& s, int reps) {
     MlpGrads gdx;  // actor step through a critic: dX only
     gdx.params = false;
     gdx.dx = dx.data();
-    out.push_back(result(n + " backward dX only", net.backward_flops(N, false, true),
-                         time_ms([&] { net.backward(offset.data(), x.data(), dy.data(), w.data(), gdx); },
-                                 reps)));
+    out.push_back(result(
+        n + " backward dX only", net.backward_flops(N, false, true),
+        time_ms([&] { net.backward(offset.data(), x.data(), dy.data(), w.data(), gdx); }, reps)));
     MlpGrads gp;  // critic step: weight grads (+ dw), no input grad
-    out.push_back(result(n + " backward dW (no dw)", net.backward_flops(N, true, false),
-                         time_ms([&] { net.backward(offset.data(), x.data(), dy.data(), w.data(), gp); },
-                                 reps)));
+    out.push_back(result(
+        n + " backward dW (no dw)", net.backward_flops(N, true, false),
+        time_ms([&] { net.backward(offset.data(), x.data(), dy.data(), w.data(), gp); }, reps)));
     if (net.uses_w()) {
       gp.dw = dw.data();
       const double mixbytes = 4.0 * (2 * s.K + s.T) * elems;
-      out.push_back(result(n + " backward dW + dw", net.backward_flops(N, true, false),
-                           time_ms([&] { net.backward(offset.data(), x.data(), dy.data(), w.data(), gp); },
-                                   reps), mixbytes));
+      out.push_back(result(
+          n + " backward dW + dw", net.backward_flops(N, true, false),
+          time_ms([&] { net.backward(offset.data(), x.data(), dy.data(), w.data(), gp); }, reps),
+          mixbytes));
     }
   }
   // Adam over the actor + two critics' parameters
@@ -163,7 +165,8 @@ double sgemm_probe_gflops(const BenchShapes& s, int reps) {
             float* y = Y.data() + (size_t)t * R * H;
             const float* W = Wt.data() + t * big;
             sgemm(false, false, R, out, in, 1.f, x, in, W, out, 0.f, y, out);
-            sgemm(false, true, R, in, out, 1.f, y, out, W, out, 0.f, dX.data() + (size_t)t * R * H, in);
+            sgemm(false, true, R, in, out, 1.f, y, out, W, out, 0.f, dX.data() + (size_t)t * R * H,
+                  in);
             sgemm(true, false, in, out, R, 1.f, x, in, y, out, 0.f, dW.data() + t * big, out);
           }
         }

@@ -13,10 +13,10 @@ struct BenchShapes {
 };
 
 struct KernelResult {
-  std::string name;   // e.g. "critic forward"
-  double flop = 0;    // FLOPs per call (GEMM 2·M·N·K, or elementwise ops for memory-bound kernels)
-  double ms = 0;      // median ms per call
-  double gflops = 0;  // flop / ms / 1e6
+  std::string name;  // e.g. "critic forward"
+  double flop = 0;  // FLOPs per call (GEMM 2·M·N·K, or elementwise ops for memory-bound kernels)
+  double ms = 0;    // median ms per call
+  double gflops = 0;    // flop / ms / 1e6
   double gbytes_s = 0;  // memory-bound kernels: bytes moved per second (0 if not meaningful)
 };
 

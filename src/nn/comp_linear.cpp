@@ -23,9 +23,12 @@ size_t num_chunks(size_t n) { return (n + kChunk - 1) / kChunk; }
 // mixing coefficient of set k for task t: w for compositional, 1 for shared, one-hot for per_task
 double coef(const CompLinearShape& s, const float* w, int t, int k) {
   switch (s.kind) {
-    case LayerKind::compositional: return w[(size_t)t * s.K + k];
-    case LayerKind::shared: return 1.0;
-    case LayerKind::per_task: return k == t ? 1.0 : 0.0;
+    case LayerKind::compositional:
+      return w[(size_t)t * s.K + k];
+    case LayerKind::shared:
+      return 1.0;
+    case LayerKind::per_task:
+      return k == t ? 1.0 : 0.0;
   }
   return 0.0;
 }
@@ -56,7 +59,8 @@ void CompLinearShape::validate() const {
   if (in <= 0 || out <= 0 || T <= 0 || K <= 0)
     util::fail("comp linear: bad shape in=%d out=%d K=%d T=%d", in, out, K, T);
   if (T > 256) util::fail("comp linear: at most 256 tasks (got %d)", T);
-  if (kind == LayerKind::shared && K != 1) util::fail("comp linear: shared layer needs K=1 (got %d)", K);
+  if (kind == LayerKind::shared && K != 1)
+    util::fail("comp linear: shared layer needs K=1 (got %d)", K);
   if (kind == LayerKind::per_task && K != T)
     util::fail("comp linear: per_task layer needs K=T=%d (got K=%d)", T, K);
 }
@@ -76,18 +80,24 @@ CompLinear::CompLinear(const CompLinearShape& shape) : s_(shape) {
 const float* CompLinear::task_weight(const float* phi, int t) const {
   const size_t E = (size_t)s_.in * s_.out;
   switch (s_.kind) {
-    case LayerKind::compositional: return W_.data() + t * E;
-    case LayerKind::per_task: return phi + t * E;
-    case LayerKind::shared: return phi;
+    case LayerKind::compositional:
+      return W_.data() + t * E;
+    case LayerKind::per_task:
+      return phi + t * E;
+    case LayerKind::shared:
+      return phi;
   }
   return phi;
 }
 
 const float* CompLinear::task_bias(const float* phib, int t) const {
   switch (s_.kind) {
-    case LayerKind::compositional: return b_.data() + (size_t)t * s_.out;
-    case LayerKind::per_task: return phib + (size_t)t * s_.out;
-    case LayerKind::shared: return phib;
+    case LayerKind::compositional:
+      return b_.data() + (size_t)t * s_.out;
+    case LayerKind::per_task:
+      return phib + (size_t)t * s_.out;
+    case LayerKind::shared:
+      return phib;
   }
   return phib;
 }
@@ -119,7 +129,8 @@ void CompLinear::compose(const float* phi, const float* phib, const float* w) {
     float* dst = b_.data() + (size_t)t * s_.out;
     for (int j = 0; j < s_.out; ++j) dst[j] = w[(size_t)t * K] * phib[j];
     for (int k = 1; k < K; ++k)
-      for (int j = 0; j < s_.out; ++j) dst[j] += w[(size_t)t * K + k] * phib[(size_t)k * s_.out + j];
+      for (int j = 0; j < s_.out; ++j)
+        dst[j] += w[(size_t)t * K + k] * phib[(size_t)k * s_.out + j];
   }
 }
 
@@ -323,9 +334,8 @@ void comp_forward_ref(const CompLinearShape& s, const int* offset, const float* 
       }
 }
 
-void comp_backward_ref(const CompLinearShape& s, const int* offset, const float* X,
-                       const float* dY, const float* phi, const float* phib, const float* w,
-                       const LayerGrads& g) {
+void comp_backward_ref(const CompLinearShape& s, const int* offset, const float* X, const float* dY,
+                       const float* phi, const float* phib, const float* w, const LayerGrads& g) {
   const int in = s.in, out = s.out, T = s.T, K = s.K;
   const size_t E = (size_t)in * out;
   std::vector<double> Wt(E), dWt(E), dbt(out);

@@ -1,6 +1,6 @@
-// The compositional linear layer (PaCo): K parameter sets Φ_k (in, out) and biases b_k (out); task τ
-// uses W_τ = Σ_k w_τk Φ_k and b_τ = Σ_k w_τk b_k. Batches are row-major and grouped by task: task t
-// owns rows [offset[t], offset[t+1]) (a group may be empty), so the forward is one GEMM per task
+// The compositional linear layer (PaCo): K parameter sets Φ_k (in, out) and biases b_k (out); task
+// τ uses W_τ = Σ_k w_τk Φ_k and b_τ = Σ_k w_τk b_k. Batches are row-major and grouped by task: task
+// t owns rows [offset[t], offset[t+1]) (a group may be empty), so the forward is one GEMM per task
 // group on the composed weights instead of K GEMMs per row.
 //
 // Three kinds share one code path (the unified baselines of the paper):
@@ -23,10 +23,10 @@ enum class LayerKind { shared, compositional, per_task };
 
 // immutable shape of one layer
 struct CompLinearShape {
-  int in = 0;                                // input features
-  int out = 0;                               // output features
-  int K = 1;                                 // parameter sets (1 for shared, T for per_task)
-  int T = 1;                                 // tasks (number of row groups)
+  int in = 0;   // input features
+  int out = 0;  // output features
+  int K = 1;    // parameter sets (1 for shared, T for per_task)
+  int T = 1;    // tasks (number of row groups)
   LayerKind kind = LayerKind::shared;
 
   size_t weight_size() const { return (size_t)K * in * out; }  // phi (K, in, out)
@@ -59,9 +59,10 @@ class CompLinear {
   // phib (K, out), w (T, K). No-op for shared and per_task (they use phi directly).
   void compose(const float* phi, const float* phib, const float* w);
 
-  // the weights the forward uses for task t: composed (compositional), phi_t (per_task), phi (shared)
-  const float* task_weight(const float* phi, int t) const;   // (in, out)
-  const float* task_bias(const float* phib, int t) const;    // (out)
+  // the weights the forward uses for task t: composed (compositional), phi_t (per_task), phi
+  // (shared)
+  const float* task_weight(const float* phi, int t) const;  // (in, out)
+  const float* task_bias(const float* phib, int t) const;   // (out)
 
   // Y_τ = X_τ W_τ + b_τ (ReLU applied when relu) for every task group; offset (T+1),
   // X (N, in), Y (N, out), N = offset[T]. Compositional layers need compose() first.
@@ -91,8 +92,7 @@ class CompLinear {
 // plain reference implementations (per-row loops in double, composing on the fly); same contracts
 void comp_forward_ref(const CompLinearShape& s, const int* offset, const float* X, const float* phi,
                       const float* phib, const float* w, float* Y, bool relu);
-void comp_backward_ref(const CompLinearShape& s, const int* offset, const float* X,
-                       const float* dY, const float* phi, const float* phib, const float* w,
-                       const LayerGrads& g);
+void comp_backward_ref(const CompLinearShape& s, const int* offset, const float* X, const float* dY,
+                       const float* phi, const float* phib, const float* w, const LayerGrads& g);
 
 }  // namespace nn

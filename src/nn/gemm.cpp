@@ -29,7 +29,7 @@ GemmBackend resolve(GemmBackend b) {
   if (b != GemmBackend::automatic) return b;
   const bool cpu_avx512 = __builtin_cpu_supports("avx512f");
   return cpu_avx512 && !blas_core_has_avx512(openblas_get_corename()) ? GemmBackend::eigen
-                                                                        : GemmBackend::openblas;
+                                                                      : GemmBackend::openblas;
 }
 
 using RowMat = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;

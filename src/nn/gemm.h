@@ -22,11 +22,12 @@ enum class GemmBackend {
 void gemm_setup();
 // choose the backend (automatic resolves as above); call before the hot loop, not inside it
 void gemm_set_backend(GemmBackend b);
-GemmBackend gemm_backend();          // the resolved backend in use
-const char* gemm_backend_name();     // "openblas (Cooperlake)", "eigen", ...
+GemmBackend gemm_backend();       // the resolved backend in use
+const char* gemm_backend_name();  // "openblas (Cooperlake)", "eigen", ...
 
 // C (M, N) = alpha * op(A) op(B) + beta * C, row-major; op(A) is (M, Kd), op(B) is (Kd, N).
-// trans_a: A stored (Kd, M); trans_b: B stored (N, Kd). beta == 0 ignores C's old contents (NaN-safe).
+// trans_a: A stored (Kd, M); trans_b: B stored (N, Kd). beta == 0 ignores C's old contents
+// (NaN-safe).
 void sgemm(bool trans_a, bool trans_b, int M, int N, int Kd, float alpha, const float* A, int lda,
            const float* B, int ldb, float beta, float* C, int ldc);
 

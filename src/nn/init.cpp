@@ -29,10 +29,18 @@ void init_truncnormal(util::Rng& rng, float* x, size_t n, float stddev) {
 void init_matrix(util::Rng& rng, const InitSpec& spec, float* W, int in, int out) {
   const size_t n = (size_t)in * out;
   switch (spec.kind) {
-    case InitKind::zeros: std::fill(W, W + n, 0.f); return;
-    case InitKind::xavier_uniform: init_xavier_uniform(rng, W, in, out, spec.param); return;
-    case InitKind::uniform_fan_in: init_uniform(rng, W, n, 1.0f / std::sqrt((float)in)); return;
-    case InitKind::uniform: init_uniform(rng, W, n, spec.param); return;
+    case InitKind::zeros:
+      std::fill(W, W + n, 0.f);
+      return;
+    case InitKind::xavier_uniform:
+      init_xavier_uniform(rng, W, in, out, spec.param);
+      return;
+    case InitKind::uniform_fan_in:
+      init_uniform(rng, W, n, 1.0f / std::sqrt((float)in));
+      return;
+    case InitKind::uniform:
+      init_uniform(rng, W, n, spec.param);
+      return;
     case InitKind::truncnormal_fan_in:
       // 0.8796...: std of N(0,1) truncated to ±2, so the drawn std is gain/√in
       init_truncnormal(rng, W, n, spec.param / std::sqrt((float)in) / 0.87962566103423978f);
@@ -43,10 +51,17 @@ void init_matrix(util::Rng& rng, const InitSpec& spec, float* W, int in, int out
 
 void init_vector(util::Rng& rng, const InitSpec& spec, float* b, int n, int fan_in) {
   switch (spec.kind) {
-    case InitKind::zeros: std::fill(b, b + n, 0.f); return;
-    case InitKind::uniform_fan_in: init_uniform(rng, b, n, 1.0f / std::sqrt((float)fan_in)); return;
-    case InitKind::uniform: init_uniform(rng, b, n, spec.param); return;
-    default: util::fail("init: bias initialiser must be zeros, uniform or uniform_fan_in");
+    case InitKind::zeros:
+      std::fill(b, b + n, 0.f);
+      return;
+    case InitKind::uniform_fan_in:
+      init_uniform(rng, b, n, 1.0f / std::sqrt((float)fan_in));
+      return;
+    case InitKind::uniform:
+      init_uniform(rng, b, n, spec.param);
+      return;
+    default:
+      util::fail("init: bias initialiser must be zeros, uniform or uniform_fan_in");
   }
 }
 

@@ -9,12 +9,12 @@
 namespace nn {
 
 enum class InitKind {
-  zeros,                 // all 0
-  xavier_uniform,        // U(±gain·√(6 / (in + out)))
-  uniform_fan_in,        // U(±1/√in) (= variance scaling uniform, fan_in, gain √(1/3))
-  uniform,               // U(±c)
-  truncnormal_fan_in,    // variance scaling truncated normal: N(0, σ²) cut at ±2σ,
-                         // σ = gain/√in / 0.87962566103423978 (std of N(0,1) cut at ±2)
+  zeros,               // all 0
+  xavier_uniform,      // U(±gain·√(6 / (in + out)))
+  uniform_fan_in,      // U(±1/√in) (= variance scaling uniform, fan_in, gain √(1/3))
+  uniform,             // U(±c)
+  truncnormal_fan_in,  // variance scaling truncated normal: N(0, σ²) cut at ±2σ,
+                       // σ = gain/√in / 0.87962566103423978 (std of N(0,1) cut at ±2)
 };
 
 // one initialiser with its parameter (gain for xavier / truncnormal, c for uniform)

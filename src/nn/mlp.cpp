@@ -79,7 +79,8 @@ void Mlp::compose(const float* w) {
 void Mlp::forward(const int* offset, const float* x) {
   const int L = num_layers();
   PACO_CHECK(offset[0] == 0 && offset[cfg_.T] <= cfg_.max_rows, "batch exceeds max_rows");
-  for (int t = 0; t < cfg_.T; ++t) PACO_CHECK(offset[t + 1] >= offset[t], "offsets must not decrease");
+  for (int t = 0; t < cfg_.T; ++t)
+    PACO_CHECK(offset[t + 1] >= offset[t], "offsets must not decrease");
   for (int l = 0; l < L; ++l) {
     const float* in = l == 0 ? x : acts_[l - 1].data();
     layers_[l].forward(offset, in, layer_phi(l), layer_phib(l), acts_[l].data(), l < L - 1);
@@ -114,7 +115,8 @@ double Mlp::forward_flops(int N) const {
 
 double Mlp::backward_flops(int N, bool dparams, bool dx_first) const {
   double f = 0;
-  for (int l = 0; l < num_layers(); ++l) f += layers_[l].backward_flops(N, l > 0 || dx_first, dparams);
+  for (int l = 0; l < num_layers(); ++l)
+    f += layers_[l].backward_flops(N, l > 0 || dx_first, dparams);
   return f;
 }
 

@@ -1,7 +1,7 @@
 // A stack of compositional linear layers with ReLU between them (none on the output), on
 // task-grouped batches. Each layer picks its kind (shared / compositional / per_task), so the
-// unified baselines are configurations: MT-SAC = all shared; MH-SAC = shared trunk + per_task output;
-// PaCo = all compositional; Output-only PaCo = shared trunk + compositional output.
+// unified baselines are configurations: MT-SAC = all shared; MH-SAC = shared trunk + per_task
+// output; PaCo = all compositional; Output-only PaCo = shared trunk + compositional output.
 //
 // Model/data split: the config is immutable; parameters and their gradients are two flat float
 // buffers owned here (Adam runs over them as one buffer); activations and per-layer workspaces are
@@ -27,10 +27,10 @@ struct MlpConfig {
 
 // what one backward computes
 struct MlpGrads {
-  bool params = true;        // dΦ/db of every layer into grads()
-  bool accumulate = false;   // grads(): false overwrites, true adds
-  float* dw = nullptr;       // (T, K) accumulated (+=) grads of w; null skips
-  float* dx = nullptr;       // (N, dims[0]) overwritten grad of the input; null skips it
+  bool params = true;       // dΦ/db of every layer into grads()
+  bool accumulate = false;  // grads(): false overwrites, true adds
+  float* dw = nullptr;      // (T, K) accumulated (+=) grads of w; null skips
+  float* dx = nullptr;      // (N, dims[0]) overwritten grad of the input; null skips it
 };
 
 class Mlp {
@@ -46,14 +46,12 @@ class Mlp {
 
   float* params() { return params_.data(); }  // (num_params) flat, layer by layer: phi then phib
   const float* params() const { return params_.data(); }
-  float* grads() { return grads_.data(); }    // (num_params) same layout
+  float* grads() { return grads_.data(); }  // (num_params) same layout
   const float* grads() const { return grads_.data(); }
-  float* layer_phi(int l) { return params_.data() + off_[l]; }                // (K, in, out)
+  float* layer_phi(int l) { return params_.data() + off_[l]; }  // (K, in, out)
   float* layer_phib(int l) { return layer_phi(l) + layers_[l].shape().weight_size(); }  // (K, out)
   const float* layer_phi(int l) const { return params_.data() + off_[l]; }
-  const float* layer_phib(int l) const {
-    return layer_phi(l) + layers_[l].shape().weight_size();
-  }
+  const float* layer_phib(int l) const { return layer_phi(l) + layers_[l].shape().weight_size(); }
   void zero_grads();
 
   // initialise layer l's weights with wspec and its bias with bspec; identical copies set 0 to all
@@ -68,7 +66,7 @@ class Mlp {
   // forward over a task-grouped batch: offset (T+1), x (N, dims[0]) with N = offset[T] ≤ max_rows.
   // Keeps every activation for backward; the result is output().
   void forward(const int* offset, const float* x);
-  const float* output() const { return acts_.back().data(); }  // (N, dims.back())
+  const float* output() const { return acts_.back().data(); }       // (N, dims.back())
   const float* activation(int l) const { return acts_[l].data(); }  // (N, dims[l+1]) post-ReLU
 
   // backward of the last forward (same offset and x): dy (N, dims.back()) = dL/d(output);

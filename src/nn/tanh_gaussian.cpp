@@ -58,8 +58,8 @@ void tanh_gaussian_mode(const TanhGaussianConfig& c, int N, const float* head, f
     for (int i = 0; i < A; ++i) a[(size_t)r * A + i] = std::tanh(head[(size_t)r * 2 * A + i]);
 }
 
-void tanh_gaussian_backward(const TanhGaussianConfig& c, int N, const float* head,
-                            const float* eps, const float* da, const float* dlogp, float* dhead) {
+void tanh_gaussian_backward(const TanhGaussianConfig& c, int N, const float* head, const float* eps,
+                            const float* da, const float* dlogp, float* dhead) {
   const int A = c.A;
   for (int r = 0; r < N; ++r) {
     const float* mu = head + (size_t)r * 2 * A;

@@ -26,7 +26,7 @@ void tanh_gaussian_mode(const TanhGaussianConfig& c, int N, const float* head, f
 
 // backward of sample: given da (N, A) = dL/da and dlogp (N) = dL/dlogπ (either may be null = 0),
 // writes dhead (N, 2A): dL/dμ in [0, A), dL/d(raw log-std) in [A, 2A) (zero where clipped).
-void tanh_gaussian_backward(const TanhGaussianConfig& c, int N, const float* head,
-                            const float* eps, const float* da, const float* dlogp, float* dhead);
+void tanh_gaussian_backward(const TanhGaussianConfig& c, int N, const float* head, const float* eps,
+                            const float* da, const float* dlogp, float* dhead);
 
 }  // namespace nn
