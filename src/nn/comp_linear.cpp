@@ -14,7 +14,7 @@ namespace {
 
 // elements per chunk of the memory-bound compose / mixing passes: Φ, W and dW chunks of all sets
 // and tasks stay in L2 while they are combined. Fixed (not thread-dependent) for determinism.
-constexpr size_t kChunk = 4096;
+constexpr size_t kChunk = 2048;
 // row tile of shared layers (one GEMM per tile, OpenMP over tiles)
 constexpr int kRowTile = 128;
 
@@ -23,9 +23,12 @@ size_t num_chunks(size_t n) { return (n + kChunk - 1) / kChunk; }
 // mixing coefficient of set k for task t: w for compositional, 1 for shared, one-hot for per_task
 double coef(const CompLinearShape& s, const float* w, int t, int k) {
   switch (s.kind) {
-    case LayerKind::compositional: return w[(size_t)t * s.K + k];
-    case LayerKind::shared: return 1.0;
-    case LayerKind::per_task: return k == t ? 1.0 : 0.0;
+    case LayerKind::compositional:
+      return w[(size_t)t * s.K + k];
+    case LayerKind::shared:
+      return 1.0;
+    case LayerKind::per_task:
+      return k == t ? 1.0 : 0.0;
   }
   return 0.0;
 }
@@ -55,7 +58,9 @@ void col_sums(const float* dY, int rows, int out, float* db, bool accumulate) {
 void CompLinearShape::validate() const {
   if (in <= 0 || out <= 0 || T <= 0 || K <= 0)
     util::fail("comp linear: bad shape in=%d out=%d K=%d T=%d", in, out, K, T);
-  if (kind == LayerKind::shared && K != 1) util::fail("comp linear: shared layer needs K=1 (got %d)", K);
+  if (T > 256) util::fail("comp linear: at most 256 tasks (got %d)", T);
+  if (kind == LayerKind::shared && K != 1)
+    util::fail("comp linear: shared layer needs K=1 (got %d)", K);
   if (kind == LayerKind::per_task && K != T)
     util::fail("comp linear: per_task layer needs K=T=%d (got K=%d)", T, K);
 }
@@ -75,18 +80,24 @@ CompLinear::CompLinear(const CompLinearShape& shape) : s_(shape) {
 const float* CompLinear::task_weight(const float* phi, int t) const {
   const size_t E = (size_t)s_.in * s_.out;
   switch (s_.kind) {
-    case LayerKind::compositional: return W_.data() + t * E;
-    case LayerKind::per_task: return phi + t * E;
-    case LayerKind::shared: return phi;
+    case LayerKind::compositional:
+      return W_.data() + t * E;
+    case LayerKind::per_task:
+      return phi + t * E;
+    case LayerKind::shared:
+      return phi;
   }
   return phi;
 }
 
 const float* CompLinear::task_bias(const float* phib, int t) const {
   switch (s_.kind) {
-    case LayerKind::compositional: return b_.data() + (size_t)t * s_.out;
-    case LayerKind::per_task: return phib + (size_t)t * s_.out;
-    case LayerKind::shared: return phib;
+    case LayerKind::compositional:
+      return b_.data() + (size_t)t * s_.out;
+    case LayerKind::per_task:
+      return phib + (size_t)t * s_.out;
+    case LayerKind::shared:
+      return phib;
   }
   return phib;
 }
@@ -118,7 +129,8 @@ void CompLinear::compose(const float* phi, const float* phib, const float* w) {
     float* dst = b_.data() + (size_t)t * s_.out;
     for (int j = 0; j < s_.out; ++j) dst[j] = w[(size_t)t * K] * phib[j];
     for (int k = 1; k < K; ++k)
-      for (int j = 0; j < s_.out; ++j) dst[j] += w[(size_t)t * K + k] * phib[(size_t)k * s_.out + j];
+      for (int j = 0; j < s_.out; ++j)
+        dst[j] += w[(size_t)t * K + k] * phib[(size_t)k * s_.out + j];
   }
 }
 
@@ -227,41 +239,44 @@ void CompLinear::backward(const int* offset, const float* X, const float* dY, co
     col_sums(dY + (size_t)r0 * out, rows, out, db + (size_t)t * out, false);
   }
   // tasks with rows (the others have dW_τ = 0 and are skipped)
-  int active[256];
+  int active[256];  // T <= 256 (validated)
   int na = 0;
-  PACO_CHECK(T <= 256, "at most 256 tasks");
   for (int t = 0; t < T; ++t)
     if (offset[t + 1] > offset[t]) active[na++] = t;
 
-  // fused mixing, chunk by chunk so each dW_τ chunk is read once from memory:
-  // dΦ_k = Σ_τ w_τk dW_τ and the per-chunk partials of ⟨Φ_k, dW_τ⟩
+  // fused mixing, chunk by chunk so each dW_τ chunk is read from memory once and reused from L1/L2:
+  // dΦ_k = Σ_τ w_τk dW_τ (tasks in a fixed order) and the per-chunk partials of ⟨Φ_k, dW_τ⟩
+  // (omp simd lets the dot products vectorise without -ffast-math; the order is fixed per binary)
   const int nc = (int)num_chunks(E);
   float* part = dw_partial_.data();  // (nc, T, K)
 #pragma omp parallel for schedule(static)
   for (int c = 0; c < nc; ++c) {
-    const size_t e0 = (size_t)c * kChunk, e1 = std::min(E, e0 + kChunk);
-    if (want_dparams) {
+    const size_t e0 = (size_t)c * kChunk, n = std::min(E, e0 + kChunk) - e0;
+    if (want_dparams && !g.accumulate)
+      for (int k = 0; k < K; ++k) std::fill(g.dphi + k * E + e0, g.dphi + k * E + e0 + n, 0.f);
+    float* pc = part + (size_t)c * T * K;
+    for (int a = 0; a < na; ++a) {
+      const int t = active[a];
+      const float* src = dW + t * E + e0;
       for (int k = 0; k < K; ++k) {
-        float* dst = g.dphi + k * E;
-        if (!g.accumulate)
-          for (size_t e = e0; e < e1; ++e) dst[e] = 0.f;
-        for (int a = 0; a < na; ++a) {
-          const int t = active[a];
-          const float wk = w[(size_t)t * K + k];
-          const float* src = dW + t * E;
-          for (size_t e = e0; e < e1; ++e) dst[e] += wk * src[e];
-        }
-      }
-    }
-    if (want_dw) {
-      float* pc = part + (size_t)c * T * K;
-      for (int a = 0; a < na; ++a) {
-        const int t = active[a];
-        const float* src = dW + t * E;
-        for (int k = 0; k < K; ++k) {
-          const float* pk = phi + k * E;
+        const float* pk = phi + k * E + e0;
+        float* dst = g.dphi ? g.dphi + k * E + e0 : nullptr;
+        const float wk = w[(size_t)t * K + k];
+        if (want_dparams && want_dw) {
           float acc = 0.f;
-          for (size_t e = e0; e < e1; ++e) acc += pk[e] * src[e];
+#pragma omp simd reduction(+ : acc)
+          for (size_t e = 0; e < n; ++e) {
+            dst[e] += wk * src[e];
+            acc += pk[e] * src[e];
+          }
+          pc[t * K + k] = acc;
+        } else if (want_dparams) {
+#pragma omp simd
+          for (size_t e = 0; e < n; ++e) dst[e] += wk * src[e];
+        } else {
+          float acc = 0.f;
+#pragma omp simd reduction(+ : acc)
+          for (size_t e = 0; e < n; ++e) acc += pk[e] * src[e];
           pc[t * K + k] = acc;
         }
       }
@@ -319,9 +334,8 @@ void comp_forward_ref(const CompLinearShape& s, const int* offset, const float* 
       }
 }
 
-void comp_backward_ref(const CompLinearShape& s, const int* offset, const float* X,
-                       const float* dY, const float* phi, const float* phib, const float* w,
-                       const LayerGrads& g) {
+void comp_backward_ref(const CompLinearShape& s, const int* offset, const float* X, const float* dY,
+                       const float* phi, const float* phib, const float* w, const LayerGrads& g) {
   const int in = s.in, out = s.out, T = s.T, K = s.K;
   const size_t E = (size_t)in * out;
   std::vector<double> Wt(E), dWt(E), dbt(out);
