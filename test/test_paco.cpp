@@ -751,3 +751,52 @@ TEST_CASE("config: presets, key=value round trip and validation errors") {
   g.gamma = 1.5;
   CHECK_THROWS_AS(paco::validate(g), util::Error);
 }
+
+TEST_CASE("layouts: which layers are compositional, input widths, separate w") {
+  using K = nn::LayerKind;
+  auto kinds = [](nn::Mlp& n) {
+    std::vector<K> k;
+    for (int l = 0; l < n.num_layers(); ++l) k.push_back(n.layer_shape(l).kind);
+    return k;
+  };
+  {
+    paco::Agent a(small_config("paco-actor-only"));
+    CHECK(kinds(a.actor()) == std::vector<K>(3, K::compositional));
+    CHECK(kinds(a.critic(0)) == std::vector<K>(3, K::shared));
+    CHECK(a.actor().layer_shape(0).in == 6);
+    CHECK(a.critic(0).layer_shape(0).in == 6 + 3 + 2);  // MT-SAC critics: one-hot appended
+  }
+  {
+    paco::Agent a(small_config("paco-output-only"));
+    CHECK(kinds(a.actor()) == std::vector<K>{K::shared, K::shared, K::compositional});
+    CHECK(kinds(a.target(1)) == std::vector<K>{K::shared, K::shared, K::compositional});
+  }
+  {
+    paco::Agent a(small_config("mh-sac"));
+    CHECK(kinds(a.critic(1)) == std::vector<K>{K::shared, K::shared, K::per_task});
+    CHECK_FALSE(a.has_w());
+  }
+  {
+    // separate w: the critics' w only learns from the critic loss, the actor's from the actor loss
+    paco::Config c = small_config("paco");
+    c.separate_w = true;
+    paco::Agent a(c);
+    std::vector<float> wa0 = flat(a.w_actor(), 3 * 5), wc0 = flat(a.w_critic(), 3 * 5);
+    CHECK(wa0 != wc0);
+    a.update(random_batch(c, 50));
+    CHECK(flat(a.w_actor(), 15) != wa0);
+    CHECK(flat(a.w_critic(), 15) != wc0);
+    CHECK(a.w_target() == a.w_critic());  // live w for the targets by default
+  }
+}
+
+TEST_CASE("update refuses a batch with a non-finite value or the wrong shape") {
+  paco::Config c = small_config("paco");
+  paco::Agent a(c);
+  sac::Batch b = random_batch(c, 60);
+  b.next_obs[17] = NAN;
+  CHECK_THROWS_AS(a.update(b), util::Error);
+  sac::Batch wrong;
+  wrong.resize(c.num_tasks, c.batch_per_task + 1, c.obs_dim, c.act_dim);
+  CHECK_THROWS_AS(a.update(wrong), util::Error);
+}

@@ -248,6 +248,15 @@ const UpdateStats& Agent::update(const sac::Batch& b, const float* eps_next, con
     util::fail("update: batch is %d tasks x %d rows (obs %d, act %d), the agent needs %d x %d "
                "(obs %d, act %d)", b.num_tasks, b.rows_per_task, b.obs_dim, b.act_dim, T_, Bt_,
                obs_dim_, A_);
+  // a non-finite value in the batch would poison every shared parameter: refuse it
+  for (int r = 0; r < N_; ++r) {
+    bool ok = std::isfinite(b.reward[r]) && std::isfinite(b.terminal[r]);
+    for (int j = 0; j < obs_dim_; ++j)
+      ok = ok && std::isfinite(b.obs[(size_t)r * obs_dim_ + j]) &&
+           std::isfinite(b.next_obs[(size_t)r * obs_dim_ + j]);
+    for (int j = 0; j < A_; ++j) ok = ok && std::isfinite(b.act[(size_t)r * A_ + j]);
+    if (!ok) util::fail("update: batch row %d (task %d) has a non-finite value", r, r / Bt_);
+  }
   const auto t_start = Clock::now();
   const int* off = offset_.data();
   const float gamma = (float)cfg_.gamma;
