@@ -93,7 +93,7 @@ def sample(head, eps, A):
 
 
 def make(name, T=3, Bt=4, obs=5, A=2, H=8, layers=2, K=2, layout="ac-shared", onehot=False,
-         maskout=True, threshold=3e3, huge_task=2, seed=0):
+         maskout=True, threshold=3e3, huge_task=2, seed=0, updated_critics=False):
     gen = torch.Generator().manual_seed(seed)
     N = T * Bt
     lr_a, lr_c, lr_w, lr_al = 1e-3, 2e-3, 3e-3, 5e-3
@@ -135,7 +135,8 @@ def make(name, T=3, Bt=4, obs=5, A=2, H=8, layers=2, K=2, layout="ac-shared", on
     def put(k, t):
         rec[k] = t.detach().reshape(-1).clone()
 
-    put("shape", torch.tensor([T, Bt, obs, A, H, layers, K, int(onehot), int(maskout)], dtype=torch.float64))
+    put("shape", torch.tensor([T, Bt, obs, A, H, layers, K, int(onehot), int(maskout),
+                               int(updated_critics)], dtype=torch.float64))
     put("layout", torch.tensor([{"ac-shared": 0, "shared": 1, "multi-head": 2}[layout]], dtype=torch.float64))
     put("hyper", torch.tensor([lr_a, lr_c, lr_w, lr_al, gamma, tau, target_entropy, threshold]))
     put("actor0", actor.flat())
@@ -178,15 +179,23 @@ def make(name, T=3, Bt=4, obs=5, A=2, H=8, layers=2, K=2, layout="ac-shared", on
     put("q_mean_task", torch.stack([q[0][t * Bt:(t + 1) * Bt].mean() for t in range(T)]))
     put("J", J)
     put("masked", masked.double())
-    with torch.no_grad():
-        for i, c in enumerate(critics):
-            put(f"critic{i}_grad", c.flat_grad())
-            for p in c.params():
-                m, v = torch.zeros_like(p), torch.zeros_like(p)
-                adam(p, p.grad, m, v, 1, lr_c)
-                p.grad = None
-                p.requires_grad_(False)
-    # ---- actor step: critics (updated) are constants, gradient reaches the action only
+    def step_critics():
+        with torch.no_grad():
+            for c in critics:
+                for p in c.params():
+                    m, v = torch.zeros_like(p), torch.zeros_like(p)
+                    adam(p, p.grad, m, v, 1, lr_c)
+                    p.grad = None
+                    p.requires_grad_(False)
+
+    for i, c in enumerate(critics):
+        put(f"critic{i}_grad", c.flat_grad())
+    for c in critics:  # the actor step must not leave gradients on the critics
+        for p in c.params():
+            p.requires_grad_(False)
+    if updated_critics:  # the peer's ordering: critics step before the actor reads them
+        step_critics()
+    # ---- actor step: critics are constants, gradient reaches the action only
     for p in actor.params():
         p.requires_grad_(True)
     head = actor.forward(ain(o), w, Bt)
@@ -199,6 +208,8 @@ def make(name, T=3, Bt=4, obs=5, A=2, H=8, layers=2, K=2, layout="ac-shared", on
     La.backward()
     put("actor_loss_task", torch.stack([act_row[t * Bt:(t + 1) * Bt].mean() for t in range(T)]))
     put("entropy_task", torch.stack([-logp1[t * Bt:(t + 1) * Bt].mean() for t in range(T)]))
+    if not updated_critics:  # single snapshot: the critics step after the actor read them
+        step_critics()
     with torch.no_grad():
         put("actor_grad", actor.flat_grad())
         for p in actor.params():
@@ -247,6 +258,7 @@ def make(name, T=3, Bt=4, obs=5, A=2, H=8, layers=2, K=2, layout="ac-shared", on
 if __name__ == "__main__":
     make("update_paco")                                            # PaCo, task 2 masked out
     make("update_paco_nomask", maskout=False, seed=1)              # PaCo-Vanilla, nothing masked
+    make("update_paco_updated_critics", seed=4, updated_critics=True)  # the peer's step order
     make("update_mtsac", layout="shared", K=1, onehot=True, maskout=False, huge_task=None, seed=2)
     make("update_mhsac", layout="multi-head", K=3, onehot=True, maskout=False, huge_task=None, seed=3)
     sys.exit(0)

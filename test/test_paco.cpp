@@ -65,6 +65,7 @@ paco::Config fixture_config(const Fixture& fx) {
   c.K = (int)s[6];
   c.append_task_id = s[7] != 0;
   c.maskout = s[8] != 0;
+  c.actor_sees_updated_critics = s[9] != 0;
   c.reset = false;
   const int layout = (int)at(fx, "layout")[0];
   c.layout = layout == 0 ? "ac-shared" : layout == 1 ? "shared" : "multi-head";
@@ -245,6 +246,9 @@ TEST_CASE("update matches the PyTorch reference: PaCo with a masked-out task") {
 }
 TEST_CASE("update matches the PyTorch reference: PaCo-Vanilla (no maskout)") {
   check_fixture("update_paco_nomask");
+}
+TEST_CASE("update matches the PyTorch reference: PaCo, actor reads the updated critics") {
+  check_fixture("update_paco_updated_critics");
 }
 TEST_CASE("update matches the PyTorch reference: MT-SAC (K = 1, one-hot input)") {
   check_fixture("update_mtsac");
@@ -440,7 +444,11 @@ TEST_CASE("maskout: an exploding task changes neither Phi nor other tasks' w/alp
     } else {
       CHECK_FALSE(same_phi(x, y));
       CHECK(x.critic0 != y.critic0);
-      CHECK(x.actor != y.actor);
+      // the actor read the critics' common snapshot in this update; the next update's actor
+      // step reads critics that the huge rows have changed
+      a1.update(warm);
+      a2.update(warm);
+      CHECK(snap(a1).actor != snap(a2).actor);
     }
   }
 }

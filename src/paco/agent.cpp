@@ -341,18 +341,19 @@ const UpdateStats& Agent::update(const sac::Batch& b, const float* eps_next, con
     g.accumulate = false;
     g.dw = critic_[i].uses_w() ? dwc : nullptr;
     critic_[i].backward(off, x_critic_.data(), dq_[i].data(), wc, g);
-    critic_opt_[i].step(critic_[i].params(), critic_[i].grads());
+    if (cfg_.actor_sees_updated_critics)
+      critic_opt_[i].step(critic_[i].params(), critic_[i].grads());
   }
   times_.critic = ms_since(t0);
 
-  // ---- actor step: gradient through the (updated) critics into the action only
+  // ---- actor step: gradient through the critics into the action only
   t0 = Clock::now();
   actor_.forward(off, x_obs_.data());
   nn::tanh_gaussian_sample(head_cfg_, N_, actor_.output(), eps_cur_.data(), a_.data(),
                            logp_.data());
   build_critic_input(b.obs.data(), a_.data(), off, x_critic_.data());
   for (int i = 0; i < 2; ++i) {
-    critic_[i].compose(wc);
+    if (cfg_.actor_sees_updated_critics) critic_[i].compose(wc);
     critic_[i].forward(off, x_critic_.data());
     std::memcpy(q_[i].data(), critic_[i].output(), sizeof(float) * N_);
   }
@@ -380,6 +381,9 @@ const UpdateStats& Agent::update(const sac::Batch& b, const float* eps_next, con
     for (int r = 0; r < N_; ++r)
       for (int j = 0; j < A_; ++j) da_[r * A_ + j] += dx_critic_[(size_t)r * critic_in_ + a_col + j];
   }
+  // single-snapshot ordering: the critics step only now that the actor has read them
+  if (!cfg_.actor_sees_updated_critics)
+    for (int i = 0; i < 2; ++i) critic_opt_[i].step(critic_[i].params(), critic_[i].grads());
   // through the tanh-Gaussian head and the actor
   nn::tanh_gaussian_backward(head_cfg_, N_, actor_.output(), eps_cur_.data(), da_.data(),
                              dlogp_.data(), dhead_.data());

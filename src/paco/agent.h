@@ -23,9 +23,14 @@
 //  * a masked task contributes nothing: its rows get zero weight in the critic and actor losses
 //    (they still count in the 1/N batch-mean denominator, as the reference), its w row and its
 //    alpha take no Adam step (their moments stay as they were).
+//  * parameter snapshot: by default every loss of an update reads the same parameters, as the
+//    reference's single combined loss does (the critics take their Adam step after the actor step
+//    has read them; this also saves re-composing both critics). actor_sees_updated_critics = true
+//    gives the ordering of the PyTorch peer / mtrl: critic step first, the actor reads the
+//    updated critics.
 //  * losses optimised (N rows, m_r = 0 for rows of masked tasks, 1 otherwise):
 //      critic: 1/N sum_r m_r [(q1 - y)^2 + (q2 - y)^2],  y = r + gamma (1 - term)(min q' - alpha log pi')
-//      actor:  1/N sum_r m_r [alpha_tau log pi(a|s) - min(q1, q2)(s, a)]  (critics after their step)
+//      actor:  1/N sum_r m_r [alpha_tau log pi(a|s) - min(q1, q2)(s, a)],  a ~ pi(.|s)
 //      alpha:  per task, -log alpha_tau * mean(log pi + target_entropy)
 #pragma once
 #include <cstdint>

@@ -113,6 +113,7 @@ const std::vector<std::pair<std::string, Field>>& fields() {
       PACO_DOUBLE_FIELD(alpha_lr), PACO_BOOL_FIELD(adam_tf_eps), PACO_DOUBLE_FIELD(adam_eps),
       PACO_DOUBLE_FIELD(target_entropy), PACO_DOUBLE_FIELD(log_alpha_init),
       PACO_BOOL_FIELD(log_alpha_cap), PACO_BOOL_FIELD(log_alpha_floor),
+      PACO_BOOL_FIELD(actor_sees_updated_critics),
       PACO_DOUBLE_FIELD(log_std_min), PACO_DOUBLE_FIELD(log_std_max),
       PACO_INT_FIELD(replay_capacity), PACO_INT_FIELD(seed),
   };

@@ -54,6 +54,7 @@ struct Config {
   double log_alpha_init = 0.0;
   bool log_alpha_cap = false;    // clamp log alpha <= 0 after each step (reference)
   bool log_alpha_floor = false;  // read alpha as exp(max(log alpha, -10)) (reference)
+  bool actor_sees_updated_critics = false;  // false: one parameter snapshot per update (reference)
   double log_std_min = -10.0;    // the policy log-std is clipped to [min, max]
   double log_std_max = 2.0;
 
