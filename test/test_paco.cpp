@@ -312,7 +312,8 @@ TEST_CASE("identical init: every task's net is the same up to the scalar sum_k w
   std::vector<float> obs(T * c.obs_dim);
   util::Rng r = util::Rng::stream(3, "obs");
   for (int i = 0; i < c.obs_dim; ++i) obs[i] = (float)r.normal();
-  for (int t = 1; t < T; ++t) std::copy(obs.begin(), obs.begin() + c.obs_dim, obs.begin() + t * c.obs_dim);
+  for (int t = 1; t < T; ++t)
+    std::copy(obs.begin(), obs.begin() + c.obs_dim, obs.begin() + t * c.obs_dim);
   float* w = ag.w_actor();
   for (int t = 0; t < T; ++t) {
     double s = 0;
@@ -322,7 +323,8 @@ TEST_CASE("identical init: every task's net is the same up to the scalar sum_k w
   ag.invalidate();
   auto act = mode_actions(ag, obs);
   for (int t = 1; t < T; ++t)
-    for (int j = 0; j < c.act_dim; ++j) CHECK(act[t * c.act_dim + j] == doctest::Approx(act[j]).epsilon(1e-5));
+    for (int j = 0; j < c.act_dim; ++j)
+      CHECK(act[t * c.act_dim + j] == doctest::Approx(act[j]).epsilon(1e-5));
   // a different scalar for task 1 gives a different net
   for (int k = 0; k < K; ++k) w[1 * K + k] *= 2.0f;
   ag.invalidate();
@@ -387,10 +389,13 @@ TEST_CASE("one-hot w with K = T equals T independent nets (single-task SAC)") {
       const auto& s = n1.layer_shape(l);
       for (int t = 0; t < T; ++t) {
         const size_t ws = (size_t)s.in * s.out;
-        const bool same = std::memcmp(n1.layer_phi(l) + t * ws, n2.layer_phi(l) + t * ws, ws * 4) == 0 &&
-                          std::memcmp(n1.layer_phib(l) + t * s.out, n2.layer_phib(l) + t * s.out, s.out * 4) == 0;
-        if (t == 1) differing_own += !same;
-        else differing_other += !same;
+        const bool same =
+            std::memcmp(n1.layer_phi(l) + t * ws, n2.layer_phi(l) + t * ws, ws * 4) == 0 &&
+            std::memcmp(n1.layer_phib(l) + t * s.out, n2.layer_phib(l) + t * s.out, s.out * 4) == 0;
+        if (t == 1)
+          differing_own += !same;
+        else
+          differing_other += !same;
       }
     }
   };
@@ -405,7 +410,9 @@ TEST_CASE("one-hot w with K = T equals T independent nets (single-task SAC)") {
 
 // ---- loss maskout and w-reset
 
-TEST_CASE("maskout: an exploding task changes neither Phi nor other tasks' w/alpha; without it, it does") {
+TEST_CASE(
+    "maskout: an exploding task changes neither Phi nor other tasks' w/alpha; without it, it "
+    "does") {
   for (bool maskout : {true, false}) {
     INFO("maskout " << maskout);
     paco::Config c = small_config(maskout ? "paco-maskout" : "paco-vanilla");
@@ -510,7 +517,9 @@ TEST_CASE("reset: pure function puts w_eta in the convex hull of the healthy tas
   CHECK(e[1] == 1);
 }
 
-TEST_CASE("reset in the agent: only w_eta changes compared to maskout alone; all-exploded resets nothing") {
+TEST_CASE(
+    "reset in the agent: only w_eta changes compared to maskout alone; all-exploded resets "
+    "nothing") {
   paco::Config cm = small_config("paco-maskout"), cr = small_config("paco");
   sac::Batch b = random_batch(cm, 9);
   for (int r = 1 * cm.batch_per_task; r < 2 * cm.batch_per_task; ++r) b.reward[r] = 1e4f;
@@ -524,7 +533,8 @@ TEST_CASE("reset in the agent: only w_eta changes compared to maskout alone; all
   CHECK(same_phi(x, y));
   CHECK(x.log_alpha == y.log_alpha);
   const int K = am.w_cols();
-  for (int t : {0, 2}) CHECK(std::equal(x.w.begin() + t * K, x.w.begin() + (t + 1) * K, y.w.begin() + t * K));
+  for (int t : {0, 2})
+    CHECK(std::equal(x.w.begin() + t * K, x.w.begin() + (t + 1) * K, y.w.begin() + t * K));
   CHECK_FALSE(std::equal(x.w.begin() + K, x.w.begin() + 2 * K, y.w.begin() + K));
   for (int k = 0; k < K; ++k) {  // in the hull of tasks 0 and 2 (a segment)
     const double lo = std::min(y.w[k], y.w[2 * K + k]), hi = std::max(y.w[k], y.w[2 * K + k]);
@@ -687,8 +697,10 @@ TEST_CASE("learning: PaCo and MT-SAC find each task's optimal action of a contex
     for (int it = 0; it < 1000; ++it) {
       // collect one transition per task with the current stochastic policy (uniform at first)
       for (auto& x : o) x = (float)env.uniform(-1, 1);
-      if (it < 100) for (auto& x : a) x = (float)env.uniform(-1, 1);
-      else ag.act(o.data(), off.data(), false, &noise, a.data());
+      if (it < 100)
+        for (auto& x : a) x = (float)env.uniform(-1, 1);
+      else
+        ag.act(o.data(), off.data(), false, &noise, a.data());
       for (int t = 0; t < c.num_tasks; ++t) {
         const float d0 = a[t * 2] - opt[t][0], d1 = a[t * 2 + 1] - opt[t][1];
         rp.add(t, &o[t * c.obs_dim], &a[t * 2], -(d0 * d0 + d1 * d1), &o[t * c.obs_dim], true);
@@ -747,6 +759,8 @@ TEST_CASE("config: presets, key=value round trip and validation errors") {
   // bad keys / values / combinations are one-line errors
   CHECK_THROWS_AS(paco::set_value(&d, "no_such_key", "1"), util::Error);
   CHECK_THROWS_AS(paco::set_value(&d, "K", "five"), util::Error);
+  CHECK_THROWS_AS(paco::set_value(&d, "hidden", "99999999999"), util::Error);
+  CHECK_THROWS_AS(paco::set_value(&d, "seed", "-1"), util::Error);
   CHECK_THROWS_AS(paco::set_value(&d, "gamma", "nan"), util::Error);
   CHECK_THROWS_AS(paco::set_value(&d, "maskout", "yes"), util::Error);
   paco::Config e;

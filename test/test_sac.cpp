@@ -173,7 +173,8 @@ TEST_CASE("losses: critic TD loss gradient matches finite differences, masked ro
   CHECK(dq0[6] == 0.f);
   // per-task statistic: mean of the unmasked term (masked tasks still report their loss)
   double c2 = 0;
-  for (int r = 5; r < 8; ++r) c2 += (q0[r] - y[r]) * (q0[r] - y[r]) + (q1[r] - y[r]) * (q1[r] - y[r]);
+  for (int r = 5; r < 8; ++r)
+    c2 += (q0[r] - y[r]) * (q0[r] - y[r]) + (q1[r] - y[r]) * (q1[r] - y[r]);
   CHECK(tl[2] == doctest::Approx(c2 / 3).epsilon(1e-5));
   // an infinite target on a masked row never leaks a NaN gradient
   y[6] = INFINITY;
@@ -227,7 +228,8 @@ TEST_CASE("losses: alpha loss gradient and TD target") {
     p[t] += h;
     m[t] -= h;
     const double fd = (sac::alpha_loss(kT, kOff, lp.data(), p.data(), -2.f, gg.data()) -
-                       sac::alpha_loss(kT, kOff, lp.data(), m.data(), -2.f, gg.data())) / (2 * h);
+                       sac::alpha_loss(kT, kOff, lp.data(), m.data(), -2.f, gg.data())) /
+                      (2 * h);
     CHECK(g[t] == doctest::Approx(fd).epsilon(1e-3));
   }
   // task 2: entropy -mean log pi = -0.5 is above the target -2 -> alpha must shrink (g > 0);
@@ -239,8 +241,8 @@ TEST_CASE("losses: alpha loss gradient and TD target") {
   std::vector<float> rew(kN, 1.f), term(kN, 0.f), tq0(kN, 5.f), tq1(kN, 4.f), y(kN);
   const float alpha[kT] = {0.5f, 1.f, 2.f};
   term[1] = 1.f;
-  sac::td_target(kT, kOff, rew.data(), term.data(), tq0.data(), tq1.data(), lp.data(), alpha,
-                 0.9f, y.data());
+  sac::td_target(kT, kOff, rew.data(), term.data(), tq0.data(), tq1.data(), lp.data(), alpha, 0.9f,
+                 y.data());
   CHECK(y[1] == 1.f);
   CHECK(y[0] == doctest::Approx(1.f + 0.9f * (4.f - 0.5f * lp[0])));
   CHECK(y[6] == doctest::Approx(1.f + 0.9f * (4.f - 2.f * lp[6])));

@@ -8,13 +8,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cxxopts.hpp>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <cxxopts.hpp>
 
 #include "app/commands.h"
 #include "nn/bench.h"
@@ -86,7 +85,8 @@ Result run_one(const std::string& preset, int threads, int updates, int warmup, 
   for (int i = 0; i < updates; ++i) {
     const auto s0 = std::chrono::steady_clock::now();
     replay.sample(&batch);
-    sample_sum += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - s0).count();
+    sample_sum +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - s0).count();
     agent.update(batch);
     const paco::PhaseTimes& p = agent.last_phase_times();
     sum.compose += p.compose;
@@ -139,8 +139,10 @@ int bench_update(int argc, char** argv) {
   cxxopts::Options opts("paco_mt10 bench update",
                         "updates/s of the PaCo-SAC update on the paper's MT10 shapes");
   opts.add_options()("json", "write the results as JSON to FILE", cxxopts::value<std::string>())(
-      "presets", "comma-separated presets", cxxopts::value<std::string>()->default_value("paco,mt-sac"))(
-      "threads", "comma-separated OpenMP thread counts", cxxopts::value<std::string>()->default_value("1,2"))(
+      "presets", "comma-separated presets",
+      cxxopts::value<std::string>()->default_value("paco,mt-sac"))(
+      "threads", "comma-separated OpenMP thread counts",
+      cxxopts::value<std::string>()->default_value("1,2"))(
       "updates", "timed updates per configuration", cxxopts::value<int>()->default_value("30"))(
       "warmup", "untimed updates first", cxxopts::value<int>()->default_value("3"))(
       "seed", "seed", cxxopts::value<uint64_t>()->default_value("1"))("h,help", "this help");
@@ -173,8 +175,10 @@ int bench_update(int argc, char** argv) {
     paco::apply_preset(p, &probe);  // unknown names fail before any timing
   }
 
-  std::printf("# bench update: %d timed updates (+%d warm-up) per configuration; batch 10 x 128, "
-              "3 x 400 hidden; numbers are noisy on a shared machine\n", updates, warmup);
+  std::printf(
+      "# bench update: %d timed updates (+%d warm-up) per configuration; batch 10 x 128, "
+      "3 x 400 hidden; numbers are noisy on a shared machine\n",
+      updates, warmup);
   std::printf("%-16s %3s %9s %8s %8s %9s %9s %8s | %7s %7s %7s %6s %6s %6s %6s\n", "preset", "thr",
               "upd/s", "ms/upd", "GFLOP/u", "GFLOP/s", "probe", "rss_MB", "compose", "critic",
               "actor", "alpha", "target", "reset", "sample");
@@ -183,10 +187,12 @@ int bench_update(int argc, char** argv) {
   for (const auto& p : presets)
     for (int t : threads) {
       const Result r = run_one(p, t, updates, warmup, a["seed"].as<uint64_t>());
-      std::printf("%-16s %3d %9.2f %8.2f %8.3f %9.1f %9.1f %8.0f | %7.2f %7.2f %7.2f %6.3f %6.2f "
-                  "%6.3f %6.2f\n", r.preset.c_str(), r.threads, r.updates_per_s, r.ms_per_update,
-                  r.gemm_gflop, r.achieved, r.probe, r.rss, r.phases.compose, r.phases.critic,
-                  r.phases.actor, r.phases.alpha, r.phases.target, r.phases.reset, r.sample_ms);
+      std::printf(
+          "%-16s %3d %9.2f %8.2f %8.3f %9.1f %9.1f %8.0f | %7.2f %7.2f %7.2f %6.3f %6.2f "
+          "%6.3f %6.2f\n",
+          r.preset.c_str(), r.threads, r.updates_per_s, r.ms_per_update, r.gemm_gflop, r.achieved,
+          r.probe, r.rss, r.phases.compose, r.phases.critic, r.phases.actor, r.phases.alpha,
+          r.phases.target, r.phases.reset, r.sample_ms);
       std::fflush(stdout);
       nlohmann::json j;
       j["preset"] = r.preset;

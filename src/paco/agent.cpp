@@ -50,7 +50,8 @@ void put(std::ostream& out, const void* p, size_t n) {
 }
 void get(std::istream& in, void* p, size_t n) {
   in.read(static_cast<char*>(p), (std::streamsize)n);
-  if ((size_t)in.gcount() != n) util::fail("agent load: stream ended early (truncated checkpoint?)");
+  if ((size_t)in.gcount() != n)
+    util::fail("agent load: stream ended early (truncated checkpoint?)");
 }
 void put_floats(std::ostream& out, const char* tag, const float* p, size_t n) {
   char t[8] = {0};
@@ -69,8 +70,9 @@ void get_floats(std::istream& in, const char* tag, float* p, size_t n) {
   if (std::memcmp(t, want, 8) != 0)
     util::fail("agent load: expected section '%.8s', found '%.8s'", want, t);
   if (cnt != n)
-    util::fail("agent load: section '%.8s' has %llu values, this agent needs %llu (config mismatch)",
-               want, (unsigned long long)cnt, (unsigned long long)n);
+    util::fail(
+        "agent load: section '%.8s' has %llu values, this agent needs %llu (config mismatch)", want,
+        (unsigned long long)cnt, (unsigned long long)n);
   get(in, p, n * sizeof(float));
 }
 void put_adam(std::ostream& out, const char* tag, const nn::Adam& a) {
@@ -245,9 +247,10 @@ void Agent::act(const float* obs, const int* offset, bool deterministic, util::R
 
 const UpdateStats& Agent::update(const sac::Batch& b, const float* eps_next, const float* eps_cur) {
   if (b.num_tasks != T_ || b.rows_per_task != Bt_ || b.obs_dim != obs_dim_ || b.act_dim != A_)
-    util::fail("update: batch is %d tasks x %d rows (obs %d, act %d), the agent needs %d x %d "
-               "(obs %d, act %d)", b.num_tasks, b.rows_per_task, b.obs_dim, b.act_dim, T_, Bt_,
-               obs_dim_, A_);
+    util::fail(
+        "update: batch is %d tasks x %d rows (obs %d, act %d), the agent needs %d x %d "
+        "(obs %d, act %d)",
+        b.num_tasks, b.rows_per_task, b.obs_dim, b.act_dim, T_, Bt_, obs_dim_, A_);
   // a non-finite value in the batch would poison every shared parameter: refuse it
   for (int r = 0; r < N_; ++r) {
     bool ok = std::isfinite(b.reward[r]) && std::isfinite(b.terminal[r]);
@@ -328,13 +331,13 @@ const UpdateStats& Agent::update(const sac::Batch& b, const float* eps_next, con
     for (int r = off[t]; r < off[t + 1]; ++r) row_mask_[r] = masked ? 0.f : 1.f;
   }
   // critic loss and its gradient wrt q0, q1
-  sac::critic_loss(T_, off, q_[0].data(), q_[1].data(), y_.data(), row_mask_.data(),
-                   dq_[0].data(), dq_[1].data(), task_tmp_.data());
+  sac::critic_loss(T_, off, q_[0].data(), q_[1].data(), y_.data(), row_mask_.data(), dq_[0].data(),
+                   dq_[1].data(), task_tmp_.data());
   for (int t = 0; t < T_; ++t) stats_.task[t].critic_loss = task_tmp_[t];
   std::fill(dw_actor_.begin(), dw_actor_.end(), 0.f);
   std::fill(dw_critic_.begin(), dw_critic_.end(), 0.f);
-  float* dwc = cfg_.learn_w && K_w_ > 0 ? (separate() ? dw_critic_.data() : dw_actor_.data())
-                                        : nullptr;
+  float* dwc =
+      cfg_.learn_w && K_w_ > 0 ? (separate() ? dw_critic_.data() : dw_actor_.data()) : nullptr;
   for (int i = 0; i < 2; ++i) {
     nn::MlpGrads g;
     g.params = true;
@@ -379,7 +382,8 @@ const UpdateStats& Agent::update(const sac::Batch& b, const float* eps_next, con
     g.dx = dx_critic_.data();
     critic_[i].backward(off, x_critic_.data(), dq_[i].data(), wc, g);
     for (int r = 0; r < N_; ++r)
-      for (int j = 0; j < A_; ++j) da_[r * A_ + j] += dx_critic_[(size_t)r * critic_in_ + a_col + j];
+      for (int j = 0; j < A_; ++j)
+        da_[r * A_ + j] += dx_critic_[(size_t)r * critic_in_ + a_col + j];
   }
   // single-snapshot ordering: the critics step only now that the actor has read them
   if (!cfg_.actor_sees_updated_critics)
@@ -438,8 +442,8 @@ const UpdateStats& Agent::update(const sac::Batch& b, const float* eps_next, con
     const ResetBeta kind = parse_reset_beta(cfg_.reset_beta.c_str());
     util::Rng same = reset_rng_;  // separate_w: the critics' w uses the same beta draws
     ro = reset_extreme_w(wa, T_, K_w_, extreme_.data(), kind, &reset_rng_, beta_.data());
-    if (separate()) reset_extreme_w(w_critic_.data(), T_, K_w_, extreme_.data(), kind, &same,
-                                    beta_.data());
+    if (separate())
+      reset_extreme_w(w_critic_.data(), T_, K_w_, extreme_.data(), kind, &same, beta_.data());
     if (ro.num_reset > 0) {
       for (int t = 0; t < T_; ++t) {
         if (!extreme_[t]) continue;
@@ -514,10 +518,12 @@ void Agent::load(std::istream& in) {
   if (magic != kAgentMagic) util::fail("agent load: not an agent section (bad magic)");
   int32_t shape[4];
   get(in, shape, sizeof(shape));
-  if (shape[0] != T_ || shape[1] != Bt_ || shape[2] != K_w_ || shape[3] != (int32_t)actor_.num_params())
-    util::fail("agent load: saved agent has tasks=%d batch_per_task=%d K=%d actor params=%d, this "
-               "config has %d/%d/%d/%d", shape[0], shape[1], shape[2], shape[3], T_, Bt_, K_w_,
-               (int)actor_.num_params());
+  if (shape[0] != T_ || shape[1] != Bt_ || shape[2] != K_w_ ||
+      shape[3] != (int32_t)actor_.num_params())
+    util::fail(
+        "agent load: saved agent has tasks=%d batch_per_task=%d K=%d actor params=%d, this "
+        "config has %d/%d/%d/%d",
+        shape[0], shape[1], shape[2], shape[3], T_, Bt_, K_w_, (int)actor_.num_params());
   get(in, &updates_, sizeof(updates_));
   get_floats(in, "actor", actor_.params(), actor_.num_params());
   get_adam(in, "actoradm", &actor_opt_);

@@ -1,6 +1,6 @@
-// The PaCo-SAC agent: twin critics with Polyak targets, a tanh-Gaussian actor, per-task temperature,
-// the compositional parameter layout (paco::Config::layout), loss maskout and w-reset. Every
-// baseline of the paper (MT-SAC, MH-SAC, single-task SAC) is a layout of the same agent.
+// The PaCo-SAC agent: twin critics with Polyak targets, a tanh-Gaussian actor, per-task
+// temperature, the compositional parameter layout (paco::Config::layout), loss maskout and w-reset.
+// Every baseline of the paper (MT-SAC, MH-SAC, single-task SAC) is a layout of the same agent.
 //
 // One update() = critic step -> actor step -> alpha step -> Polyak targets -> w-reset, on a
 // task-grouped batch, with no allocation inside (every buffer is sized at construction).
@@ -29,8 +29,8 @@
 //    gives the ordering of the PyTorch peer / mtrl: critic step first, the actor reads the
 //    updated critics.
 //  * losses optimised (N rows, m_r = 0 for rows of masked tasks, 1 otherwise):
-//      critic: 1/N sum_r m_r [(q1 - y)^2 + (q2 - y)^2],  y = r + gamma (1 - term)(min q' - alpha log pi')
-//      actor:  1/N sum_r m_r [alpha_tau log pi(a|s) - min(q1, q2)(s, a)],  a ~ pi(.|s)
+//      critic: 1/N sum_r m_r [(q1 - y)^2 + (q2 - y)^2],  y = r + gamma (1 - term)(min q' - alpha
+//      log pi') actor:  1/N sum_r m_r [alpha_tau log pi(a|s) - min(q1, q2)(s, a)],  a ~ pi(.|s)
 //      alpha:  per task, -log alpha_tau * mean(log pi + target_entropy)
 #pragma once
 #include <cstdint>
@@ -67,9 +67,9 @@ struct UpdateStats {
   int num_extreme = 0;
   int num_masked = 0;
   int num_reset = 0;
-  bool all_exploded = false;      // every task extreme: no w was reset
-  bool stop_relaunch = false;     // a baseline's task loss exceeded epsilon (CARE's detector)
-  int64_t update_index = 0;       // updates done including this one
+  bool all_exploded = false;   // every task extreme: no w was reset
+  bool stop_relaunch = false;  // a baseline's task loss exceeded epsilon (CARE's detector)
+  int64_t update_index = 0;    // updates done including this one
 };
 
 // wall time of each phase of the last update, milliseconds
@@ -112,12 +112,12 @@ class Agent {
   nn::Mlp& critic(int i) { return critic_[i]; }
   nn::Mlp& target(int i) { return target_[i]; }
   bool has_w() const { return K_w_ > 0; }
-  int w_cols() const { return K_w_; }                   // K of w (0 if no net uses w)
-  float* w_actor() { return w_actor_.data(); }          // (T, K) the actor's w
+  int w_cols() const { return K_w_; }           // K of w (0 if no net uses w)
+  float* w_actor() { return w_actor_.data(); }  // (T, K) the actor's w
   float* w_critic() { return separate() ? w_critic_.data() : w_actor_.data(); }  // (T, K)
-  float* w_target() { return cfg_.polyak_w ? w_target_.data() : w_critic(); }   // (T, K)
-  float* log_alpha() { return log_alpha_.data(); }      // (T)
-  const float* dw_actor() const { return dw_actor_.data(); }   // (T, K) last update's w grads
+  float* w_target() { return cfg_.polyak_w ? w_target_.data() : w_critic(); }    // (T, K)
+  float* log_alpha() { return log_alpha_.data(); }                               // (T)
+  const float* dw_actor() const { return dw_actor_.data(); }  // (T, K) last update's w grads
   const float* dw_critic() const { return separate() ? dw_critic_.data() : dw_actor_.data(); }
   util::Rng& update_rng() { return rng_; }
   // mark parameters as changed from outside (tests writing params or w): recompose before use
@@ -134,21 +134,21 @@ class Agent {
   int T_, Bt_, N_, A_, obs_dim_;
   int actor_in_, critic_in_;  // input widths (obs [+ one-hot]) and (actor-style input + action)
   bool actor_onehot_, critic_onehot_;
-  int K_w_ = 0;               // columns of w (0: no compositional layer anywhere)
+  int K_w_ = 0;  // columns of w (0: no compositional layer anywhere)
 
   nn::Mlp actor_, critic_[2], target_[2];
   nn::TanhGaussianConfig head_cfg_;
   nn::Adam actor_opt_, critic_opt_[2], w_actor_opt_, w_critic_opt_, alpha_opt_;
 
-  std::vector<float> w_actor_;    // (T, K) the w (shared by every net unless separate_w)
-  std::vector<float> w_critic_;   // (T, K) the critics' w (separate_w only)
-  std::vector<float> w_target_;   // (T, K) Polyak copy read by the target critics (polyak_w only)
-  std::vector<float> dw_actor_;   // (T, K) grads of w_actor_ (both losses when shared)
-  std::vector<float> dw_critic_;  // (T, K) grads of w_critic_ (separate_w only)
-  std::vector<float> log_alpha_;  // (T)
-  std::vector<float> dlog_alpha_; // (T)
-  std::vector<float> alpha_;      // (T) alpha used by this update
-  std::vector<float> task_tmp_;   // (T) per-task loss scratch
+  std::vector<float> w_actor_;     // (T, K) the w (shared by every net unless separate_w)
+  std::vector<float> w_critic_;    // (T, K) the critics' w (separate_w only)
+  std::vector<float> w_target_;    // (T, K) Polyak copy read by the target critics (polyak_w only)
+  std::vector<float> dw_actor_;    // (T, K) grads of w_actor_ (both losses when shared)
+  std::vector<float> dw_critic_;   // (T, K) grads of w_critic_ (separate_w only)
+  std::vector<float> log_alpha_;   // (T)
+  std::vector<float> dlog_alpha_;  // (T)
+  std::vector<float> alpha_;       // (T) alpha used by this update
+  std::vector<float> task_tmp_;    // (T) per-task loss scratch
 
   // workspace (all (N, ...) for the update; act uses the first B rows)
   std::vector<int> offset_;       // (T+1) row offsets of the update batch

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <functional>
 #include <map>
+#include <type_traits>
 
 #include "util/error.h"
 
@@ -26,31 +27,55 @@ const std::vector<PresetInfo>& presets() {
       {"paco-maskout", "PaCo with loss maskout only (no w-reset)",
        [](Config* c) { c->reset = false; }},
       {"paco-vanilla", "PaCo without maskout and without w-reset",
-       [](Config* c) { c->maskout = false; c->reset = false; }},
+       [](Config* c) {
+         c->maskout = false;
+         c->reset = false;
+       }},
       {"paco-k3", "PaCo with K=3", [](Config* c) { c->K = 3; }},
       {"paco-k8", "PaCo with K=8", [](Config* c) { c->K = 8; }},
       {"paco-k10-onehot", "PaCo with K=T=10 and one-hot initial w (learned)",
-       [](Config* c) { c->K = 10; c->w_init = "onehot"; }},
+       [](Config* c) {
+         c->K = 10;
+         c->w_init = "onehot";
+       }},
       {"paco-output-only", "PaCo with only the output layers of actor and critics compositional",
        [](Config* c) { c->layout = "output-only"; }},
       {"paco-actor-only", "PaCo actor, critics plain MT-SAC nets (one-hot appended)",
        [](Config* c) { c->layout = "actor-only"; }},
       {"mt-sac", "MT-SAC: K=1 shared nets, one-hot task id appended, stop-relaunch detector",
        [](Config* c) {
-         c->layout = "shared"; c->K = 1; c->w_init = "normal"; c->learn_w = false;
-         c->append_task_id = true; c->maskout = false; c->reset = false; c->stop_relaunch = true;
+         c->layout = "shared";
+         c->K = 1;
+         c->w_init = "normal";
+         c->learn_w = false;
+         c->append_task_id = true;
+         c->maskout = false;
+         c->reset = false;
+         c->stop_relaunch = true;
        }},
       {"mh-sac", "MH-SAC: shared trunk, per-task output layer (K=T one-hot w), one-hot input",
        [](Config* c) {
-         c->layout = "multi-head"; c->K = c->num_tasks; c->w_init = "onehot"; c->learn_w = false;
-         c->identical_init = false; c->append_task_id = true; c->maskout = false;
-         c->reset = false; c->stop_relaunch = true;
+         c->layout = "multi-head";
+         c->K = c->num_tasks;
+         c->w_init = "onehot";
+         c->learn_w = false;
+         c->identical_init = false;
+         c->append_task_id = true;
+         c->maskout = false;
+         c->reset = false;
+         c->stop_relaunch = true;
        }},
       {"single-task-sac", "T independent SAC nets: K=T, fixed one-hot w, independent init",
        [](Config* c) {
-         c->layout = "single-task"; c->K = c->num_tasks; c->w_init = "onehot"; c->learn_w = false;
-         c->identical_init = false; c->append_task_id = false; c->maskout = false;
-         c->reset = false; c->stop_relaunch = true;
+         c->layout = "single-task";
+         c->K = c->num_tasks;
+         c->w_init = "onehot";
+         c->learn_w = false;
+         c->identical_init = false;
+         c->append_task_id = false;
+         c->maskout = false;
+         c->reset = false;
+         c->stop_relaunch = true;
        }},
   };
   return p;
@@ -61,8 +86,8 @@ long long parse_int(const std::string& key, const std::string& v) {
   char* end = nullptr;
   errno = 0;
   long long x = std::strtoll(v.c_str(), &end, 10);
-  if (v.empty() || *end != '\0' || errno != 0) util::fail("config %s: '%s' is not an integer",
-                                                          key.c_str(), v.c_str());
+  if (v.empty() || *end != '\0' || errno != 0)
+    util::fail("config %s: '%s' is not an integer", key.c_str(), v.c_str());
   return x;
 }
 double parse_double(const std::string& key, const std::string& v) {
@@ -86,36 +111,79 @@ struct Field {
   std::function<std::string(const Config&)> get;
 };
 
-#define PACO_INT_FIELD(f) \
-  {#f, {[](Config* c, const std::string& k, const std::string& v) { c->f = (decltype(c->f))parse_int(k, v); }, \
-        [](const Config& c) { return std::to_string(c.f); }}}
-#define PACO_DOUBLE_FIELD(f) \
-  {#f, {[](Config* c, const std::string& k, const std::string& v) { c->f = parse_double(k, v); }, \
-        [](const Config& c) { return fmt_double(c.f); }}}
-#define PACO_BOOL_FIELD(f) \
-  {#f, {[](Config* c, const std::string& k, const std::string& v) { c->f = parse_bool(k, v); }, \
-        [](const Config& c) { return std::string(c.f ? "true" : "false"); }}}
-#define PACO_STRING_FIELD(f) \
-  {#f, {[](Config* c, const std::string&, const std::string& v) { c->f = v; }, \
-        [](const Config& c) { return c.f; }}}
+#define PACO_INT_FIELD(f)                                                               \
+  {                                                                                     \
+#f, {                                                                               \
+      [](Config* c, const std::string& k, const std::string& v) {                       \
+        const long long x = parse_int(k, v);                                            \
+        c->f = (decltype(c->f))x;                                                       \
+        if ((long long)c->f != x || (std::is_unsigned<decltype(c->f)>::value && x < 0)) \
+          util::fail("config %s: %s is out of range", #f, v.c_str());                   \
+      },                                                                                \
+          [](const Config& c) { return std::to_string(c.f); }                           \
+    }                                                                                   \
+  }
+#define PACO_DOUBLE_FIELD(f)                                                                    \
+  {                                                                                             \
+#f, {                                                                                       \
+      [](Config* c, const std::string& k, const std::string& v) { c->f = parse_double(k, v); }, \
+          [](const Config& c) { return fmt_double(c.f); }                                       \
+    }                                                                                           \
+  }
+#define PACO_BOOL_FIELD(f)                                                                    \
+  {                                                                                           \
+#f, {                                                                                     \
+      [](Config* c, const std::string& k, const std::string& v) { c->f = parse_bool(k, v); }, \
+          [](const Config& c) { return std::string(c.f ? "true" : "false"); }                 \
+    }                                                                                         \
+  }
+#define PACO_STRING_FIELD(f)                                                 \
+  {                                                                          \
+#f, {                                                                    \
+      [](Config* c, const std::string&, const std::string& v) { c->f = v; }, \
+          [](const Config& c) { return c.f; }                                \
+    }                                                                        \
+  }
 
 const std::vector<std::pair<std::string, Field>>& fields() {
   static const std::vector<std::pair<std::string, Field>> f = {
-      PACO_INT_FIELD(num_tasks), PACO_INT_FIELD(obs_dim), PACO_INT_FIELD(act_dim),
-      PACO_INT_FIELD(hidden), PACO_INT_FIELD(hidden_layers),
-      PACO_STRING_FIELD(layout), PACO_INT_FIELD(K), PACO_STRING_FIELD(w_init),
-      PACO_BOOL_FIELD(learn_w), PACO_BOOL_FIELD(separate_w), PACO_BOOL_FIELD(polyak_w),
-      PACO_BOOL_FIELD(identical_init), PACO_BOOL_FIELD(append_task_id),
-      PACO_BOOL_FIELD(maskout), PACO_BOOL_FIELD(reset), PACO_DOUBLE_FIELD(loss_threshold),
-      PACO_STRING_FIELD(reset_beta), PACO_BOOL_FIELD(reset_adam), PACO_BOOL_FIELD(stop_relaunch),
-      PACO_INT_FIELD(batch_per_task), PACO_DOUBLE_FIELD(gamma), PACO_DOUBLE_FIELD(tau),
-      PACO_DOUBLE_FIELD(actor_lr), PACO_DOUBLE_FIELD(critic_lr), PACO_DOUBLE_FIELD(w_lr),
-      PACO_DOUBLE_FIELD(alpha_lr), PACO_BOOL_FIELD(adam_tf_eps), PACO_DOUBLE_FIELD(adam_eps),
-      PACO_DOUBLE_FIELD(target_entropy), PACO_DOUBLE_FIELD(log_alpha_init),
-      PACO_BOOL_FIELD(log_alpha_cap), PACO_BOOL_FIELD(log_alpha_floor),
+      PACO_INT_FIELD(num_tasks),
+      PACO_INT_FIELD(obs_dim),
+      PACO_INT_FIELD(act_dim),
+      PACO_INT_FIELD(hidden),
+      PACO_INT_FIELD(hidden_layers),
+      PACO_STRING_FIELD(layout),
+      PACO_INT_FIELD(K),
+      PACO_STRING_FIELD(w_init),
+      PACO_BOOL_FIELD(learn_w),
+      PACO_BOOL_FIELD(separate_w),
+      PACO_BOOL_FIELD(polyak_w),
+      PACO_BOOL_FIELD(identical_init),
+      PACO_BOOL_FIELD(append_task_id),
+      PACO_BOOL_FIELD(maskout),
+      PACO_BOOL_FIELD(reset),
+      PACO_DOUBLE_FIELD(loss_threshold),
+      PACO_STRING_FIELD(reset_beta),
+      PACO_BOOL_FIELD(reset_adam),
+      PACO_BOOL_FIELD(stop_relaunch),
+      PACO_INT_FIELD(batch_per_task),
+      PACO_DOUBLE_FIELD(gamma),
+      PACO_DOUBLE_FIELD(tau),
+      PACO_DOUBLE_FIELD(actor_lr),
+      PACO_DOUBLE_FIELD(critic_lr),
+      PACO_DOUBLE_FIELD(w_lr),
+      PACO_DOUBLE_FIELD(alpha_lr),
+      PACO_BOOL_FIELD(adam_tf_eps),
+      PACO_DOUBLE_FIELD(adam_eps),
+      PACO_DOUBLE_FIELD(target_entropy),
+      PACO_DOUBLE_FIELD(log_alpha_init),
+      PACO_BOOL_FIELD(log_alpha_cap),
+      PACO_BOOL_FIELD(log_alpha_floor),
       PACO_BOOL_FIELD(actor_sees_updated_critics),
-      PACO_DOUBLE_FIELD(log_std_min), PACO_DOUBLE_FIELD(log_std_max),
-      PACO_INT_FIELD(replay_capacity), PACO_INT_FIELD(seed),
+      PACO_DOUBLE_FIELD(log_std_min),
+      PACO_DOUBLE_FIELD(log_std_max),
+      PACO_INT_FIELD(replay_capacity),
+      PACO_INT_FIELD(seed),
   };
   return f;
 }

@@ -24,13 +24,13 @@ struct Config {
   // "shared" (K = 1, w = 1: MT-SAC), "multi-head" (shared trunk, per-task output layer: MH-SAC),
   // "single-task" (K = T, fixed one-hot w: T independent nets)
   std::string layout = "ac-shared";
-  int K = 5;                    // parameter sets per compositional layer
+  int K = 5;                      // parameter sets per compositional layer
   std::string w_init = "normal";  // "normal" N(0,1) (reference), "onehot" (needs K == T)
-  bool learn_w = true;          // false: w stays at its init (single-task SAC, MH-SAC)
-  bool separate_w = false;      // true: actor and critics each own a w (default: one shared w)
-  bool polyak_w = false;        // true: target critics read a Polyak copy of w (default: live w)
-  bool identical_init = true;   // the K sets of every layer start as copies of one init
-  bool append_task_id = false;  // one-hot task id appended to the network inputs (MT-SAC)
+  bool learn_w = true;            // false: w stays at its init (single-task SAC, MH-SAC)
+  bool separate_w = false;        // true: actor and critics each own a w (default: one shared w)
+  bool polyak_w = false;          // true: target critics read a Polyak copy of w (default: live w)
+  bool identical_init = true;     // the K sets of every layer start as copies of one init
+  bool append_task_id = false;    // one-hot task id appended to the network inputs (MT-SAC)
 
   // stability: loss maskout, w-reset, CARE's stop-relaunch detector
   bool maskout = true;
@@ -52,10 +52,10 @@ struct Config {
   double adam_eps = 1e-8;        // 1e-7 with the TF-style variant in the reference
   double target_entropy = -4.0;  // -|A|; the reference ALF default is 4 ln 0.2 = -6.44
   double log_alpha_init = 0.0;
-  bool log_alpha_cap = false;    // clamp log alpha <= 0 after each step (reference)
-  bool log_alpha_floor = false;  // read alpha as exp(max(log alpha, -10)) (reference)
+  bool log_alpha_cap = false;               // clamp log alpha <= 0 after each step (reference)
+  bool log_alpha_floor = false;             // read alpha as exp(max(log alpha, -10)) (reference)
   bool actor_sees_updated_critics = false;  // false: one parameter snapshot per update (reference)
-  double log_std_min = -10.0;    // the policy log-std is clipped to [min, max]
+  double log_std_min = -10.0;               // the policy log-std is clipped to [min, max]
   double log_std_max = 2.0;
 
   // replay

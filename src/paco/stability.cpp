@@ -24,8 +24,8 @@ int mark_extreme(const float* loss, int num_tasks, double threshold, uint8_t* ex
   return n;
 }
 
-ResetOutcome reset_extreme_w(float* w, int num_tasks, int K, const uint8_t* extreme,
-                             ResetBeta kind, util::Rng* rng, double* beta) {
+ResetOutcome reset_extreme_w(float* w, int num_tasks, int K, const uint8_t* extreme, ResetBeta kind,
+                             util::Rng* rng, double* beta) {
   ResetOutcome out;
   int healthy = 0, bad = 0;
   for (int t = 0; t < num_tasks; ++t) (extreme[t] ? bad : healthy)++;

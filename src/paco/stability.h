@@ -1,4 +1,4 @@
-// Loss maskout and w-reset as pure functions (paper §4.2; reference facts in paco_reference.md §2).
+// Loss maskout and w-reset as pure functions (paper §4.2; reference facts: paco_reference.md §2).
 // A task whose per-task loss J_tau exceeds epsilon (or is not finite) is "extreme": its samples are
 // left out of that update, and after the update w-reset moves its w into the convex hull of the
 // healthy tasks' w.
@@ -29,7 +29,7 @@ struct ResetOutcome {
 // w-reset: each extreme task eta gets w_eta = sum_j beta_j w_j over the healthy tasks j, with its
 // own beta draw (task order, one rng stream). Healthy rows of w are never written.
 // w: (T, K) row-major; beta_scratch: (T) workspace, so nothing is allocated.
-ResetOutcome reset_extreme_w(float* w, int num_tasks, int K, const uint8_t* extreme,
-                             ResetBeta kind, util::Rng* rng, double* beta_scratch);
+ResetOutcome reset_extreme_w(float* w, int num_tasks, int K, const uint8_t* extreme, ResetBeta kind,
+                             util::Rng* rng, double* beta_scratch);
 
 }  // namespace paco

@@ -23,8 +23,8 @@ double actor_loss(int T, const int* offset, const float* q0, const float* q1, co
                   const float* alpha, const float* mask, float* dq0, float* dq1, float* dlogp,
                   float* task_loss);
 
-// per task: L_t = -log_alpha_t (mean_t log pi + target_entropy); dlog_alpha (T) = dL_t/dlog_alpha_t;
-// returns sum_t L_t
+// per task: L_t = -log_alpha_t (mean_t log pi + target_entropy); dlog_alpha (T) =
+// dL_t/dlog_alpha_t; returns sum_t L_t
 double alpha_loss(int T, const int* offset, const float* logp, const float* log_alpha,
                   float target_entropy, float* dlog_alpha);
 

@@ -15,7 +15,8 @@ void write_raw(std::ostream& out, const void* p, size_t n) {
 }
 void read_raw(std::istream& in, void* p, size_t n) {
   in.read(static_cast<char*>(p), (std::streamsize)n);
-  if ((size_t)in.gcount() != n) util::fail("replay load: stream ended early (truncated checkpoint?)");
+  if ((size_t)in.gcount() != n)
+    util::fail("replay load: stream ended early (truncated checkpoint?)");
 }
 }  // namespace
 
@@ -110,9 +111,10 @@ void Replay::load(std::istream& in) {
   read_raw(in, hdr, sizeof(hdr));
   read_raw(in, &cap, sizeof(cap));
   if (hdr[0] != num_tasks_ || hdr[1] != obs_dim_ || hdr[2] != act_dim_ || cap != cap_)
-    util::fail("replay load: saved shape tasks=%d obs=%d act=%d cap=%lld does not match "
-               "tasks=%d obs=%d act=%d cap=%lld", hdr[0], hdr[1], hdr[2], (long long)cap,
-               num_tasks_, obs_dim_, act_dim_, (long long)cap_);
+    util::fail(
+        "replay load: saved shape tasks=%d obs=%d act=%d cap=%lld does not match "
+        "tasks=%d obs=%d act=%d cap=%lld",
+        hdr[0], hdr[1], hdr[2], (long long)cap, num_tasks_, obs_dim_, act_dim_, (long long)cap_);
   std::vector<int64_t> size(num_tasks_), cursor(num_tasks_);
   read_raw(in, size.data(), sizeof(int64_t) * num_tasks_);
   read_raw(in, cursor.data(), sizeof(int64_t) * num_tasks_);

@@ -55,7 +55,9 @@ class Replay {
 
  private:
   int row_floats() const { return 2 * obs_dim_ + act_dim_ + 2; }  // obs, act, r, next_obs, term
-  float* row(int task, int64_t slot) { return data_.get() + ((int64_t)task * cap_ + slot) * row_floats(); }
+  float* row(int task, int64_t slot) {
+    return data_.get() + ((int64_t)task * cap_ + slot) * row_floats();
+  }
   const float* row(int task, int64_t slot) const {
     return data_.get() + ((int64_t)task * cap_ + slot) * row_floats();
   }
