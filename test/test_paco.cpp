@@ -7,7 +7,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <new>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -19,6 +21,19 @@
 #include "paco/stability.h"
 #include "sac/replay.h"
 #include "util/error.h"
+
+// count operator new calls, to check that update() and act() allocate nothing (the replacement
+// pairs malloc/free on purpose)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+static long g_news = 0;
+void* operator new(std::size_t n) {
+  ++g_news;
+  void* p = std::malloc(n ? n : 1);
+  if (!p) throw std::bad_alloc();
+  return p;
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 
@@ -821,4 +836,28 @@ TEST_CASE("update refuses a batch with a non-finite value or the wrong shape") {
   sac::Batch wrong;
   wrong.resize(c.num_tasks, c.batch_per_task + 1, c.obs_dim, c.act_dim);
   CHECK_THROWS_AS(a.update(wrong), util::Error);
+}
+
+TEST_CASE("update() and act() allocate nothing after construction") {
+  for (const char* preset : {"paco", "mt-sac", "single-task-sac"}) {
+    INFO(preset);
+    paco::Config c = small_config(preset);
+    if (std::string(preset) == "paco") c.polyak_w = c.separate_w = true;
+    const long at_start = g_news;
+    paco::Agent a(c);
+    CHECK(g_news > at_start);  // the counter sees the constructor's allocations
+    sac::Batch b = random_batch(c, 70), hot = b;
+    for (int r = 0; r < c.batch_per_task; ++r) hot.reward[r] = 1e5f;  // maskout + reset path
+    std::vector<float> obs(c.num_tasks * c.obs_dim, 0.1f), act(c.num_tasks * c.act_dim);
+    std::vector<int> off = {0, 1, 2, 3};
+    util::Rng r = util::Rng::stream(1, "a");
+    a.update(b);  // first calls may set up OpenMP / BLAS internals
+    a.act(obs.data(), off.data(), false, &r, act.data());
+    const long before = g_news;
+    for (int i = 0; i < 3; ++i) {
+      a.update(i == 1 ? hot : b);
+      a.act(obs.data(), off.data(), i % 2 == 0, &r, act.data());
+    }
+    CHECK(g_news == before);
+  }
 }
