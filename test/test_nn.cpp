@@ -147,6 +147,23 @@ TEST_CASE("comp layer: optimised forward/backward equal the reference (all kinds
                         LayerGrads{nullptr, false, dphi1.data(), dphib1.data(), true, nullptr});
       CHECK(max_rel(dphi3.data(), dphi1.data(), dphi1.size()) < 1e-5);
       CHECK(max_rel(dphib3.data(), dphib1.data(), dphib1.size()) < 1e-5);
+      // only the last 2 input columns of dX: the same numbers as the full dX (relu=false)
+      std::vector<float> dXc((size_t)N * 2), dXf(X.size());
+      LayerGrads gc;
+      gc.dX = dXc.data();
+      gc.dx_col0 = s.in - 2;
+      layer.backward(kOffsets.data(), X.data(), dY.data(), phi.data(), phib.data(), w.data(), gc);
+      LayerGrads gf;
+      gf.dX = dXf.data();
+      layer.backward(kOffsets.data(), X.data(), dY.data(), phi.data(), phib.data(), w.data(), gf);
+      for (int rr = 0; rr < N; ++rr)
+        for (int j = 0; j < 2; ++j)
+          CHECK(dXc[(size_t)rr * 2 + j] == doctest::Approx(dXf[(size_t)rr * s.in + s.in - 2 + j]));
+      std::vector<float> dXr((size_t)N * 2);
+      gc.dX = dXr.data();
+      comp_backward_ref(s, kOffsets.data(), X.data(), dY.data(), phi.data(), phib.data(), w.data(),
+                        gc);
+      CHECK(max_rel(dXc.data(), dXr.data(), dXc.size()) < 1e-5);
     }
 }
 

@@ -173,6 +173,9 @@ void CompLinear::backward(const int* offset, const float* X, const float* dY, co
 
   // dX_τ = dY_τ W_τᵀ (masked by the ReLU of X when X is a ReLU output)
   if (g.dX) {
+    PACO_CHECK(g.dx_col0 >= 0 && g.dx_col0 < in && (g.dx_col0 == 0 || !g.dx_relu_mask),
+               "dx_col0 in [0, in), without the ReLU mask");
+    const int c0 = g.dx_col0, nx = in - c0;  // dX columns computed
     const bool shared = s_.kind == LayerKind::shared;
     const int ntiles = shared ? (N + kRowTile - 1) / kRowTile : T;
 #pragma omp parallel for schedule(static)
@@ -180,9 +183,9 @@ void CompLinear::backward(const int* offset, const float* X, const float* dY, co
       const int r0 = shared ? i * kRowTile : offset[i];
       const int rows = shared ? std::min(N, r0 + kRowTile) - r0 : offset[i + 1] - r0;
       if (rows <= 0) continue;
-      float* dx = g.dX + (size_t)r0 * in;
-      sgemm(false, true, rows, in, out, 1.f, dY + (size_t)r0 * out, out,
-            task_weight(phi, shared ? 0 : i), out, 0.f, dx, in);
+      float* dx = g.dX + (size_t)r0 * nx;
+      sgemm(false, true, rows, nx, out, 1.f, dY + (size_t)r0 * out, out,
+            task_weight(phi, shared ? 0 : i) + (size_t)c0 * out, out, 0.f, dx, nx);
       if (g.dx_relu_mask) {
         const float* x = X + (size_t)r0 * in;
         for (size_t e = 0; e < (size_t)rows * in; ++e) dx[e] = x[e] > 0.f ? dx[e] : 0.f;
@@ -359,7 +362,9 @@ void comp_backward_ref(const CompLinearShape& s, const int* offset, const float*
           acc += (double)dy[j] * Wt[(size_t)i * out + j];
           dWt[(size_t)i * out + j] += (double)x[i] * dy[j];
         }
-        if (g.dX) g.dX[(size_t)r * in + i] = (float)(g.dx_relu_mask && x[i] <= 0.f ? 0.0 : acc);
+        if (g.dX && i >= g.dx_col0)
+          g.dX[(size_t)r * (in - g.dx_col0) + i - g.dx_col0] =
+              (float)(g.dx_relu_mask && x[i] <= 0.f ? 0.0 : acc);
       }
       for (int j = 0; j < out; ++j) dbt[j] += dy[j];
     }

@@ -38,12 +38,13 @@ struct CompLinearShape {
 
 // what backward computes and where it goes (null pointer = not computed)
 struct LayerGrads {
-  float* dX = nullptr;        // (N, in) overwritten; null skips it (first layer)
+  float* dX = nullptr;        // (N, in - dx_col0) overwritten; null skips it (first layer)
   bool dx_relu_mask = false;  // multiply dX by (X > 0): X is the previous layer's ReLU output
   float* dphi = nullptr;      // (K, in, out) weight grads; null skips dΦ and db
   float* dphib = nullptr;     // (K, out) bias grads (set together with dphi)
   bool accumulate = false;    // dphi/dphib: false overwrites (=), true adds (+=)
   float* dw = nullptr;        // (T, K) grads of w, ALWAYS accumulated (+=); compositional only
+  int dx_col0 = 0;            // only input columns [dx_col0, in) of dX (e.g. a critic's action)
 };
 
 // one layer: its shape and its workspace (composed weights, per-task grads), allocated once for

@@ -97,6 +97,7 @@ void Mlp::backward(const int* offset, const float* x, const float* dy, const flo
     // the input grad of layer l is the output grad of layer l-1, masked by its ReLU
     lg.dX = l == 0 ? g.dx : dbuf_[(l - 1) % 2].data();
     lg.dx_relu_mask = l > 0;
+    lg.dx_col0 = l == 0 ? g.dx_col0 : 0;
     if (g.params) {
       lg.dphi = layer_phi(l) - params_.data() + grads_.data();
       lg.dphib = layer_phib(l) - params_.data() + grads_.data();
@@ -113,10 +114,12 @@ double Mlp::forward_flops(int N) const {
   return f;
 }
 
-double Mlp::backward_flops(int N, bool dparams, bool dx_first) const {
+double Mlp::backward_flops(int N, bool dparams, bool dx_first, int dx_col0) const {
   double f = 0;
-  for (int l = 0; l < num_layers(); ++l)
-    f += layers_[l].backward_flops(N, l > 0 || dx_first, dparams);
+  for (int l = 0; l < num_layers(); ++l) f += layers_[l].backward_flops(N, l > 0, dparams);
+  // the first layer's input grad over its computed columns only
+  const CompLinearShape& s0 = layers_[0].shape();
+  if (dx_first) f += 2.0 * N * (s0.in - dx_col0) * s0.out;
   return f;
 }
 

@@ -30,7 +30,9 @@ struct MlpGrads {
   bool params = true;       // dΦ/db of every layer into grads()
   bool accumulate = false;  // grads(): false overwrites, true adds
   float* dw = nullptr;      // (T, K) accumulated (+=) grads of w; null skips
-  float* dx = nullptr;      // (N, dims[0]) overwritten grad of the input; null skips it
+  float* dx = nullptr;      // (N, dims[0] - dx_col0) overwritten grad of the input; null skips
+  int dx_col0 = 0;          // only input columns [dx_col0, dims[0]) go into dx (the action part
+                            // of a critic's input: saves the obs columns' share of the GEMM)
 };
 
 class Mlp {
@@ -76,7 +78,7 @@ class Mlp {
 
   // GEMM FLOPs of one forward / backward over N rows (backward: dparams and dx as asked)
   double forward_flops(int N) const;
-  double backward_flops(int N, bool dparams, bool dx_first) const;
+  double backward_flops(int N, bool dparams, bool dx_first, int dx_col0 = 0) const;
 
  private:
   MlpConfig cfg_;
