@@ -5,6 +5,9 @@
 
 // Eigen's AVX-512 GEMM kernel trips GCC 12's -Wmaybe-uninitialized inside <avx512fintrin.h>
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+// Eigen's GEMM packs its blocks into a heap buffer per call above 128 KiB; 1 MiB keeps every block
+// of these shapes on the (8 MiB) thread stack, so the hot loop does not allocate
+#define EIGEN_STACK_ALLOCATION_LIMIT (1 << 20)
 #include <Eigen/Core>
 #include <atomic>
 #include <cstdio>
