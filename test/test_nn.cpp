@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 #include <omp.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <vector>
@@ -19,6 +20,26 @@
 #include "util/rng.h"
 
 using namespace nn;
+
+// count heap allocations (malloc/calloc/realloc from any library, operator new included) while
+// g_count_allocs is set: the hot-path kernels must not allocate
+extern "C" void* __libc_malloc(size_t);
+extern "C" void* __libc_calloc(size_t, size_t);
+extern "C" void* __libc_realloc(void*, size_t);
+static std::atomic<bool> g_count_allocs{false};
+static std::atomic<long> g_allocs{0};
+extern "C" void* malloc(size_t n) {
+  if (g_count_allocs.load(std::memory_order_relaxed)) ++g_allocs;
+  return __libc_malloc(n);
+}
+extern "C" void* calloc(size_t n, size_t m) {
+  if (g_count_allocs.load(std::memory_order_relaxed)) ++g_allocs;
+  return __libc_calloc(n, m);
+}
+extern "C" void* realloc(void* p, size_t n) {
+  if (g_count_allocs.load(std::memory_order_relaxed)) ++g_allocs;
+  return __libc_realloc(p, n);
+}
 
 namespace {
 
@@ -451,6 +472,48 @@ TEST_CASE("1 vs 2 OpenMP threads give bit-identical results") {
         CHECK(std::memcmp(results[0][i].data(), results[1][i].data(), results[0][i].size() * 4) ==
               0);
       }
+    }
+  gemm_set_backend(keep);
+}
+
+TEST_CASE("compose, forward, backward and Adam do not allocate") {
+  gemm_setup();
+  const GemmBackend keep = gemm_backend();
+  using LK = LayerKind;
+  std::vector<int> offs = {0};
+  for (int t = 0; t < 10; ++t) offs.push_back(offs.back() + 128);
+  for (GemmBackend be : {GemmBackend::openblas, GemmBackend::eigen})
+    for (LK kind : {LK::compositional, LK::shared, LK::per_task}) {
+      gemm_set_backend(be);
+      MlpConfig c;
+      c.dims = {43, 400, 400, 400, 1};
+      c.kinds.assign(4, kind);
+      c.K = 5;
+      c.T = 10;
+      c.max_rows = offs.back();
+      Mlp net(c);
+      util::Rng r = util::Rng::stream(13, "test_alloc");
+      init_random(net, r, 0.05f);
+      auto w = randn(r, 50), x = randn(r, (size_t)offs.back() * 43), dy = randn(r, offs.back());
+      std::vector<float> dx(x.size()), dw(w.size());
+      Adam adam(net.num_params(), AdamConfig{});
+      MlpGrads g;
+      g.dx = dx.data();
+      g.dw = net.uses_w() ? dw.data() : nullptr;
+      auto run = [&] {
+        net.compose(w.data());
+        net.forward(offs.data(), x.data());
+        net.backward(offs.data(), x.data(), dy.data(), w.data(), g);
+        adam.step(net.params(), net.grads());
+      };
+      run();  // warm-up: thread pools and BLAS buffers start here
+      g_allocs = 0;
+      g_count_allocs = true;
+      run();
+      g_count_allocs = false;
+      CAPTURE(gemm_backend_name());
+      CAPTURE((int)kind);
+      CHECK(g_allocs.load() == 0);
     }
   gemm_set_backend(keep);
 }
