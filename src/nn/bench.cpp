@@ -131,6 +131,61 @@ std::vector<KernelResult> bench_kernels(const BenchShapes& s, int reps) {
     out.push_back(result("adam (actor + 2 critics)", 12.0 * all,
                          time_ms([&] { adam.step(p.data(), g.data()); }, reps), 28.0 * all));
   }
+  // every nn kernel of one PaCo-SAC update in the order of the agent (no losses, no Polyak):
+  // compose all, actor(s'), 2 targets, 2 critics fwd+bwd(dW, dw)+Adam, actor(s), recompose and
+  // forward 2 critics, their dX (action columns), actor bwd(dW, dw)+Adam
+  {
+    Mlp actor(net_config(s, s.actor_in, s.actor_out, LayerKind::compositional));
+    Mlp critic[2] = {Mlp(net_config(s, s.critic_in, s.critic_out, LayerKind::compositional)),
+                     Mlp(net_config(s, s.critic_in, s.critic_out, LayerKind::compositional))};
+    Mlp target[2] = {critic[0], critic[1]};
+    util::Rng r2 = util::Rng::stream(4, "bench_update_init");
+    for (Mlp* m : {&actor, &critic[0], &critic[1], &target[0], &target[1]})
+      for (size_t i = 0; i < m->num_params(); ++i) m->params()[i] = (float)(0.03 * r2.normal());
+    Adam aopt(actor.num_params(), AdamConfig{}), copt[2] = {Adam(critic[0].num_params(), {}),
+                                                            Adam(critic[1].num_params(), {})};
+    std::vector<float> xa((size_t)N * s.actor_in), xc((size_t)N * s.critic_in),
+        dq((size_t)N * s.critic_out), dxa((size_t)N * (s.critic_in - s.actor_in)),
+        dhead((size_t)N * s.actor_out);
+    fill(rng, xa, 1.f);
+    fill(rng, xc, 1.f);
+    fill(rng, dq, 1e-3f);
+    fill(rng, dhead, 1e-3f);
+    auto update = [&] {
+      actor.compose(w.data());
+      for (int i = 0; i < 2; ++i) critic[i].compose(w.data()), target[i].compose(w.data());
+      actor.forward(offset.data(), xa.data());
+      for (int i = 0; i < 2; ++i) target[i].forward(offset.data(), xc.data());
+      for (int i = 0; i < 2; ++i) {
+        critic[i].forward(offset.data(), xc.data());
+        MlpGrads g;
+        g.dw = dw.data();
+        critic[i].backward(offset.data(), xc.data(), dq.data(), w.data(), g);
+        copt[i].step(critic[i].params(), critic[i].grads());
+      }
+      actor.forward(offset.data(), xa.data());
+      for (int i = 0; i < 2; ++i) {
+        critic[i].compose(w.data());
+        critic[i].forward(offset.data(), xc.data());
+        MlpGrads g;
+        g.params = false;
+        g.dx = dxa.data();
+        g.dx_col0 = s.actor_in;
+        critic[i].backward(offset.data(), xc.data(), dq.data(), w.data(), g);
+      }
+      MlpGrads g;
+      g.dw = dw.data();
+      actor.backward(offset.data(), xa.data(), dhead.data(), w.data(), g);
+      aopt.step(actor.params(), actor.grads());
+    };
+    const Mlp& c0 = critic[0];
+    // actor: 2 forwards + 1 backward; critics: 6 forwards (2 targets, 2 + 2 critics), 2 dW
+    // backwards, 2 dX backwards
+    const double flop = 2 * actor.forward_flops(N) + actor.backward_flops(N, true, false) +
+                       6 * c0.forward_flops(N) + 2 * c0.backward_flops(N, true, false) +
+                       2 * c0.backward_flops(N, false, true, s.actor_in);
+    out.push_back(result("paco update kernels (no losses)", flop, time_ms(update, reps)));
+  }
   return out;
 }
 
