@@ -67,6 +67,7 @@ void CompLinearShape::validate() const {
 
 CompLinear::CompLinear(const CompLinearShape& shape) : s_(shape) {
   s_.validate();
+  gemm_setup();  // single-threaded BLAS before any GEMM runs inside an OpenMP region
   if (s_.kind == LayerKind::compositional) {
     const size_t E = (size_t)s_.in * s_.out;
     W_.assign((size_t)s_.T * E, 0.f);
