@@ -684,6 +684,7 @@ TEST_CASE("bench kernels (run explicitly)" * doctest::skip()) {
   for (GemmBackend be : {GemmBackend::openblas, GemmBackend::eigen}) {
     gemm_set_backend(be);
     std::printf("== %s, %d OpenMP threads\n", gemm_backend_name(), omp_get_max_threads());
+    print_kernel_results(bench_gemm_shapes());
     print_kernel_results(bench_kernels());
     std::printf("sgemm probe: %.1f GFLOP/s\n", sgemm_probe_gflops());
   }

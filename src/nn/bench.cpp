@@ -142,8 +142,8 @@ std::vector<KernelResult> bench_kernels(const BenchShapes& s, int reps) {
     util::Rng r2 = util::Rng::stream(4, "bench_update_init");
     for (Mlp* m : {&actor, &critic[0], &critic[1], &target[0], &target[1]})
       for (size_t i = 0; i < m->num_params(); ++i) m->params()[i] = (float)(0.03 * r2.normal());
-    Adam aopt(actor.num_params(), AdamConfig{}), copt[2] = {Adam(critic[0].num_params(), {}),
-                                                            Adam(critic[1].num_params(), {})};
+    Adam aopt(actor.num_params(), AdamConfig{}),
+        copt[2] = {Adam(critic[0].num_params(), {}), Adam(critic[1].num_params(), {})};
     std::vector<float> xa((size_t)N * s.actor_in), xc((size_t)N * s.critic_in),
         dq((size_t)N * s.critic_out), dxa((size_t)N * (s.critic_in - s.actor_in)),
         dhead((size_t)N * s.actor_out);
@@ -182,8 +182,8 @@ std::vector<KernelResult> bench_kernels(const BenchShapes& s, int reps) {
     // actor: 2 forwards + 1 backward; critics: 6 forwards (2 targets, 2 + 2 critics), 2 dW
     // backwards, 2 dX backwards
     const double flop = 2 * actor.forward_flops(N) + actor.backward_flops(N, true, false) +
-                       6 * c0.forward_flops(N) + 2 * c0.backward_flops(N, true, false) +
-                       2 * c0.backward_flops(N, false, true, s.actor_in);
+                        6 * c0.forward_flops(N) + 2 * c0.backward_flops(N, true, false) +
+                        2 * c0.backward_flops(N, false, true, s.actor_in);
     out.push_back(result("paco update kernels (no losses)", flop, time_ms(update, reps)));
   }
   return out;
@@ -228,6 +228,46 @@ double sgemm_probe_gflops(const BenchShapes& s, int reps) {
       },
       reps);
   return flop / ms / 1e6;
+}
+
+std::vector<KernelResult> bench_gemm_shapes(int R, int reps) {
+  gemm_setup();
+  util::Rng rng = util::Rng::stream(5, "bench_gemm_shapes");
+  const int shapes[][2] = {{39, 400}, {43, 400}, {400, 400}, {400, 8}, {400, 1}};
+  std::vector<float> X((size_t)R * 400), W(400 * 400), dY((size_t)R * 400), Y(dY.size()),
+      dX(X.size()), dW(W.size());
+  fill(rng, X, 1.f);
+  fill(rng, W, 0.05f);
+  fill(rng, dY, 1.f);
+  std::vector<KernelResult> out;
+  for (const auto& sh : shapes) {
+    const int in = sh[0], o = sh[1];
+    const double f = 2.0 * R * in * o;
+    const std::string n = std::to_string(in) + "x" + std::to_string(o);
+    // outputs go to their own buffers so the inputs never drift (no denormals)
+    out.push_back(result(n + " fwd", f,
+                         time_ms(
+                             [&] {
+                               sgemm(false, false, R, o, in, 1.f, X.data(), in, W.data(), o, 0.f,
+                                     Y.data(), o);
+                             },
+                             reps)));
+    out.push_back(result(n + " dX", f,
+                         time_ms(
+                             [&] {
+                               sgemm(false, true, R, in, o, 1.f, dY.data(), o, W.data(), o, 0.f,
+                                     dX.data(), in);
+                             },
+                             reps)));
+    out.push_back(result(n + " dW", f,
+                         time_ms(
+                             [&] {
+                               sgemm(true, false, in, o, R, 1.f, X.data(), in, dY.data(), o, 0.f,
+                                     dW.data(), o);
+                             },
+                             reps)));
+  }
+  return out;
 }
 
 void print_kernel_results(const std::vector<KernelResult>& r) {

@@ -27,6 +27,11 @@ std::vector<KernelResult> bench_kernels(const BenchShapes& s = {}, int reps = 20
 // bare per-task cblas_sgemm calls (OpenMP over tasks); returns GFLOP/s (median of reps)
 double sgemm_probe_gflops(const BenchShapes& s = {}, int reps = 20);
 
+// one 128-row GEMM of each layer shape (39→400, 43→400, 400→400, 400→8, 400→1) as forward
+// (X W), dX (dY Wᵀ) and dW (Xᵀ dY), single-threaded, with the given backend: GFLOP/s rows named
+// "<in>x<out> fwd|dX|dW"
+std::vector<KernelResult> bench_gemm_shapes(int rows = 128, int reps = 50);
+
 // print results as a table to stdout
 void print_kernel_results(const std::vector<KernelResult>& r);
 
