@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <cxxopts.hpp>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -133,6 +135,29 @@ Result run_one(const std::string& preset, int threads, int updates, int warmup, 
   return res;
 }
 
+// run the PyTorch peer (../shared/peers/torch_paco_update.py) for a preset at 1 thread with the
+// documented environment and return its median updates/s (0 when it fails or has no counterpart)
+double run_peer(const std::string& script, const std::string& preset, int repeats) {
+  std::string algo;
+  if (preset == "paco") algo = "--algo paco --layer compose";
+  if (preset == "mt-sac") algo = "--algo mtsac";
+  if (algo.empty()) return 0;
+  const std::string cmd =
+      "env -u OPENBLAS_CORETYPE MALLOC_MMAP_THRESHOLD_=4294967296 "
+      "MALLOC_TRIM_THRESHOLD_=4294967296 MALLOC_TOP_PAD_=536870912 CPUGUARD=0 /usr/bin/python3 '" +
+      script + "' " + algo + " --threads 1 --repeats " + std::to_string(repeats) + " 2>&1";
+  FILE* f = popen(cmd.c_str(), "r");
+  if (!f) return 0;
+  char line[4096];
+  double ups = 0;
+  while (std::fgets(line, sizeof(line), f)) {
+    const char* key = std::strstr(line, "median_updates/s=");
+    if (std::strncmp(line, "RESULT", 6) == 0 && key) ups = std::atof(key + 17);
+  }
+  pclose(f);
+  return ups;
+}
+
 }  // namespace
 
 int bench_update(int argc, char** argv) {
@@ -145,7 +170,13 @@ int bench_update(int argc, char** argv) {
       cxxopts::value<std::string>()->default_value("1,2"))(
       "updates", "timed updates per configuration", cxxopts::value<int>()->default_value("30"))(
       "warmup", "untimed updates first", cxxopts::value<int>()->default_value("3"))(
-      "seed", "seed", cxxopts::value<uint64_t>()->default_value("1"))("h,help", "this help");
+      "seed", "seed", cxxopts::value<uint64_t>()->default_value("1"))(
+      "peer",
+      "also run the PyTorch peer script at PATH (1 thread, right after ours) and report "
+      "the ratio",
+      cxxopts::value<std::string>())("peer-repeats", "repeats of the peer",
+                                     cxxopts::value<int>()->default_value("3"))("h,help",
+                                                                                "this help");
   cxxopts::ParseResult a;
   try {
     a = opts.parse(argc, argv);
@@ -209,6 +240,19 @@ int bench_update(int argc, char** argv) {
                         {"actor", r.phases.actor},     {"alpha", r.phases.alpha},
                         {"target", r.phases.target},   {"reset", r.phases.reset},
                         {"replay_sample", r.sample_ms}};
+      // the peer right after our run of the same preset (same machine state), 1 thread only
+      if (a.count("peer") && t == 1) {
+        const double peer = run_peer(a["peer"].as<std::string>(), p, a["peer-repeats"].as<int>());
+        if (peer > 0) {
+          j["peer_updates_per_s_1thread"] = peer;
+          j["ratio_vs_peer_1thread"] = r.updates_per_s / peer;
+          std::printf("%-16s peer (PyTorch, 1 thread) %.2f upd/s -> ours / peer = %.2f\n",
+                      p.c_str(), peer, r.updates_per_s / peer);
+        } else {
+          std::printf("%-16s peer: no result (script missing or failed)\n", p.c_str());
+        }
+        std::fflush(stdout);
+      }
       out["results"].push_back(j);
     }
   if (a.count("json")) {
