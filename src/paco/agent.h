@@ -29,9 +29,12 @@
 //    gives the ordering of the PyTorch peer / mtrl: critic step first, the actor reads the
 //    updated critics.
 //  * losses optimised (N rows, m_r = 0 for rows of masked tasks, 1 otherwise):
-//      critic: 1/N sum_r m_r [(q1 - y)^2 + (q2 - y)^2],  y = r + gamma (1 - term)(min q' - alpha
-//      log pi') actor:  1/N sum_r m_r [alpha_tau log pi(a|s) - min(q1, q2)(s, a)],  a ~ pi(.|s)
-//      alpha:  per task, -log alpha_tau * mean(log pi + target_entropy)
+//      critic: 1/N sum_r m_r [(q1 - y)^2 + (q2 - y)^2],
+//              y = r + gamma (1 - terminal) (min(q1', q2')(s', a') - alpha_tau log pi(a'|s'))
+//      actor:  1/N sum_r m_r [alpha_tau log pi(a|s) - min(q1, q2)(s, a)],  a ~ pi(.|s)
+//      alpha:  per task, -log alpha_tau * mean(log pi(a|s) + target_entropy)
+//    alpha_tau is the value before this update's alpha step; all policy noise comes from the
+//    agent's own "update-noise" stream (or from the caller, for fixtures).
 #pragma once
 #include <cstdint>
 #include <istream>
