@@ -18,7 +18,12 @@ namespace nn {
 namespace {
 
 // median milliseconds of reps calls (after one warm-up call)
-double time_ms(const std::function<void()>& f, int reps) {
+struct Timing {
+  double median = 0, best = 0;  // ms
+};
+
+// median and best milliseconds of reps calls (after one warm-up call)
+Timing time_ms(const std::function<void()>& f, int reps) {
   f();
   std::vector<double> ms;
   for (int i = 0; i < reps; ++i) {
@@ -28,15 +33,18 @@ double time_ms(const std::function<void()>& f, int reps) {
     ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
   }
   std::sort(ms.begin(), ms.end());
-  return ms[ms.size() / 2];
+  return {ms[ms.size() / 2], ms[0]};
 }
 
-KernelResult result(const std::string& name, double flop, double ms, double bytes = 0) {
+KernelResult result(const std::string& name, double flop, Timing t, double bytes = 0) {
+  const double ms = t.median;
   KernelResult r;
   r.name = name;
   r.flop = flop;
   r.ms = ms;
   r.gflops = flop / ms / 1e6;
+  r.ms_best = t.best;
+  r.gflops_best = flop / t.best / 1e6;
   r.gbytes_s = bytes > 0 ? bytes / ms / 1e6 : 0;
   return r;
 }
@@ -210,23 +218,25 @@ double sgemm_probe_gflops(const BenchShapes& s, int reps) {
   double flop = 0;
   for (auto& sh : shapes) flop += 3 * 2.0 * T * R * sh.first * sh.second;
   // forward, dX and dW GEMMs of every layer, per task, OpenMP over tasks
-  const double ms = time_ms(
-      [&] {
-        for (auto& sh : shapes) {
-          const int in = sh.first, out = sh.second;
+  const double ms =
+      time_ms(
+          [&] {
+            for (auto& sh : shapes) {
+              const int in = sh.first, out = sh.second;
 #pragma omp parallel for schedule(static)
-          for (int t = 0; t < T; ++t) {
-            const float* x = X.data() + (size_t)t * R * H;
-            float* y = Y.data() + (size_t)t * R * H;
-            const float* W = Wt.data() + t * big;
-            sgemm(false, false, R, out, in, 1.f, x, in, W, out, 0.f, y, out);
-            sgemm(false, true, R, in, out, 1.f, y, out, W, out, 0.f, dX.data() + (size_t)t * R * H,
-                  in);
-            sgemm(true, false, in, out, R, 1.f, x, in, y, out, 0.f, dW.data() + t * big, out);
-          }
-        }
-      },
-      reps);
+              for (int t = 0; t < T; ++t) {
+                const float* x = X.data() + (size_t)t * R * H;
+                float* y = Y.data() + (size_t)t * R * H;
+                const float* W = Wt.data() + t * big;
+                sgemm(false, false, R, out, in, 1.f, x, in, W, out, 0.f, y, out);
+                sgemm(false, true, R, in, out, 1.f, y, out, W, out, 0.f,
+                      dX.data() + (size_t)t * R * H, in);
+                sgemm(true, false, in, out, R, 1.f, x, in, y, out, 0.f, dW.data() + t * big, out);
+              }
+            }
+          },
+          reps)
+          .median;
   return flop / ms / 1e6;
 }
 
@@ -271,10 +281,11 @@ std::vector<KernelResult> bench_gemm_shapes(int R, int reps) {
 }
 
 void print_kernel_results(const std::vector<KernelResult>& r) {
-  std::printf("%-34s %10s %9s %9s %8s\n", "kernel", "MFLOP", "ms", "GFLOP/s", "GB/s");
+  std::printf("%-34s %10s %9s %9s %9s %8s\n", "kernel", "MFLOP", "ms(med)", "GFLOP/s", "best",
+              "GB/s");
   for (const auto& k : r)
-    std::printf("%-34s %10.1f %9.3f %9.1f %8.1f\n", k.name.c_str(), k.flop / 1e6, k.ms, k.gflops,
-                k.gbytes_s);
+    std::printf("%-34s %10.1f %9.3f %9.1f %9.1f %8.1f\n", k.name.c_str(), k.flop / 1e6, k.ms,
+                k.gflops, k.gflops_best, k.gbytes_s);
 }
 
 }  // namespace nn

@@ -16,8 +16,10 @@ struct KernelResult {
   std::string name;  // e.g. "critic forward"
   double flop = 0;  // FLOPs per call (GEMM 2·M·N·K, or elementwise ops for memory-bound kernels)
   double ms = 0;    // median ms per call
-  double gflops = 0;    // flop / ms / 1e6
-  double gbytes_s = 0;  // memory-bound kernels: bytes moved per second (0 if not meaningful)
+  double ms_best = 0;      // fastest call (the kernel's speed on a busy machine)
+  double gflops = 0;       // flop / ms / 1e6
+  double gflops_best = 0;  // flop / ms_best / 1e6
+  double gbytes_s = 0;     // memory-bound kernels: bytes moved per second (0 if not meaningful)
 };
 
 // time each kernel `reps` times (median) with the current OpenMP thread count
