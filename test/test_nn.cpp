@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstring>
+#include <string>
 #include <vector>
 
 #include "nn/adam.h"
@@ -480,41 +481,46 @@ TEST_CASE("compose, forward, backward and Adam do not allocate") {
   gemm_setup();
   const GemmBackend keep = gemm_backend();
   using LK = LayerKind;
-  std::vector<int> offs = {0};
-  for (int t = 0; t < 10; ++t) offs.push_back(offs.back() + 128);
-  for (GemmBackend be : {GemmBackend::openblas, GemmBackend::eigen})
-    for (LK kind : {LK::compositional, LK::shared, LK::per_task}) {
-      gemm_set_backend(be);
-      MlpConfig c;
-      c.dims = {43, 400, 400, 400, 1};
-      c.kinds.assign(4, kind);
-      c.K = 5;
-      c.T = 10;
-      c.max_rows = offs.back();
-      Mlp net(c);
-      util::Rng r = util::Rng::stream(13, "test_alloc");
-      init_random(net, r, 0.05f);
-      auto w = randn(r, 50), x = randn(r, (size_t)offs.back() * 43), dy = randn(r, offs.back());
-      std::vector<float> dx(x.size()), dw(w.size());
-      Adam adam(net.num_params(), AdamConfig{});
-      MlpGrads g;
-      g.dx = dx.data();
-      g.dw = net.uses_w() ? dw.data() : nullptr;
-      auto run = [&] {
-        net.compose(w.data());
-        net.forward(offs.data(), x.data());
-        net.backward(offs.data(), x.data(), dy.data(), w.data(), g);
-        adam.step(net.params(), net.grads());
-      };
-      run();  // warm-up: thread pools and BLAS buffers start here
-      g_allocs = 0;
-      g_count_allocs = true;
-      run();
-      g_count_allocs = false;
-      CAPTURE(gemm_backend_name());
-      CAPTURE((int)kind);
-      CHECK(g_allocs.load() == 0);
-    }
+  // a critic on the update batch (128 rows per task) and an actor on the acting batch (1 per task)
+  for (int net_i = 0; net_i < 2; ++net_i)
+    for (GemmBackend be : {GemmBackend::openblas, GemmBackend::eigen})
+      for (LK kind : {LK::compositional, LK::shared, LK::per_task}) {
+        gemm_set_backend(be);
+        std::vector<int> offs = {0};
+        for (int t = 0; t < 10; ++t) offs.push_back(offs.back() + (net_i == 0 ? 128 : 1));
+        const int in = net_i == 0 ? 43 : 39, out = net_i == 0 ? 1 : 8;
+        MlpConfig c;
+        c.dims = {in, 400, 400, 400, out};
+        c.kinds.assign(4, kind);
+        c.K = 5;
+        c.T = 10;
+        c.max_rows = offs.back();
+        Mlp net(c);
+        util::Rng r = util::Rng::stream(13, "test_alloc");
+        init_random(net, r, 0.05f);
+        auto w = randn(r, 50), x = randn(r, (size_t)offs.back() * in);
+        auto dy = randn(r, (size_t)offs.back() * out);
+        std::vector<float> dx(x.size()), dw(w.size());
+        Adam adam(net.num_params(), AdamConfig{});
+        MlpGrads g;
+        g.dx = dx.data();
+        g.dw = net.uses_w() ? dw.data() : nullptr;
+        auto run = [&] {
+          net.compose(w.data());
+          net.forward(offs.data(), x.data());
+          net.backward(offs.data(), x.data(), dy.data(), w.data(), g);
+          adam.step(net.params(), net.grads());
+        };
+        run();  // warm-up: thread pools and BLAS buffers start here
+        g_allocs = 0;
+        g_count_allocs = true;
+        run();
+        g_count_allocs = false;
+        const std::string backend = gemm_backend_name();
+        CAPTURE(backend);
+        CAPTURE((int)kind);
+        CHECK(g_allocs.load() == 0);
+      }
   gemm_set_backend(keep);
 }
 

@@ -49,6 +49,15 @@ void sgemm_eigen(bool ta, bool tb, int M, int N, int Kd, float alpha, const floa
     c.setZero();
   else if (beta != 1.f)
     c *= beta;
+  // alpha == 1 (every call in nn) as a plain product: a scaled operand would make Eigen copy a
+  // row/column into a heap temporary when the result is a single row or column
+  if (alpha == 1.f) {
+    if (!ta && !tb) c.noalias() += a * b;
+    if (!ta && tb) c.noalias() += a * b.transpose();
+    if (ta && !tb) c.noalias() += a.transpose() * b;
+    if (ta && tb) c.noalias() += a.transpose() * b.transpose();
+    return;
+  }
   if (!ta && !tb) c.noalias() += alpha * a * b;
   if (!ta && tb) c.noalias() += alpha * a * b.transpose();
   if (ta && !tb) c.noalias() += alpha * a.transpose() * b;
@@ -94,7 +103,11 @@ void sgemm(bool trans_a, bool trans_b, int M, int N, int Kd, float alpha, const 
       }
     return;
   }
-  if (g_backend.load(std::memory_order_relaxed) == (int)GemmBackend::eigen) {
+  // OpenBLAS 0.3.21 mallocs on every row-major NN call whose N mod 16 is 1..8 (its N-tail path;
+  // measured: N = 1 and 8 at 128 rows, all such N at 1-10 rows): those go to Eigen, which packs on
+  // the stack. They are the thin output layers (400→8, 400→1), a negligible share of the FLOPs.
+  const bool blas_mallocs = !trans_a && !trans_b && N % 16 >= 1 && N % 16 <= 8;
+  if (blas_mallocs || g_backend.load(std::memory_order_relaxed) == (int)GemmBackend::eigen) {
     sgemm_eigen(trans_a, trans_b, M, N, Kd, alpha, A, lda, B, ldb, beta, C, ldc);
     return;
   }

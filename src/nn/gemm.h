@@ -18,7 +18,9 @@ enum class GemmBackend {
 
 // once per process (idempotent, thread-safe): pins OpenBLAS and Eigen to one thread so that GEMMs
 // called inside OpenMP regions do not oversubscribe the cores, and resolves the automatic backend
-// (a fixed rule on the OpenBLAS core name and the CPU, never a timing: results stay reproducible)
+// (a fixed rule on the OpenBLAS core name and the CPU, never a timing: results stay reproducible).
+// Whatever the backend, row-major NN calls with N mod 16 in 1..8 run on Eigen (OpenBLAS allocates
+// on each of those calls; see gemm.cpp).
 void gemm_setup();
 // choose the backend (automatic resolves as above); call before the hot loop, not inside it
 void gemm_set_backend(GemmBackend b);
