@@ -497,7 +497,9 @@ TEST_CASE("compose, forward, backward and Adam do not allocate") {
         c.max_rows = offs.back();
         Mlp net(c);
         util::Rng r = util::Rng::stream(13, "test_alloc");
-        init_random(net, r, 0.05f);
+        // a cheap deterministic pattern (millions of parameters)
+        for (size_t i = 0; i < net.num_params(); ++i)
+          net.params()[i] = 0.01f * (float)(i % 17) - 0.08f;
         auto w = randn(r, 50), x = randn(r, (size_t)offs.back() * in);
         auto dy = randn(r, (size_t)offs.back() * out);
         std::vector<float> dx(x.size()), dw(w.size());
