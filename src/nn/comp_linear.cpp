@@ -262,26 +262,39 @@ void CompLinear::backward(const int* offset, const float* X, const float* dY, co
     for (int a = 0; a < na; ++a) {
       const int t = active[a];
       const float* src = dW + t * E + e0;
-      for (int k = 0; k < K; ++k) {
-        const float* pk = phi + k * E + e0;
-        float* dst = g.dphi ? g.dphi + k * E + e0 : nullptr;
-        const float wk = w[(size_t)t * K + k];
-        if (want_dparams && want_dw) {
-          float acc = 0.f;
-#pragma omp simd reduction(+ : acc)
-          for (size_t e = 0; e < n; ++e) {
-            dst[e] += wk * src[e];
-            acc += pk[e] * src[e];
-          }
-          pc[t * K + k] = acc;
-        } else if (want_dparams) {
+      // dΦ_k += w_τk dW_τ
+      if (want_dparams)
+        for (int k = 0; k < K; ++k) {
+          float* dst = g.dphi + k * E + e0;
+          const float wk = w[(size_t)t * K + k];
 #pragma omp simd
           for (size_t e = 0; e < n; ++e) dst[e] += wk * src[e];
-        } else {
-          float acc = 0.f;
-#pragma omp simd reduction(+ : acc)
-          for (size_t e = 0; e < n; ++e) acc += pk[e] * src[e];
-          pc[t * K + k] = acc;
+        }
+      // ⟨Φ_k, dW_τ⟩ four sets per pass: four independent accumulators hide the FMA latency
+      if (want_dw) {
+        int k = 0;
+        for (; k + 4 <= K; k += 4) {
+          const float *p0 = phi + k * E + e0, *p1 = p0 + E, *p2 = p1 + E, *p3 = p2 + E;
+          float d0 = 0.f, d1 = 0.f, d2 = 0.f, d3 = 0.f;
+#pragma omp simd reduction(+ : d0, d1, d2, d3)
+          for (size_t e = 0; e < n; ++e) {
+            const float x = src[e];
+            d0 += p0[e] * x;
+            d1 += p1[e] * x;
+            d2 += p2[e] * x;
+            d3 += p3[e] * x;
+          }
+          pc[t * K + k] = d0;
+          pc[t * K + k + 1] = d1;
+          pc[t * K + k + 2] = d2;
+          pc[t * K + k + 3] = d3;
+        }
+        for (; k < K; ++k) {
+          const float* pk = phi + k * E + e0;
+          float d = 0.f;
+#pragma omp simd reduction(+ : d)
+          for (size_t e = 0; e < n; ++e) d += pk[e] * src[e];
+          pc[t * K + k] = d;
         }
       }
     }
