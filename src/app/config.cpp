@@ -301,6 +301,7 @@ void apply_profile_to_train(const std::string& profile, TrainConfig& c) {
 }
 
 void add_train_fields(ConfigTable& t, TrainConfig& c) {
+  t.add_choice("backend", &c.backend, {"mt10", "toy"}, "environments + learner");
   t.add_choice("preset", &c.preset, preset_names(), "experiment preset");
   t.add_choice("profile", &c.profile, {"paper", "small", "tiny"}, "run sizes");
   t.add_int("env_steps", &c.env_steps, 1, 1e12, "total env steps over all tasks");

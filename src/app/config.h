@@ -65,6 +65,7 @@ class ConfigTable {
 
 // the trainer's own settings (the learner's live in its own struct and join the same table)
 struct TrainConfig {
+  std::string backend = "mt10";            // mt10 (our MT10 + PaCo-SAC) | toy (tests only)
   std::string preset = "paco";             // name of the preset the values started from
   std::string profile = "paper";           // paper | small | tiny: sizes of the run
   int64_t env_steps = 20000000;            // total env steps (all 10 tasks together)

@@ -1,0 +1,59 @@
+// Evaluation episodes with deterministic actions.
+#include "app/eval.h"
+
+#include <vector>
+
+#include "app/progress.h"
+
+namespace app {
+
+EvalResult evaluate(Backend& backend, Learner& learner, const TrainConfig& c, uint64_t index) {
+  double t0 = now_seconds();
+  int copies = c.eval_episodes;
+  auto envs = backend.make_envs(c, "eval", index, copies);
+  int n = envs->size(), T = learner.num_tasks();
+  std::vector<float> actions((size_t)n * envs->act_dim());  // (N, A)
+  std::vector<uint8_t> any_success(n, 0);                   // (N)
+  std::vector<double> ret(n, 0.0);                          // (N)
+  // one episode per instance: exactly episode_length steps (the env truncates and resets after)
+  for (int t = 0; t < c.episode_length; ++t) {
+    learner.act(envs->obs(), envs->task(), n, true, actions.data());
+    envs->step(actions.data());
+    for (int i = 0; i < n; ++i) {
+      ret[i] += envs->reward()[i];
+      any_success[i] |= envs->success()[i];
+    }
+  }
+  EvalResult r;
+  r.episodes_per_task = copies;
+  r.success.assign(T, 0.0);
+  r.ret.assign(T, 0.0);
+  // per-task means, summed in instance order (deterministic)
+  for (int i = 0; i < n; ++i) {
+    int task = envs->task()[i];
+    r.success[task] += any_success[i] / (double)copies;
+    r.ret[task] += ret[i] / copies;
+  }
+  for (int k = 0; k < T; ++k) {
+    r.success_mean += r.success[k] / T;
+    r.return_mean += r.ret[k] / T;
+  }
+  r.seconds = now_seconds() - t0;
+  return r;
+}
+
+nlohmann::json eval_json(const EvalResult& r, const std::vector<std::string>& names,
+                         int64_t env_steps, int64_t updates) {
+  nlohmann::json j;
+  j["env_steps"] = env_steps;
+  j["updates"] = updates;
+  j["episodes_per_task"] = r.episodes_per_task;
+  j["success_mean"] = r.success_mean;
+  j["return_mean"] = r.return_mean;
+  j["seconds"] = r.seconds;
+  for (size_t k = 0; k < names.size(); ++k)
+    j["tasks"][names[k]] = {{"success", r.success[k]}, {"return", r.ret[k]}};
+  return j;
+}
+
+}  // namespace app

@@ -1,0 +1,30 @@
+// Evaluation by the paper's protocol: deterministic (mean) actions, separate env instances with
+// their own stream (seed, "eval", evaluation number), N episodes per task with sampled goals,
+// success = success at any step of the episode (episode_length steps).
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "app/backend.h"
+
+namespace app {
+
+struct EvalResult {
+  int episodes_per_task = 0;
+  std::vector<double> success;  // (T) fraction of episodes that succeeded
+  std::vector<double> ret;      // (T) mean undiscounted episode return
+  double success_mean = 0, return_mean = 0;
+  double seconds = 0;
+};
+
+// run eval_episodes episodes per task (all in parallel: eval_episodes instances per task)
+EvalResult evaluate(Backend& backend, Learner& learner, const TrainConfig& c, uint64_t index);
+
+// {"env_steps":..., "success_mean":..., "tasks": {"reach": {"success":..., "return":...}, ...}}
+nlohmann::json eval_json(const EvalResult& r, const std::vector<std::string>& task_names,
+                         int64_t env_steps, int64_t updates);
+
+}  // namespace app
