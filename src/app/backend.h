@@ -38,11 +38,12 @@ class TaskEnvs {
 
 // statistics of one update (per task where the learner has them)
 struct UpdateStats {
-  double critic_loss = 0, actor_loss = 0, alpha_loss = 0;
+  double critic_loss = 0, actor_loss = 0, entropy = 0;  // means over tasks
   std::vector<float> alpha;      // (T)
   std::vector<float> task_loss;  // (T) J_tau used for maskout
   int32_t masked_tasks = 0;      // tasks left out of this update (loss maskout / stop detector)
   int32_t reset_tasks = 0;       // tasks whose w was re-initialised
+  int32_t extreme_tasks = 0;     // tasks whose loss exceeded the threshold
 };
 
 class Learner {
@@ -76,6 +77,8 @@ class Backend {
   virtual void add_fields(ConfigTable& t) = 0;
   // set the learner/env keys of a preset and profile (trainer keys are set by the caller)
   virtual void apply_preset(const std::string& preset, const std::string& profile) = 0;
+  // check the learner/env keys together (after every override), one-line util::Error
+  virtual void validate() {}
   virtual std::vector<std::string> task_names() const = 0;
   // envs for training ("train") or evaluation ("eval", index = evaluation number), with
   // `copies` instances per task, each with its own stream derived from (seed, stream, index)

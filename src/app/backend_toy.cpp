@@ -196,7 +196,7 @@ class ToyLearner : public Learner {
     }
     s.critic_loss = loss;
     s.actor_loss = -loss;
-    s.alpha_loss = 0;
+    s.entropy = 0;
     ++updates_;
   }
 

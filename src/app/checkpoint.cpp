@@ -195,6 +195,12 @@ ByteReader CheckpointReader::section(const std::string& name) const {
   util::fail("%s: checkpoint has no section '%s'", path_.c_str(), name.c_str());
 }
 
+std::string CheckpointReader::section_bytes(const std::string& name) const {
+  for (auto& s : spans_)
+    if (s.name == name) return std::string((const char*)file_.data() + s.at, s.len);
+  util::fail("%s: checkpoint has no section '%s'", path_.c_str(), name.c_str());
+}
+
 std::vector<std::string> CheckpointReader::names() const {
   std::vector<std::string> n;
   for (auto& s : spans_) n.push_back(s.name);

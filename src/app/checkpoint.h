@@ -115,6 +115,7 @@ class CheckpointReader {
   CheckpointHeader header;
   bool has(const std::string& name) const;
   ByteReader section(const std::string& name) const;  // fails if missing
+  std::string section_bytes(const std::string& name) const;  // a section's raw bytes
   std::vector<std::string> names() const;
   const std::string& path() const { return path_; }
 

@@ -103,6 +103,7 @@ int cmd_train(int argc, char** argv) {
                    f.key.c_str(), before->table.value_text(f.key).c_str(),
                    s->table.value_text(f.key).c_str());
   }
+  s->backend->validate();
   if (a.count("from-ckpt") && !resume) util::fail("--from-ckpt needs --resume DIR");
 
   TrainConfig& c = s->train;

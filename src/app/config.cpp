@@ -51,6 +51,15 @@ void ConfigTable::add_choice(const std::string& key, std::string* p,
   add({key, Type::Choice, p, 0, 0, std::move(choices), help});
 }
 
+void ConfigTable::add_external(const std::string& key,
+                               std::function<void(const std::string&)> set,
+                               std::function<std::string()> get, const std::string& help) {
+  ConfigField f{key, Type::External, nullptr, 0, 0, {}, help};
+  f.set_fn = std::move(set);
+  f.get_fn = std::move(get);
+  add(std::move(f));
+}
+
 void ConfigTable::mark_run_control(const std::string& key) {
   must_find(key, "internal").run_control = true;
 }
@@ -88,6 +97,7 @@ static const char* type_name(Type t) {
     case Type::Bool: return "true or false";
     case Type::String: return "a string";
     case Type::Choice: return "one of";
+    case Type::External: return "a valid value";
   }
   return "?";
 }
@@ -150,6 +160,15 @@ void ConfigTable::set_text(const std::string& key, const std::string& value,
       else bad_value(f, value, origin);
       break;
     case Type::String: *(std::string*)f.ptr = value; break;
+    case Type::External:
+      // the owning module's message names the key and the expected value
+      try {
+        f.set_fn(value);
+      } catch (const util::Error& e) {
+        util::fail("%s: config key '%s' = '%s': %s", origin.c_str(), f.key.c_str(),
+                   value.c_str(), e.what());
+      }
+      break;
     case Type::Choice: {
       bool ok = false;
       for (auto& c : f.choices) ok |= (c == value);
@@ -179,6 +198,10 @@ void ConfigTable::set_json(const std::string& key, const nlohmann::json& v,
     case Type::Choice:
       if (!v.is_string()) bad_value(f, v.dump(), origin);
       set_text(key, v.get<std::string>(), origin);
+      break;
+    case Type::External:
+      if (v.is_object() || v.is_array() || v.is_null()) bad_value(f, v.dump(), origin);
+      set_text(key, v.is_string() ? v.get<std::string>() : v.dump(), origin);
       break;
   }
 }
@@ -228,6 +251,20 @@ static nlohmann::json field_json(const ConfigField& f) {
     case Type::Bool: return *(bool*)f.ptr;
     case Type::String:
     case Type::Choice: return *(std::string*)f.ptr;
+    case Type::External: {
+      // numbers and booleans as JSON values, the rest as strings
+      std::string t = f.get_fn();
+      if (t == "true") return true;
+      if (t == "false") return false;
+      char* end = nullptr;
+      double d = std::strtod(t.c_str(), &end);
+      if (!t.empty() && end && *end == '\0' && std::isfinite(d)) {
+        if (d == std::floor(d) && std::abs(d) < 9e15 && t.find_first_of(".eE") == std::string::npos)
+          return (int64_t)d;
+        return d;
+      }
+      return t;
+    }
   }
   return nullptr;
 }

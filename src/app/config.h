@@ -14,7 +14,7 @@ namespace app {
 
 // one named, typed, range-checked value that lives in some struct (the table points into it)
 struct ConfigField {
-  enum class Type { Int32, Int64, Float32, Float64, Bool, String, Choice };
+  enum class Type { Int32, Int64, Float32, Float64, Bool, String, Choice, External };
   std::string key;                   // e.g. "env_steps" or "sac.batch_per_task"
   Type type;
   void* ptr;                         // points at the struct member
@@ -22,6 +22,9 @@ struct ConfigField {
   std::vector<std::string> choices;  // allowed values of a Choice
   std::string help;
   bool run_control = false;          // may change on --resume (does not change what is learned)
+  // External: a key of another module's own text layer (it parses and range-checks the value)
+  std::function<void(const std::string&)> set_fn;
+  std::function<std::string()> get_fn;
 };
 
 // the key/value layer: a list of fields over one or more structs
@@ -35,6 +38,9 @@ class ConfigTable {
   void add_string(const std::string& key, std::string* p, const std::string& help);
   void add_choice(const std::string& key, std::string* p, std::vector<std::string> choices,
                   const std::string& help);
+  // a key whose parsing and checks live in another module (e.g. paco::set_value)
+  void add_external(const std::string& key, std::function<void(const std::string&)> set,
+                    std::function<std::string()> get, const std::string& help);
   // mark keys that may be changed when resuming (run length, logging, stop/dump flags)
   void mark_run_control(const std::string& key);
 

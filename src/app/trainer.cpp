@@ -80,7 +80,7 @@ void TrainerState::save(ByteWriter& w) const {
   w.put_vector(win_episodes);
   w.put_vector(win_alpha);
   w.put_vector(win_task_loss);
-  for (double v : {win_critic, win_actor, win_alpha_loss, last_eval_success}) w.put(v);
+  for (double v : {win_critic, win_actor, win_entropy, last_eval_success}) w.put(v);
 }
 
 void TrainerState::load(ByteReader& r) {
@@ -96,7 +96,7 @@ void TrainerState::load(ByteReader& r) {
   r.get_array(win_episodes.data(), win_episodes.size());
   r.get_array(win_alpha.data(), win_alpha.size());
   r.get_array(win_task_loss.data(), win_task_loss.size());
-  for (double* v : {&win_critic, &win_actor, &win_alpha_loss, &last_eval_success})
+  for (double* v : {&win_critic, &win_actor, &win_entropy, &last_eval_success})
     *v = r.get<double>();
 }
 
@@ -159,7 +159,7 @@ Trainer::Trainer(Setup& s, bool resume, const std::string& from_ckpt)
 
 std::vector<std::string> Trainer::train_columns() const {
   std::vector<std::string> c = {"env_steps",  "vec_steps",     "updates",      "episodes",
-                                "critic_loss", "actor_loss",   "alpha_loss",   "masked_tasks",
+                                "critic_loss", "actor_loss",   "entropy",   "masked_tasks",
                                 "reset_tasks", "total_masked", "total_resets", "env_faults",
                                 "env_steps_per_s", "updates_per_s", "success_mean"};
   for (auto& t : task_names_) c.push_back("success_" + t);
@@ -181,7 +181,7 @@ void Trainer::reset_window() {
   for (auto* v : {&st_.win_success, &st_.win_return, &st_.win_episodes, &st_.win_alpha,
                   &st_.win_task_loss})
     std::fill(v->begin(), v->end(), 0.0);
-  st_.win_critic = st_.win_actor = st_.win_alpha_loss = 0;
+  st_.win_critic = st_.win_actor = st_.win_entropy = 0;
   st_.win_updates = st_.win_masked = st_.win_resets = 0;
 }
 
@@ -243,7 +243,7 @@ void Trainer::log_row(double env_rate, double upd_rate) {
                              (double)st_.episodes,
                              st_.win_critic / u,
                              st_.win_actor / u,
-                             st_.win_alpha_loss / u,
+                             st_.win_entropy / u,
                              (double)st_.win_masked,
                              (double)st_.win_resets,
                              (double)st_.total_masked,
@@ -264,7 +264,7 @@ void Trainer::log_row(double env_rate, double upd_rate) {
   };
   tb("train/critic_loss", st_.win_critic / u);
   tb("train/actor_loss", st_.win_actor / u);
-  tb("train/alpha_loss", st_.win_alpha_loss / u);
+  tb("train/entropy", st_.win_entropy / u);
   tb("train/masked_tasks", (double)st_.win_masked);
   tb("train/reset_tasks", (double)st_.win_resets);
   tb("train/env_steps_per_s", env_rate);
@@ -353,7 +353,7 @@ int Trainer::run() {
       st_.win_updates++;
       st_.win_critic += upd_.critic_loss;
       st_.win_actor += upd_.actor_loss;
-      st_.win_alpha_loss += upd_.alpha_loss;
+      st_.win_entropy += upd_.entropy;
       st_.win_masked += upd_.masked_tasks;
       st_.win_resets += upd_.reset_tasks;
       st_.total_masked += upd_.masked_tasks;

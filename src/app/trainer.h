@@ -44,7 +44,7 @@ struct TrainerState {
   // window since the last train.csv row
   std::vector<double> win_success, win_return, win_episodes;  // (T)
   std::vector<double> win_alpha, win_task_loss;               // (T) sums over updates
-  double win_critic = 0, win_actor = 0, win_alpha_loss = 0;
+  double win_critic = 0, win_actor = 0, win_entropy = 0;
   int64_t win_updates = 0, win_masked = 0, win_resets = 0;
   int64_t total_masked = 0, total_resets = 0;
   double last_eval_success = -1;
