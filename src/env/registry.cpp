@@ -19,6 +19,10 @@ static Factory factory_of(int index) {
     case 3: return make_door_open_task;
     case 4: return make_drawer_open_task;
     case 5: return make_drawer_close_task;
+    case 6: return make_button_press_topdown_task;
+    case 7: return make_peg_insert_side_task;
+    case 8: return make_window_open_task;
+    case 9: return make_window_close_task;
     default: return nullptr;
   }
 }
