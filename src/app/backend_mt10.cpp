@@ -209,8 +209,9 @@ class Mt10Backend : public Backend {
     paco::apply_preset(preset, &cfg_);
     if (profile == "small") {
       // smaller nets and batch so 1M env steps fit in an hour on 2 cores (not the paper's setting)
-      cfg_.hidden = 256;
-      cfg_.batch_per_task = 64;
+      // (3 x 128 hidden instead of 3 x 400, 32 rows per task = batch 320 instead of 1280)
+      cfg_.hidden = 128;
+      cfg_.batch_per_task = 32;
     } else if (profile == "tiny") {
       cfg_.hidden = 32;
       cfg_.hidden_layers = 2;
