@@ -81,3 +81,51 @@ TEST_CASE("mt10 tiny: kill -9 after a checkpoint, resume: bit-identical learner 
   CHECK(slurp(d + "/a/eval.csv") == slurp(d + "/b/eval.csv"));
   std::system(("rm -rf '" + d + "'").c_str());
 }
+
+#include "app/trainer.h"
+#include "util/error.h"
+
+TEST_CASE("mt10 setup: no-argument defaults are the paper's PaCo settings; presets; sac.* keys") {
+  auto s = app::make_setup("mt10", "paco", "paper");
+  auto v = [&](const char* k) { return s->table.value_text(k); };
+  CHECK(v("sac.K") == "5");
+  CHECK(v("sac.hidden") == "400");
+  CHECK(v("sac.hidden_layers") == "3");
+  CHECK(v("sac.batch_per_task") == "128");  // x 10 tasks = 1280
+  CHECK(std::stod(v("sac.actor_lr")) == 3e-4);
+  CHECK(std::stod(v("sac.gamma")) == 0.99);
+  CHECK(std::stod(v("sac.loss_threshold")) == 3e3);
+  CHECK(v("sac.maskout") == "true");
+  CHECK(v("sac.reset") == "true");
+  CHECK(v("episode_length") == "150");
+  CHECK(v("env_steps") == "20000000");
+  CHECK(v("variation") == "rand");
+  CHECK(s->backend->task_names().size() == 10);
+  s->backend->validate();
+
+  auto m = app::make_setup("mt10", "mt-sac", "paper");
+  CHECK(m->table.value_text("sac.K") == "1");
+  CHECK(m->table.value_text("sac.append_task_id") == "true");
+  auto k3 = app::make_setup("mt10", "paco-k3", "small");
+  CHECK(k3->table.value_text("sac.K") == "3");
+  CHECK(k3->table.value_text("sac.hidden") == "128");
+  CHECK(k3->train.note.find("not the paper") != std::string::npos);
+
+  // a learner key with a bad value: one line naming the key
+  try {
+    s->table.apply_assignment("sac.K=abc");
+    FAIL("no error");
+  } catch (const util::Error& e) {
+    std::string w = e.what();
+    CHECK(w.find("'sac.K'") != std::string::npos);
+    CHECK(w.find('\n') == std::string::npos);
+  }
+  s->table.apply_assignment("sac.K=0");
+  CHECK_THROWS_AS(s->backend->validate(), util::Error);
+  CHECK_THROWS_AS(s->table.apply_assignment("sac.num_tasks=3"), util::Error);  // not exposed
+  // the learning hash sees learner keys
+  auto a = app::make_setup("mt10", "paco", "paper"), b = app::make_setup("mt10", "paco", "paper");
+  CHECK(a->table.learning_hash() == b->table.learning_hash());
+  b->table.apply_assignment("sac.gamma=0.98");
+  CHECK(a->table.learning_hash() != b->table.learning_hash());
+}

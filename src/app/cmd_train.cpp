@@ -124,7 +124,8 @@ int cmd_train(int argc, char** argv) {
   write_file_atomic(c.run_dir + (resume ? "/config.resume.json" : "/config.json"), text.data(),
                     text.size());
   std::printf("%s %s (%s profile%s) into %s\n%s", resume ? "resuming" : "training",
-              c.preset.c_str(), c.profile.c_str(), c.note.empty() ? "" : (", " + c.note).c_str(),
+              c.preset.c_str(), c.profile.c_str(),
+              c.profile == "paper" ? ": the paper's settings" : ": NOT the paper's setting",
               c.run_dir.c_str(), text.c_str());
   std::fflush(stdout);
 

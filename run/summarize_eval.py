@@ -1,0 +1,136 @@
+#!/usr/bin/python3
+"""Turn runs' eval.csv files into per-task and mean success tables and an SVG plot.
+
+Usage: /usr/bin/python3 run/summarize_eval.py runs/*/eval.csv [--out DIR]
+Runs are grouped by preset (the name in the run's config.json); seeds of a preset are averaged
+(mean and standard deviation over seeds) at each evaluation step they share. Writes DIR/summary.md,
+DIR/summary.json and DIR/success.svg. Standard library only.
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import sys
+
+
+def load_run(path):
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    cfg_path = os.path.join(os.path.dirname(path), "config.json")
+    preset, seed = "?", "?"
+    if os.path.exists(cfg_path):
+        with open(cfg_path) as f:
+            cfg = json.load(f)
+        preset = "%s/%s" % (cfg.get("preset", "?"), cfg.get("profile", "?"))
+        seed = cfg.get("seed", "?")
+    tasks = [k[len("success_"):] for k in (rows[0].keys() if rows else [])
+             if k.startswith("success_") and k != "success_mean"]
+    return {"path": path, "preset": preset, "seed": seed, "rows": rows, "tasks": tasks}
+
+
+def mean_std(xs):
+    if not xs:
+        return float("nan"), float("nan")
+    m = sum(xs) / len(xs)
+    v = sum((x - m) ** 2 for x in xs) / len(xs)
+    return m, math.sqrt(v)
+
+
+def svg_plot(groups, path):
+    """mean success vs env steps, one line per preset (band = +- std over seeds)"""
+    w, h, ml, mb, mt, mr = 640, 400, 60, 40, 20, 160
+    colors = ["#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b"]
+    xmax = max([s for g in groups.values() for s in g["steps"]] + [1])
+    X = lambda s: ml + (w - ml - mr) * s / xmax
+    Y = lambda v: mt + (h - mt - mb) * (1 - v)
+    out = ['<svg xmlns="http://www.w3.org/2000/svg" width="%d" height="%d" '
+           'font-family="sans-serif" font-size="12">' % (w, h),
+           '<rect width="100%" height="100%" fill="white"/>']
+    for i in range(6):
+        v = i / 5
+        out.append('<line x1="%d" y1="%.1f" x2="%d" y2="%.1f" stroke="#ddd"/>' % (ml, Y(v), w - mr, Y(v)))
+        out.append('<text x="%d" y="%.1f" text-anchor="end">%d%%</text>' % (ml - 5, Y(v) + 4, 100 * v))
+    for i in range(5):
+        s = xmax * i / 4
+        out.append('<text x="%.1f" y="%d" text-anchor="middle">%.2gM</text>' % (X(s), h - mb + 16, s / 1e6))
+    out.append('<text x="%d" y="%d" text-anchor="middle">env steps</text>' % ((ml + w - mr) // 2, h - 5))
+    for ci, (name, g) in enumerate(sorted(groups.items())):
+        c = colors[ci % len(colors)]
+        pts = list(zip(g["steps"], g["mean"], g["std"]))
+        if not pts:
+            continue
+        band = [(X(s), Y(min(1, m + sd))) for s, m, sd in pts] + \
+               [(X(s), Y(max(0, m - sd))) for s, m, sd in reversed(pts)]
+        out.append('<polygon points="%s" fill="%s" fill-opacity="0.15"/>' %
+                   (" ".join("%.1f,%.1f" % p for p in band), c))
+        out.append('<polyline points="%s" fill="none" stroke="%s" stroke-width="2"/>' %
+                   (" ".join("%.1f,%.1f" % (X(s), Y(m)) for s, m, _ in pts), c))
+        out.append('<text x="%d" y="%d" fill="%s">%s (%d seeds)</text>' %
+                   (w - mr + 8, mt + 16 * (ci + 1), c, name, g["seeds"]))
+    out.append("</svg>")
+    with open(path, "w") as f:
+        f.write("\n".join(out) + "\n")
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("csv", nargs="+")
+    ap.add_argument("--out", default="runs/summary")
+    a = ap.parse_args()
+    runs = [load_run(p) for p in a.csv if os.path.exists(p)]
+    runs = [r for r in runs if r["rows"]]
+    if not runs:
+        sys.exit("summarize_eval: no eval.csv with rows among the arguments")
+    os.makedirs(a.out, exist_ok=True)
+    groups, summary, md = {}, {"runs": []}, []
+    md.append("# Evaluation summary\n")
+    md.append("success = success at any step of the episode (deterministic actions)\n")
+    for r in runs:
+        last = r["rows"][-1]
+        summary["runs"].append({
+            "path": r["path"], "preset": r["preset"], "seed": r["seed"],
+            "env_steps": int(float(last["env_steps"])),
+            "success_mean": float(last["success_mean"]),
+            "tasks": {t: float(last["success_" + t]) for t in r["tasks"]}})
+    # per preset: mean/std over seeds at each step every seed reached
+    by = {}
+    for r in runs:
+        by.setdefault(r["preset"], []).append(r)
+    for preset, rs in sorted(by.items()):
+        common = None
+        for r in rs:
+            steps = {int(float(x["env_steps"])) for x in r["rows"]}
+            common = steps if common is None else common & steps
+        steps = sorted(common or [])
+        g = {"steps": steps, "mean": [], "std": [], "seeds": len(rs)}
+        for s in steps:
+            vals = [float(x["success_mean"]) for r in rs for x in r["rows"] if int(float(x["env_steps"])) == s]
+            m, sd = mean_std(vals)
+            g["mean"].append(m)
+            g["std"].append(sd)
+        groups[preset] = g
+        if not steps:
+            continue
+        s = steps[-1]
+        tasks = rs[0]["tasks"]
+        md.append("\n## %s — %d seed(s), at %d env steps\n" % (preset, len(rs), s))
+        md.append("| task | success (mean ± std over seeds) |\n|---|---|")
+        for t in tasks + ["mean"]:
+            key = "success_" + t
+            vals = [float(x[key]) for r in rs for x in r["rows"] if int(float(x["env_steps"])) == s]
+            m, sd = mean_std(vals)
+            md.append("| %s | %.1f ± %.1f %% |" % (t, 100 * m, 100 * sd))
+        summary.setdefault("presets", {})[preset] = {
+            "env_steps": s, "seeds": len(rs), "success_mean": g["mean"][-1], "success_std": g["std"][-1]}
+    with open(os.path.join(a.out, "summary.md"), "w") as f:
+        f.write("\n".join(md) + "\n")
+    with open(os.path.join(a.out, "summary.json"), "w") as f:
+        json.dump(summary, f, indent=2)
+    svg_plot(groups, os.path.join(a.out, "success.svg"))
+    print("\n".join(md))
+    print("wrote %s/summary.md, summary.json, success.svg" % a.out)
+
+
+if __name__ == "__main__":
+    main()
