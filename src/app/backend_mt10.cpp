@@ -220,7 +220,13 @@ class Mt10Backend : public Backend {
     }
   }
 
-  void validate() override { paco::validate(learner_config(0)); }
+  void validate() override {
+    try {
+      paco::validate(learner_config(0));
+    } catch (const util::Error& e) {
+      util::fail("learner keys (sac.*): %s", e.what());
+    }
+  }
 
   std::vector<std::string> task_names() const override { return available_names(); }
 
