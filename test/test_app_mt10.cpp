@@ -18,6 +18,8 @@
 #include "app/checkpoint.h"
 #include "app/logger.h"
 
+#include <nlohmann/json.hpp>
+
 extern char** environ;
 
 namespace {
@@ -128,4 +130,23 @@ TEST_CASE("mt10 setup: no-argument defaults are the paper's PaCo settings; prese
   CHECK(a->table.learning_hash() == b->table.learning_hash());
   b->table.apply_assignment("sac.gamma=0.98");
   CHECK(a->table.learning_hash() != b->table.learning_hash());
+}
+
+TEST_CASE("bench train (tiny): JSON has the agreed shape") {
+  std::string d = "/tmp/paco_test_bench_" + std::to_string(getpid());
+  app::make_dirs(d);
+  REQUIRE(run_wait({"bench", "train", "--profile", "tiny", "--env-steps", "50",
+                    "--warmup-vec-steps", "10", "--no-full-replay", "--threads", "1", "--json",
+                    d + "/b.json"},
+                   d, false, "") == 0);
+  auto j = nlohmann::json::parse(slurp(d + "/b.json"));
+  CHECK(j["preset"] == "paco");
+  CHECK(j["threads"] == 1);
+  CHECK(j["env_steps_per_s"].get<double>() > 0);
+  CHECK(j["updates_per_s"].get<double>() > 0);
+  CHECK(j["measured_env_steps"] == 50);
+  for (const char* p : {"act", "env_step", "replay_store", "update", "eval_amortised", "total"})
+    CHECK_MESSAGE(j["phases_ms"].contains(p), p);
+  CHECK(j["peak_rss_mb"].get<double>() > 1);
+  std::system(("rm -rf '" + d + "'").c_str());
 }
