@@ -7,7 +7,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <new>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -19,6 +21,19 @@
 #include "paco/stability.h"
 #include "sac/replay.h"
 #include "util/error.h"
+
+// count operator new calls, to check that update() and act() allocate nothing (the replacement
+// pairs malloc/free on purpose)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+static long g_news = 0;
+void* operator new(std::size_t n) {
+  ++g_news;
+  void* p = std::malloc(n ? n : 1);
+  if (!p) throw std::bad_alloc();
+  return p;
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 
@@ -65,6 +80,7 @@ paco::Config fixture_config(const Fixture& fx) {
   c.K = (int)s[6];
   c.append_task_id = s[7] != 0;
   c.maskout = s[8] != 0;
+  c.actor_sees_updated_critics = s[9] != 0;
   c.reset = false;
   const int layout = (int)at(fx, "layout")[0];
   c.layout = layout == 0 ? "ac-shared" : layout == 1 ? "shared" : "multi-head";
@@ -246,6 +262,9 @@ TEST_CASE("update matches the PyTorch reference: PaCo with a masked-out task") {
 TEST_CASE("update matches the PyTorch reference: PaCo-Vanilla (no maskout)") {
   check_fixture("update_paco_nomask");
 }
+TEST_CASE("update matches the PyTorch reference: PaCo, actor reads the updated critics") {
+  check_fixture("update_paco_updated_critics");
+}
 TEST_CASE("update matches the PyTorch reference: MT-SAC (K = 1, one-hot input)") {
   check_fixture("update_mtsac");
 }
@@ -308,7 +327,8 @@ TEST_CASE("identical init: every task's net is the same up to the scalar sum_k w
   std::vector<float> obs(T * c.obs_dim);
   util::Rng r = util::Rng::stream(3, "obs");
   for (int i = 0; i < c.obs_dim; ++i) obs[i] = (float)r.normal();
-  for (int t = 1; t < T; ++t) std::copy(obs.begin(), obs.begin() + c.obs_dim, obs.begin() + t * c.obs_dim);
+  for (int t = 1; t < T; ++t)
+    std::copy(obs.begin(), obs.begin() + c.obs_dim, obs.begin() + t * c.obs_dim);
   float* w = ag.w_actor();
   for (int t = 0; t < T; ++t) {
     double s = 0;
@@ -318,7 +338,8 @@ TEST_CASE("identical init: every task's net is the same up to the scalar sum_k w
   ag.invalidate();
   auto act = mode_actions(ag, obs);
   for (int t = 1; t < T; ++t)
-    for (int j = 0; j < c.act_dim; ++j) CHECK(act[t * c.act_dim + j] == doctest::Approx(act[j]).epsilon(1e-5));
+    for (int j = 0; j < c.act_dim; ++j)
+      CHECK(act[t * c.act_dim + j] == doctest::Approx(act[j]).epsilon(1e-5));
   // a different scalar for task 1 gives a different net
   for (int k = 0; k < K; ++k) w[1 * K + k] *= 2.0f;
   ag.invalidate();
@@ -383,10 +404,13 @@ TEST_CASE("one-hot w with K = T equals T independent nets (single-task SAC)") {
       const auto& s = n1.layer_shape(l);
       for (int t = 0; t < T; ++t) {
         const size_t ws = (size_t)s.in * s.out;
-        const bool same = std::memcmp(n1.layer_phi(l) + t * ws, n2.layer_phi(l) + t * ws, ws * 4) == 0 &&
-                          std::memcmp(n1.layer_phib(l) + t * s.out, n2.layer_phib(l) + t * s.out, s.out * 4) == 0;
-        if (t == 1) differing_own += !same;
-        else differing_other += !same;
+        const bool same =
+            std::memcmp(n1.layer_phi(l) + t * ws, n2.layer_phi(l) + t * ws, ws * 4) == 0 &&
+            std::memcmp(n1.layer_phib(l) + t * s.out, n2.layer_phib(l) + t * s.out, s.out * 4) == 0;
+        if (t == 1)
+          differing_own += !same;
+        else
+          differing_other += !same;
       }
     }
   };
@@ -401,7 +425,9 @@ TEST_CASE("one-hot w with K = T equals T independent nets (single-task SAC)") {
 
 // ---- loss maskout and w-reset
 
-TEST_CASE("maskout: an exploding task changes neither Phi nor other tasks' w/alpha; without it, it does") {
+TEST_CASE(
+    "maskout: an exploding task changes neither Phi nor other tasks' w/alpha; without it, it "
+    "does") {
   for (bool maskout : {true, false}) {
     INFO("maskout " << maskout);
     paco::Config c = small_config(maskout ? "paco-maskout" : "paco-vanilla");
@@ -440,7 +466,11 @@ TEST_CASE("maskout: an exploding task changes neither Phi nor other tasks' w/alp
     } else {
       CHECK_FALSE(same_phi(x, y));
       CHECK(x.critic0 != y.critic0);
-      CHECK(x.actor != y.actor);
+      // the actor read the critics' common snapshot in this update; the next update's actor
+      // step reads critics that the huge rows have changed
+      a1.update(warm);
+      a2.update(warm);
+      CHECK(snap(a1).actor != snap(a2).actor);
     }
   }
 }
@@ -502,7 +532,9 @@ TEST_CASE("reset: pure function puts w_eta in the convex hull of the healthy tas
   CHECK(e[1] == 1);
 }
 
-TEST_CASE("reset in the agent: only w_eta changes compared to maskout alone; all-exploded resets nothing") {
+TEST_CASE(
+    "reset in the agent: only w_eta changes compared to maskout alone; all-exploded resets "
+    "nothing") {
   paco::Config cm = small_config("paco-maskout"), cr = small_config("paco");
   sac::Batch b = random_batch(cm, 9);
   for (int r = 1 * cm.batch_per_task; r < 2 * cm.batch_per_task; ++r) b.reward[r] = 1e4f;
@@ -516,7 +548,8 @@ TEST_CASE("reset in the agent: only w_eta changes compared to maskout alone; all
   CHECK(same_phi(x, y));
   CHECK(x.log_alpha == y.log_alpha);
   const int K = am.w_cols();
-  for (int t : {0, 2}) CHECK(std::equal(x.w.begin() + t * K, x.w.begin() + (t + 1) * K, y.w.begin() + t * K));
+  for (int t : {0, 2})
+    CHECK(std::equal(x.w.begin() + t * K, x.w.begin() + (t + 1) * K, y.w.begin() + t * K));
   CHECK_FALSE(std::equal(x.w.begin() + K, x.w.begin() + 2 * K, y.w.begin() + K));
   for (int k = 0; k < K; ++k) {  // in the hull of tasks 0 and 2 (a segment)
     const double lo = std::min(y.w[k], y.w[2 * K + k]), hi = std::max(y.w[k], y.w[2 * K + k]);
@@ -679,8 +712,10 @@ TEST_CASE("learning: PaCo and MT-SAC find each task's optimal action of a contex
     for (int it = 0; it < 1000; ++it) {
       // collect one transition per task with the current stochastic policy (uniform at first)
       for (auto& x : o) x = (float)env.uniform(-1, 1);
-      if (it < 100) for (auto& x : a) x = (float)env.uniform(-1, 1);
-      else ag.act(o.data(), off.data(), false, &noise, a.data());
+      if (it < 100)
+        for (auto& x : a) x = (float)env.uniform(-1, 1);
+      else
+        ag.act(o.data(), off.data(), false, &noise, a.data());
       for (int t = 0; t < c.num_tasks; ++t) {
         const float d0 = a[t * 2] - opt[t][0], d1 = a[t * 2 + 1] - opt[t][1];
         rp.add(t, &o[t * c.obs_dim], &a[t * 2], -(d0 * d0 + d1 * d1), &o[t * c.obs_dim], true);
@@ -739,6 +774,8 @@ TEST_CASE("config: presets, key=value round trip and validation errors") {
   // bad keys / values / combinations are one-line errors
   CHECK_THROWS_AS(paco::set_value(&d, "no_such_key", "1"), util::Error);
   CHECK_THROWS_AS(paco::set_value(&d, "K", "five"), util::Error);
+  CHECK_THROWS_AS(paco::set_value(&d, "hidden", "99999999999"), util::Error);
+  CHECK_THROWS_AS(paco::set_value(&d, "seed", "-1"), util::Error);
   CHECK_THROWS_AS(paco::set_value(&d, "gamma", "nan"), util::Error);
   CHECK_THROWS_AS(paco::set_value(&d, "maskout", "yes"), util::Error);
   paco::Config e;
@@ -750,4 +787,77 @@ TEST_CASE("config: presets, key=value round trip and validation errors") {
   paco::Config g;
   g.gamma = 1.5;
   CHECK_THROWS_AS(paco::validate(g), util::Error);
+}
+
+TEST_CASE("layouts: which layers are compositional, input widths, separate w") {
+  using K = nn::LayerKind;
+  auto kinds = [](nn::Mlp& n) {
+    std::vector<K> k;
+    for (int l = 0; l < n.num_layers(); ++l) k.push_back(n.layer_shape(l).kind);
+    return k;
+  };
+  {
+    paco::Agent a(small_config("paco-actor-only"));
+    CHECK(kinds(a.actor()) == std::vector<K>(3, K::compositional));
+    CHECK(kinds(a.critic(0)) == std::vector<K>(3, K::shared));
+    CHECK(a.actor().layer_shape(0).in == 6);
+    CHECK(a.critic(0).layer_shape(0).in == 6 + 3 + 2);  // MT-SAC critics: one-hot appended
+  }
+  {
+    paco::Agent a(small_config("paco-output-only"));
+    CHECK(kinds(a.actor()) == std::vector<K>{K::shared, K::shared, K::compositional});
+    CHECK(kinds(a.target(1)) == std::vector<K>{K::shared, K::shared, K::compositional});
+  }
+  {
+    paco::Agent a(small_config("mh-sac"));
+    CHECK(kinds(a.critic(1)) == std::vector<K>{K::shared, K::shared, K::per_task});
+    CHECK_FALSE(a.has_w());
+  }
+  {
+    // separate w: the critics' w only learns from the critic loss, the actor's from the actor loss
+    paco::Config c = small_config("paco");
+    c.separate_w = true;
+    paco::Agent a(c);
+    std::vector<float> wa0 = flat(a.w_actor(), 3 * 5), wc0 = flat(a.w_critic(), 3 * 5);
+    CHECK(wa0 != wc0);
+    a.update(random_batch(c, 50));
+    CHECK(flat(a.w_actor(), 15) != wa0);
+    CHECK(flat(a.w_critic(), 15) != wc0);
+    CHECK(a.w_target() == a.w_critic());  // live w for the targets by default
+  }
+}
+
+TEST_CASE("update refuses a batch with a non-finite value or the wrong shape") {
+  paco::Config c = small_config("paco");
+  paco::Agent a(c);
+  sac::Batch b = random_batch(c, 60);
+  b.next_obs[17] = NAN;
+  CHECK_THROWS_AS(a.update(b), util::Error);
+  sac::Batch wrong;
+  wrong.resize(c.num_tasks, c.batch_per_task + 1, c.obs_dim, c.act_dim);
+  CHECK_THROWS_AS(a.update(wrong), util::Error);
+}
+
+TEST_CASE("update() and act() allocate nothing after construction") {
+  for (const char* preset : {"paco", "mt-sac", "single-task-sac"}) {
+    INFO(preset);
+    paco::Config c = small_config(preset);
+    if (std::string(preset) == "paco") c.polyak_w = c.separate_w = true;
+    const long at_start = g_news;
+    paco::Agent a(c);
+    CHECK(g_news > at_start);  // the counter sees the constructor's allocations
+    sac::Batch b = random_batch(c, 70), hot = b;
+    for (int r = 0; r < c.batch_per_task; ++r) hot.reward[r] = 1e5f;  // maskout + reset path
+    std::vector<float> obs(c.num_tasks * c.obs_dim, 0.1f), act(c.num_tasks * c.act_dim);
+    std::vector<int> off = {0, 1, 2, 3};
+    util::Rng r = util::Rng::stream(1, "a");
+    a.update(b);  // first calls may set up OpenMP / BLAS internals
+    a.act(obs.data(), off.data(), false, &r, act.data());
+    const long before = g_news;
+    for (int i = 0; i < 3; ++i) {
+      a.update(i == 1 ? hot : b);
+      a.act(obs.data(), off.data(), i % 2 == 0, &r, act.data());
+    }
+    CHECK(g_news == before);
+  }
 }

@@ -18,7 +18,12 @@ namespace nn {
 namespace {
 
 // median milliseconds of reps calls (after one warm-up call)
-double time_ms(const std::function<void()>& f, int reps) {
+struct Timing {
+  double median = 0, best = 0;  // ms
+};
+
+// median and best milliseconds of reps calls (after one warm-up call)
+Timing time_ms(const std::function<void()>& f, int reps) {
   f();
   std::vector<double> ms;
   for (int i = 0; i < reps; ++i) {
@@ -28,15 +33,18 @@ double time_ms(const std::function<void()>& f, int reps) {
     ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
   }
   std::sort(ms.begin(), ms.end());
-  return ms[ms.size() / 2];
+  return {ms[ms.size() / 2], ms[0]};
 }
 
-KernelResult result(const std::string& name, double flop, double ms, double bytes = 0) {
+KernelResult result(const std::string& name, double flop, Timing t, double bytes = 0) {
+  const double ms = t.median;
   KernelResult r;
   r.name = name;
   r.flop = flop;
   r.ms = ms;
   r.gflops = flop / ms / 1e6;
+  r.ms_best = t.best;
+  r.gflops_best = flop / t.best / 1e6;
   r.gbytes_s = bytes > 0 ? bytes / ms / 1e6 : 0;
   return r;
 }
@@ -96,7 +104,8 @@ std::vector<KernelResult> bench_kernels(const BenchShapes& s, int reps) {
       elems += (double)net.layer_shape(l).in * net.layer_shape(l).out;
     if (net.uses_w()) {
       const double flop = 2.0 * s.T * s.K * elems, bytes = 4.0 * (s.K + s.T) * elems;
-      out.push_back(result(n + " compose", flop, time_ms([&] { net.compose(w.data()); }, reps), bytes));
+      out.push_back(
+          result(n + " compose", flop, time_ms([&] { net.compose(w.data()); }, reps), bytes));
     }
     net.compose(w.data());
     out.push_back(result(n + " forward", net.forward_flops(N),
@@ -104,19 +113,20 @@ std::vector<KernelResult> bench_kernels(const BenchShapes& s, int reps) {
     MlpGrads gdx;  // actor step through a critic: dX only
     gdx.params = false;
     gdx.dx = dx.data();
-    out.push_back(result(n + " backward dX only", net.backward_flops(N, false, true),
-                         time_ms([&] { net.backward(offset.data(), x.data(), dy.data(), w.data(), gdx); },
-                                 reps)));
+    out.push_back(result(
+        n + " backward dX only", net.backward_flops(N, false, true),
+        time_ms([&] { net.backward(offset.data(), x.data(), dy.data(), w.data(), gdx); }, reps)));
     MlpGrads gp;  // critic step: weight grads (+ dw), no input grad
-    out.push_back(result(n + " backward dW (no dw)", net.backward_flops(N, true, false),
-                         time_ms([&] { net.backward(offset.data(), x.data(), dy.data(), w.data(), gp); },
-                                 reps)));
+    out.push_back(result(
+        n + " backward dW (no dw)", net.backward_flops(N, true, false),
+        time_ms([&] { net.backward(offset.data(), x.data(), dy.data(), w.data(), gp); }, reps)));
     if (net.uses_w()) {
       gp.dw = dw.data();
       const double mixbytes = 4.0 * (2 * s.K + s.T) * elems;
-      out.push_back(result(n + " backward dW + dw", net.backward_flops(N, true, false),
-                           time_ms([&] { net.backward(offset.data(), x.data(), dy.data(), w.data(), gp); },
-                                   reps), mixbytes));
+      out.push_back(result(
+          n + " backward dW + dw", net.backward_flops(N, true, false),
+          time_ms([&] { net.backward(offset.data(), x.data(), dy.data(), w.data(), gp); }, reps),
+          mixbytes));
     }
   }
   // Adam over the actor + two critics' parameters
@@ -128,6 +138,61 @@ std::vector<KernelResult> bench_kernels(const BenchShapes& s, int reps) {
     Adam adam(all, AdamConfig{});
     out.push_back(result("adam (actor + 2 critics)", 12.0 * all,
                          time_ms([&] { adam.step(p.data(), g.data()); }, reps), 28.0 * all));
+  }
+  // every nn kernel of one PaCo-SAC update in the order of the agent (no losses, no Polyak):
+  // compose all, actor(s'), 2 targets, 2 critics fwd+bwd(dW, dw)+Adam, actor(s), recompose and
+  // forward 2 critics, their dX (action columns), actor bwd(dW, dw)+Adam
+  {
+    Mlp actor(net_config(s, s.actor_in, s.actor_out, LayerKind::compositional));
+    Mlp critic[2] = {Mlp(net_config(s, s.critic_in, s.critic_out, LayerKind::compositional)),
+                     Mlp(net_config(s, s.critic_in, s.critic_out, LayerKind::compositional))};
+    Mlp target[2] = {critic[0], critic[1]};
+    util::Rng r2 = util::Rng::stream(4, "bench_update_init");
+    for (Mlp* m : {&actor, &critic[0], &critic[1], &target[0], &target[1]})
+      for (size_t i = 0; i < m->num_params(); ++i) m->params()[i] = (float)(0.03 * r2.normal());
+    Adam aopt(actor.num_params(), AdamConfig{}),
+        copt[2] = {Adam(critic[0].num_params(), {}), Adam(critic[1].num_params(), {})};
+    std::vector<float> xa((size_t)N * s.actor_in), xc((size_t)N * s.critic_in),
+        dq((size_t)N * s.critic_out), dxa((size_t)N * (s.critic_in - s.actor_in)),
+        dhead((size_t)N * s.actor_out);
+    fill(rng, xa, 1.f);
+    fill(rng, xc, 1.f);
+    fill(rng, dq, 1e-3f);
+    fill(rng, dhead, 1e-3f);
+    auto update = [&] {
+      actor.compose(w.data());
+      for (int i = 0; i < 2; ++i) critic[i].compose(w.data()), target[i].compose(w.data());
+      actor.forward(offset.data(), xa.data());
+      for (int i = 0; i < 2; ++i) target[i].forward(offset.data(), xc.data());
+      for (int i = 0; i < 2; ++i) {
+        critic[i].forward(offset.data(), xc.data());
+        MlpGrads g;
+        g.dw = dw.data();
+        critic[i].backward(offset.data(), xc.data(), dq.data(), w.data(), g);
+        copt[i].step(critic[i].params(), critic[i].grads());
+      }
+      actor.forward(offset.data(), xa.data());
+      for (int i = 0; i < 2; ++i) {
+        critic[i].compose(w.data());
+        critic[i].forward(offset.data(), xc.data());
+        MlpGrads g;
+        g.params = false;
+        g.dx = dxa.data();
+        g.dx_col0 = s.actor_in;
+        critic[i].backward(offset.data(), xc.data(), dq.data(), w.data(), g);
+      }
+      MlpGrads g;
+      g.dw = dw.data();
+      actor.backward(offset.data(), xa.data(), dhead.data(), w.data(), g);
+      aopt.step(actor.params(), actor.grads());
+    };
+    const Mlp& c0 = critic[0];
+    // actor: 2 forwards + 1 backward; critics: 6 forwards (2 targets, 2 + 2 critics), 2 dW
+    // backwards, 2 dX backwards
+    const double flop = 2 * actor.forward_flops(N) + actor.backward_flops(N, true, false) +
+                        6 * c0.forward_flops(N) + 2 * c0.backward_flops(N, true, false) +
+                        2 * c0.backward_flops(N, false, true, s.actor_in);
+    out.push_back(result("paco update kernels (no losses)", flop, time_ms(update, reps)));
   }
   return out;
 }
@@ -153,30 +218,74 @@ double sgemm_probe_gflops(const BenchShapes& s, int reps) {
   double flop = 0;
   for (auto& sh : shapes) flop += 3 * 2.0 * T * R * sh.first * sh.second;
   // forward, dX and dW GEMMs of every layer, per task, OpenMP over tasks
-  const double ms = time_ms(
-      [&] {
-        for (auto& sh : shapes) {
-          const int in = sh.first, out = sh.second;
+  const double ms =
+      time_ms(
+          [&] {
+            for (auto& sh : shapes) {
+              const int in = sh.first, out = sh.second;
 #pragma omp parallel for schedule(static)
-          for (int t = 0; t < T; ++t) {
-            const float* x = X.data() + (size_t)t * R * H;
-            float* y = Y.data() + (size_t)t * R * H;
-            const float* W = Wt.data() + t * big;
-            sgemm(false, false, R, out, in, 1.f, x, in, W, out, 0.f, y, out);
-            sgemm(false, true, R, in, out, 1.f, y, out, W, out, 0.f, dX.data() + (size_t)t * R * H, in);
-            sgemm(true, false, in, out, R, 1.f, x, in, y, out, 0.f, dW.data() + t * big, out);
-          }
-        }
-      },
-      reps);
+              for (int t = 0; t < T; ++t) {
+                const float* x = X.data() + (size_t)t * R * H;
+                float* y = Y.data() + (size_t)t * R * H;
+                const float* W = Wt.data() + t * big;
+                sgemm(false, false, R, out, in, 1.f, x, in, W, out, 0.f, y, out);
+                sgemm(false, true, R, in, out, 1.f, y, out, W, out, 0.f,
+                      dX.data() + (size_t)t * R * H, in);
+                sgemm(true, false, in, out, R, 1.f, x, in, y, out, 0.f, dW.data() + t * big, out);
+              }
+            }
+          },
+          reps)
+          .median;
   return flop / ms / 1e6;
 }
 
+std::vector<KernelResult> bench_gemm_shapes(int R, int reps) {
+  gemm_setup();
+  util::Rng rng = util::Rng::stream(5, "bench_gemm_shapes");
+  const int shapes[][2] = {{39, 400}, {43, 400}, {400, 400}, {400, 8}, {400, 1}};
+  std::vector<float> X((size_t)R * 400), W(400 * 400), dY((size_t)R * 400), Y(dY.size()),
+      dX(X.size()), dW(W.size());
+  fill(rng, X, 1.f);
+  fill(rng, W, 0.05f);
+  fill(rng, dY, 1.f);
+  std::vector<KernelResult> out;
+  for (const auto& sh : shapes) {
+    const int in = sh[0], o = sh[1];
+    const double f = 2.0 * R * in * o;
+    const std::string n = std::to_string(in) + "x" + std::to_string(o);
+    // outputs go to their own buffers so the inputs never drift (no denormals)
+    out.push_back(result(n + " fwd", f,
+                         time_ms(
+                             [&] {
+                               sgemm(false, false, R, o, in, 1.f, X.data(), in, W.data(), o, 0.f,
+                                     Y.data(), o);
+                             },
+                             reps)));
+    out.push_back(result(n + " dX", f,
+                         time_ms(
+                             [&] {
+                               sgemm(false, true, R, in, o, 1.f, dY.data(), o, W.data(), o, 0.f,
+                                     dX.data(), in);
+                             },
+                             reps)));
+    out.push_back(result(n + " dW", f,
+                         time_ms(
+                             [&] {
+                               sgemm(true, false, in, o, R, 1.f, X.data(), in, dY.data(), o, 0.f,
+                                     dW.data(), o);
+                             },
+                             reps)));
+  }
+  return out;
+}
+
 void print_kernel_results(const std::vector<KernelResult>& r) {
-  std::printf("%-34s %10s %9s %9s %8s\n", "kernel", "MFLOP", "ms", "GFLOP/s", "GB/s");
+  std::printf("%-34s %10s %9s %9s %9s %8s\n", "kernel", "MFLOP", "ms(med)", "GFLOP/s", "best",
+              "GB/s");
   for (const auto& k : r)
-    std::printf("%-34s %10.1f %9.3f %9.1f %8.1f\n", k.name.c_str(), k.flop / 1e6, k.ms, k.gflops,
-                k.gbytes_s);
+    std::printf("%-34s %10.1f %9.3f %9.1f %9.1f %8.1f\n", k.name.c_str(), k.flop / 1e6, k.ms,
+                k.gflops, k.gflops_best, k.gbytes_s);
 }
 
 }  // namespace nn

@@ -13,11 +13,13 @@ struct BenchShapes {
 };
 
 struct KernelResult {
-  std::string name;   // e.g. "critic forward"
-  double flop = 0;    // FLOPs per call (GEMM 2·M·N·K, or elementwise ops for memory-bound kernels)
-  double ms = 0;      // median ms per call
-  double gflops = 0;  // flop / ms / 1e6
-  double gbytes_s = 0;  // memory-bound kernels: bytes moved per second (0 if not meaningful)
+  std::string name;  // e.g. "critic forward"
+  double flop = 0;  // FLOPs per call (GEMM 2·M·N·K, or elementwise ops for memory-bound kernels)
+  double ms = 0;    // median ms per call
+  double ms_best = 0;      // fastest call (the kernel's speed on a busy machine)
+  double gflops = 0;       // flop / ms / 1e6
+  double gflops_best = 0;  // flop / ms_best / 1e6
+  double gbytes_s = 0;     // memory-bound kernels: bytes moved per second (0 if not meaningful)
 };
 
 // time each kernel `reps` times (median) with the current OpenMP thread count
@@ -26,6 +28,11 @@ std::vector<KernelResult> bench_kernels(const BenchShapes& s = {}, int reps = 20
 // sgemm probe: the forward+backward GEMMs of one actor and one critic pass on these shapes, as
 // bare per-task cblas_sgemm calls (OpenMP over tasks); returns GFLOP/s (median of reps)
 double sgemm_probe_gflops(const BenchShapes& s = {}, int reps = 20);
+
+// one 128-row GEMM of each layer shape (39→400, 43→400, 400→400, 400→8, 400→1) as forward
+// (X W), dX (dY Wᵀ) and dW (Xᵀ dY), single-threaded, with the given backend: GFLOP/s rows named
+// "<in>x<out> fwd|dX|dW"
+std::vector<KernelResult> bench_gemm_shapes(int rows = 128, int reps = 50);
 
 // print results as a table to stdout
 void print_kernel_results(const std::vector<KernelResult>& r);

@@ -23,9 +23,12 @@ size_t num_chunks(size_t n) { return (n + kChunk - 1) / kChunk; }
 // mixing coefficient of set k for task t: w for compositional, 1 for shared, one-hot for per_task
 double coef(const CompLinearShape& s, const float* w, int t, int k) {
   switch (s.kind) {
-    case LayerKind::compositional: return w[(size_t)t * s.K + k];
-    case LayerKind::shared: return 1.0;
-    case LayerKind::per_task: return k == t ? 1.0 : 0.0;
+    case LayerKind::compositional:
+      return w[(size_t)t * s.K + k];
+    case LayerKind::shared:
+      return 1.0;
+    case LayerKind::per_task:
+      return k == t ? 1.0 : 0.0;
   }
   return 0.0;
 }
@@ -56,13 +59,15 @@ void CompLinearShape::validate() const {
   if (in <= 0 || out <= 0 || T <= 0 || K <= 0)
     util::fail("comp linear: bad shape in=%d out=%d K=%d T=%d", in, out, K, T);
   if (T > 256) util::fail("comp linear: at most 256 tasks (got %d)", T);
-  if (kind == LayerKind::shared && K != 1) util::fail("comp linear: shared layer needs K=1 (got %d)", K);
+  if (kind == LayerKind::shared && K != 1)
+    util::fail("comp linear: shared layer needs K=1 (got %d)", K);
   if (kind == LayerKind::per_task && K != T)
     util::fail("comp linear: per_task layer needs K=T=%d (got K=%d)", T, K);
 }
 
 CompLinear::CompLinear(const CompLinearShape& shape) : s_(shape) {
   s_.validate();
+  gemm_setup();  // single-threaded BLAS before any GEMM runs inside an OpenMP region
   if (s_.kind == LayerKind::compositional) {
     const size_t E = (size_t)s_.in * s_.out;
     W_.assign((size_t)s_.T * E, 0.f);
@@ -76,18 +81,24 @@ CompLinear::CompLinear(const CompLinearShape& shape) : s_(shape) {
 const float* CompLinear::task_weight(const float* phi, int t) const {
   const size_t E = (size_t)s_.in * s_.out;
   switch (s_.kind) {
-    case LayerKind::compositional: return W_.data() + t * E;
-    case LayerKind::per_task: return phi + t * E;
-    case LayerKind::shared: return phi;
+    case LayerKind::compositional:
+      return W_.data() + t * E;
+    case LayerKind::per_task:
+      return phi + t * E;
+    case LayerKind::shared:
+      return phi;
   }
   return phi;
 }
 
 const float* CompLinear::task_bias(const float* phib, int t) const {
   switch (s_.kind) {
-    case LayerKind::compositional: return b_.data() + (size_t)t * s_.out;
-    case LayerKind::per_task: return phib + (size_t)t * s_.out;
-    case LayerKind::shared: return phib;
+    case LayerKind::compositional:
+      return b_.data() + (size_t)t * s_.out;
+    case LayerKind::per_task:
+      return phib + (size_t)t * s_.out;
+    case LayerKind::shared:
+      return phib;
   }
   return phib;
 }
@@ -119,7 +130,8 @@ void CompLinear::compose(const float* phi, const float* phib, const float* w) {
     float* dst = b_.data() + (size_t)t * s_.out;
     for (int j = 0; j < s_.out; ++j) dst[j] = w[(size_t)t * K] * phib[j];
     for (int k = 1; k < K; ++k)
-      for (int j = 0; j < s_.out; ++j) dst[j] += w[(size_t)t * K + k] * phib[(size_t)k * s_.out + j];
+      for (int j = 0; j < s_.out; ++j)
+        dst[j] += w[(size_t)t * K + k] * phib[(size_t)k * s_.out + j];
   }
 }
 
@@ -162,6 +174,9 @@ void CompLinear::backward(const int* offset, const float* X, const float* dY, co
 
   // dX_τ = dY_τ W_τᵀ (masked by the ReLU of X when X is a ReLU output)
   if (g.dX) {
+    PACO_CHECK(g.dx_col0 >= 0 && g.dx_col0 < in && (g.dx_col0 == 0 || !g.dx_relu_mask),
+               "dx_col0 in [0, in), without the ReLU mask");
+    const int c0 = g.dx_col0, nx = in - c0;  // dX columns computed
     const bool shared = s_.kind == LayerKind::shared;
     const int ntiles = shared ? (N + kRowTile - 1) / kRowTile : T;
 #pragma omp parallel for schedule(static)
@@ -169,9 +184,9 @@ void CompLinear::backward(const int* offset, const float* X, const float* dY, co
       const int r0 = shared ? i * kRowTile : offset[i];
       const int rows = shared ? std::min(N, r0 + kRowTile) - r0 : offset[i + 1] - r0;
       if (rows <= 0) continue;
-      float* dx = g.dX + (size_t)r0 * in;
-      sgemm(false, true, rows, in, out, 1.f, dY + (size_t)r0 * out, out,
-            task_weight(phi, shared ? 0 : i), out, 0.f, dx, in);
+      float* dx = g.dX + (size_t)r0 * nx;
+      sgemm(false, true, rows, nx, out, 1.f, dY + (size_t)r0 * out, out,
+            task_weight(phi, shared ? 0 : i) + (size_t)c0 * out, out, 0.f, dx, nx);
       if (g.dx_relu_mask) {
         const float* x = X + (size_t)r0 * in;
         for (size_t e = 0; e < (size_t)rows * in; ++e) dx[e] = x[e] > 0.f ? dx[e] : 0.f;
@@ -323,9 +338,8 @@ void comp_forward_ref(const CompLinearShape& s, const int* offset, const float* 
       }
 }
 
-void comp_backward_ref(const CompLinearShape& s, const int* offset, const float* X,
-                       const float* dY, const float* phi, const float* phib, const float* w,
-                       const LayerGrads& g) {
+void comp_backward_ref(const CompLinearShape& s, const int* offset, const float* X, const float* dY,
+                       const float* phi, const float* phib, const float* w, const LayerGrads& g) {
   const int in = s.in, out = s.out, T = s.T, K = s.K;
   const size_t E = (size_t)in * out;
   std::vector<double> Wt(E), dWt(E), dbt(out);
@@ -349,7 +363,9 @@ void comp_backward_ref(const CompLinearShape& s, const int* offset, const float*
           acc += (double)dy[j] * Wt[(size_t)i * out + j];
           dWt[(size_t)i * out + j] += (double)x[i] * dy[j];
         }
-        if (g.dX) g.dX[(size_t)r * in + i] = (float)(g.dx_relu_mask && x[i] <= 0.f ? 0.0 : acc);
+        if (g.dX && i >= g.dx_col0)
+          g.dX[(size_t)r * (in - g.dx_col0) + i - g.dx_col0] =
+              (float)(g.dx_relu_mask && x[i] <= 0.f ? 0.0 : acc);
       }
       for (int j = 0; j < out; ++j) dbt[j] += dy[j];
     }

@@ -79,7 +79,8 @@ void Mlp::compose(const float* w) {
 void Mlp::forward(const int* offset, const float* x) {
   const int L = num_layers();
   PACO_CHECK(offset[0] == 0 && offset[cfg_.T] <= cfg_.max_rows, "batch exceeds max_rows");
-  for (int t = 0; t < cfg_.T; ++t) PACO_CHECK(offset[t + 1] >= offset[t], "offsets must not decrease");
+  for (int t = 0; t < cfg_.T; ++t)
+    PACO_CHECK(offset[t + 1] >= offset[t], "offsets must not decrease");
   for (int l = 0; l < L; ++l) {
     const float* in = l == 0 ? x : acts_[l - 1].data();
     layers_[l].forward(offset, in, layer_phi(l), layer_phib(l), acts_[l].data(), l < L - 1);
@@ -96,6 +97,7 @@ void Mlp::backward(const int* offset, const float* x, const float* dy, const flo
     // the input grad of layer l is the output grad of layer l-1, masked by its ReLU
     lg.dX = l == 0 ? g.dx : dbuf_[(l - 1) % 2].data();
     lg.dx_relu_mask = l > 0;
+    lg.dx_col0 = l == 0 ? g.dx_col0 : 0;
     if (g.params) {
       lg.dphi = layer_phi(l) - params_.data() + grads_.data();
       lg.dphib = layer_phib(l) - params_.data() + grads_.data();
@@ -112,9 +114,12 @@ double Mlp::forward_flops(int N) const {
   return f;
 }
 
-double Mlp::backward_flops(int N, bool dparams, bool dx_first) const {
+double Mlp::backward_flops(int N, bool dparams, bool dx_first, int dx_col0) const {
   double f = 0;
-  for (int l = 0; l < num_layers(); ++l) f += layers_[l].backward_flops(N, l > 0 || dx_first, dparams);
+  for (int l = 0; l < num_layers(); ++l) f += layers_[l].backward_flops(N, l > 0, dparams);
+  // the first layer's input grad over its computed columns only
+  const CompLinearShape& s0 = layers_[0].shape();
+  if (dx_first) f += 2.0 * N * (s0.in - dx_col0) * s0.out;
   return f;
 }
 
