@@ -328,3 +328,38 @@ TEST_CASE("progress: status text") {
   CHECK(t.find("ETA 17h24m") != std::string::npos);
   CHECK(t.find("success 30.5%") != std::string::npos);
 }
+
+#include "app/backend.h"
+#include "app/eval.h"
+#include "app/trainer.h"
+
+TEST_CASE("eval: deterministic, separate stream, leaves the learner's state untouched") {
+  auto s = app::make_setup("toy", "paco", "tiny");
+  s->train.eval_episodes = 3;
+  auto learner = s->backend->make_learner(s->train);
+  // give the learner some data and updates so its policy is not trivial
+  auto envs = s->backend->make_envs(s->train, "train", 0, 1);
+  std::vector<float> act(envs->size() * envs->act_dim()), obs(envs->size() * envs->obs_dim());
+  app::UpdateStats st;
+  for (int k = 0; k < 100; ++k) {
+    learner->act(envs->obs(), envs->task(), envs->size(), false, act.data());
+    std::copy(envs->obs(), envs->obs() + obs.size(), obs.begin());
+    envs->step(act.data());
+    learner->store(obs.data(), act.data(), envs->reward(), envs->next_obs(), envs->terminated(),
+                   envs->task(), envs->size());
+    learner->update(st);
+  }
+  auto before = learner->state_bytes();
+  app::EvalResult a = app::evaluate(*s->backend, *learner, s->train, 0);
+  app::EvalResult b = app::evaluate(*s->backend, *learner, s->train, 0);
+  app::EvalResult c = app::evaluate(*s->backend, *learner, s->train, 1);
+  CHECK(learner->state_bytes() == before);  // no noise drawn, nothing learned
+  CHECK(a.ret == b.ret);
+  CHECK(a.success == b.success);
+  CHECK(a.ret != c.ret);  // another evaluation number: other starts/goals
+  CHECK(a.episodes_per_task == 3);
+  REQUIRE(a.success.size() == 10);
+  for (double v : a.success) CHECK((v >= 0 && v <= 1));
+  // any-step success: episode returns are sums of 50 per-step rewards (tiny: 50-step episodes)
+  for (double r : a.ret) CHECK(r <= 50.0);
+}
