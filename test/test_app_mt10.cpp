@@ -1,0 +1,152 @@
+// The trainer on the real MT10 backend (our scenes + PaCo-SAC), tiny sizes: kill -9 after a
+// checkpoint, resume, and the learner state at the end is bit-identical to an uninterrupted run.
+#include <doctest/doctest.h>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "app/checkpoint.h"
+#include "app/logger.h"
+
+#include <nlohmann/json.hpp>
+
+extern char** environ;
+
+namespace {
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+int run_wait(const std::vector<std::string>& args, const std::string& dir, bool kill_at_ckpt,
+             const std::string& ckpt_latest) {
+  std::vector<std::string> all = {PACO_MAIN_BINARY};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : all) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, (dir + "/out.txt").c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  posix_spawn_file_actions_addopen(&fa, 2, (dir + "/err.txt").c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  pid_t pid;
+  REQUIRE(posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ) == 0);
+  posix_spawn_file_actions_destroy(&fa);
+  int st = 0;
+  if (kill_at_ckpt) {
+    while (!app::file_exists(ckpt_latest)) {
+      if (waitpid(pid, &st, WNOHANG) == pid) return -1;  // ended before a checkpoint
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    kill(pid, SIGKILL);
+    waitpid(pid, &st, 0);
+    return WIFSIGNALED(st) ? -9 : WEXITSTATUS(st);
+  }
+  waitpid(pid, &st, 0);
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+}  // namespace
+
+TEST_CASE("mt10 tiny: kill -9 after a checkpoint, resume: bit-identical learner state") {
+  std::string d = "/tmp/paco_test_mt10_" + std::to_string(getpid());
+  REQUIRE(std::system(("rm -rf '" + d + "'").c_str()) == 0);
+  app::make_dirs(d);
+  std::vector<std::string> common = {"train", "--profile", "tiny", "--env-steps", "1200",
+                                     "--warmup-vec-steps", "20", "--ckpt-every", "300",
+                                     "--eval-every", "0", "--log-every", "100", "--threads", "2"};
+  auto with = [&](std::vector<std::string> more) {
+    std::vector<std::string> a = common;
+    a.insert(a.end(), more.begin(), more.end());
+    return a;
+  };
+  REQUIRE(run_wait(with({"--run-dir", d + "/a", "--dump-params", d + "/a.bin"}), d, false, "") == 0);
+  int killed = run_wait(with({"--run-dir", d + "/b"}), d, true, d + "/b/ckpt/latest");
+  REQUIRE_MESSAGE(killed == -9, slurp(d + "/err.txt"));
+  app::CheckpointReader ck(app::read_latest(d + "/b/ckpt"));
+  CHECK(ck.header.env_steps < 1200);
+  REQUIRE(run_wait({"train", "--resume", d + "/b", "--dump-params", d + "/b.bin"}, d, false, "") == 0);
+  std::string pa = slurp(d + "/a.bin"), pb = slurp(d + "/b.bin");
+  REQUIRE(pa.size() > 10000);
+  CHECK(pa == pb);
+  CHECK(slurp(d + "/a/eval.csv") == slurp(d + "/b/eval.csv"));
+  std::system(("rm -rf '" + d + "'").c_str());
+}
+
+#include "app/trainer.h"
+#include "util/error.h"
+
+TEST_CASE("mt10 setup: no-argument defaults are the paper's PaCo settings; presets; sac.* keys") {
+  auto s = app::make_setup("mt10", "paco", "paper");
+  auto v = [&](const char* k) { return s->table.value_text(k); };
+  CHECK(v("sac.K") == "5");
+  CHECK(v("sac.hidden") == "400");
+  CHECK(v("sac.hidden_layers") == "3");
+  CHECK(v("sac.batch_per_task") == "128");  // x 10 tasks = 1280
+  CHECK(std::stod(v("sac.actor_lr")) == 3e-4);
+  CHECK(std::stod(v("sac.gamma")) == 0.99);
+  CHECK(std::stod(v("sac.loss_threshold")) == 3e3);
+  CHECK(v("sac.maskout") == "true");
+  CHECK(v("sac.reset") == "true");
+  CHECK(v("episode_length") == "150");
+  CHECK(v("env_steps") == "20000000");
+  CHECK(v("variation") == "rand");
+  CHECK(s->backend->task_names().size() == 10);
+  s->backend->validate();
+
+  auto m = app::make_setup("mt10", "mt-sac", "paper");
+  CHECK(m->table.value_text("sac.K") == "1");
+  CHECK(m->table.value_text("sac.append_task_id") == "true");
+  auto k3 = app::make_setup("mt10", "paco-k3", "small");
+  CHECK(k3->table.value_text("sac.K") == "3");
+  CHECK(k3->table.value_text("sac.hidden") == "128");
+  CHECK(k3->train.note.find("not the paper") != std::string::npos);
+
+  // a learner key with a bad value: one line naming the key
+  try {
+    s->table.apply_assignment("sac.K=abc");
+    FAIL("no error");
+  } catch (const util::Error& e) {
+    std::string w = e.what();
+    CHECK(w.find("'sac.K'") != std::string::npos);
+    CHECK(w.find('\n') == std::string::npos);
+  }
+  s->table.apply_assignment("sac.K=0");
+  CHECK_THROWS_AS(s->backend->validate(), util::Error);
+  CHECK_THROWS_AS(s->table.apply_assignment("sac.num_tasks=3"), util::Error);  // not exposed
+  // the learning hash sees learner keys
+  auto a = app::make_setup("mt10", "paco", "paper"), b = app::make_setup("mt10", "paco", "paper");
+  CHECK(a->table.learning_hash() == b->table.learning_hash());
+  b->table.apply_assignment("sac.gamma=0.98");
+  CHECK(a->table.learning_hash() != b->table.learning_hash());
+}
+
+TEST_CASE("bench train (tiny): JSON has the agreed shape") {
+  std::string d = "/tmp/paco_test_bench_" + std::to_string(getpid());
+  app::make_dirs(d);
+  REQUIRE(run_wait({"bench", "train", "--profile", "tiny", "--env-steps", "50",
+                    "--warmup-vec-steps", "10", "--no-full-replay", "--threads", "1", "--json",
+                    d + "/b.json"},
+                   d, false, "") == 0);
+  auto j = nlohmann::json::parse(slurp(d + "/b.json"));
+  CHECK(j["preset"] == "paco");
+  CHECK(j["threads"] == 1);
+  CHECK(j["env_steps_per_s"].get<double>() > 0);
+  CHECK(j["updates_per_s"].get<double>() > 0);
+  CHECK(j["measured_env_steps"] == 50);
+  for (const char* p : {"act", "env_step", "replay_store", "update", "eval_amortised", "total"})
+    CHECK_MESSAGE(j["phases_ms"].contains(p), p);
+  CHECK(j["peak_rss_mb"].get<double>() > 1);
+  std::system(("rm -rf '" + d + "'").c_str());
+}
