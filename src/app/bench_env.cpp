@@ -40,7 +40,7 @@ double time_raw(env::VecEnv& venv, int steps, int threads) {
   int n = venv.size();
   double t0 = now_s();
   for (int s = 0; s < steps; ++s) {
-#pragma omp parallel for schedule(static) num_threads(threads)
+#pragma omp parallel for schedule(static, 1) num_threads(threads)
     for (int i = 0; i < n; ++i) {
       env::Sim& sim = venv.instance(i).sim();
       for (int k = 0; k < env::SawyerEnv::kFrameSkip; ++k) mj_step(sim.m, sim.d);

@@ -182,7 +182,10 @@ void VecEnv::step_instance(int i, const float* act_f) {
 }
 
 void VecEnv::step(const float* actions) {
-#pragma omp parallel for schedule(static) num_threads(cfg_.threads)
+  // round-robin static chunks of 1: in MT10 order the costly scenes (drawers, windows) sit at the
+  // end, so contiguous blocks would load one thread far more than the other; each instance owns
+  // its RNG, so the assignment does not change any result
+#pragma omp parallel for schedule(static, 1) num_threads(cfg_.threads)
   for (int i = 0; i < n_; ++i) step_instance(i, actions + (size_t)i * kActDim);
 }
 
