@@ -300,6 +300,27 @@ TEST_CASE("mlp: forward equals the reference stack") {
     CHECK(max_rel(net.activation(l), ys[l].data(), ys[l].size()) < 1e-5);
 }
 
+TEST_CASE("mlp: a forward-only net computes the same forward without gradient buffers") {
+  util::Rng r = util::Rng::stream(6, "test_mlp_fwd_only");
+  MlpConfig c = small_config({LayerKind::compositional, LayerKind::shared, LayerKind::per_task}, 3);
+  Mlp net(c);
+  init_random(net, r);
+  c.forward_only = true;
+  Mlp fwd(c);
+  std::memcpy(fwd.params(), net.params(), sizeof(float) * net.num_params());
+  auto w = randn(r, (size_t)c.T * 3);
+  auto x = randn(r, (size_t)kOffsets.back() * 5);
+  net.compose(w.data());
+  fwd.compose(w.data());
+  net.forward(kOffsets.data(), x.data());
+  fwd.forward(kOffsets.data(), x.data());
+  const size_t n = (size_t)kOffsets.back() * c.dims.back();
+  CHECK(std::memcmp(net.output(), fwd.output(), n * sizeof(float)) == 0);
+  // no gradient buffers (a backward would be an internal check failure)
+  CHECK(fwd.grads() == nullptr);
+  CHECK(net.grads() != nullptr);
+}
+
 TEST_CASE("identical init: W_tau = (sum_k w_tau,k) Phi_0 for every task") {
   util::Rng r = util::Rng::stream(6, "test_identical");
   Mlp net(small_config(

@@ -65,13 +65,17 @@ void CompLinearShape::validate() const {
     util::fail("comp linear: per_task layer needs K=T=%d (got K=%d)", T, K);
 }
 
-CompLinear::CompLinear(const CompLinearShape& shape) : s_(shape) {
+CompLinear::CompLinear(const CompLinearShape& shape, bool with_grads)
+    : s_(shape), with_grads_(with_grads) {
   s_.validate();
   gemm_setup();  // single-threaded BLAS before any GEMM runs inside an OpenMP region
   if (s_.kind == LayerKind::compositional) {
     const size_t E = (size_t)s_.in * s_.out;
     W_.assign((size_t)s_.T * E, 0.f);
     b_.assign((size_t)s_.T * s_.out, 0.f);
+  }
+  if (s_.kind == LayerKind::compositional && with_grads_) {
+    const size_t E = (size_t)s_.in * s_.out;
     dW_.assign((size_t)s_.T * E, 0.f);
     db_.assign((size_t)s_.T * s_.out, 0.f);
     dw_partial_.assign(num_chunks(E) * s_.T * s_.K, 0.f);
@@ -171,6 +175,7 @@ void CompLinear::backward(const int* offset, const float* X, const float* dY, co
   const bool want_dw = g.dw != nullptr && s_.kind == LayerKind::compositional;
   const bool want_dparams = g.dphi != nullptr;
   PACO_CHECK(!want_dparams || g.dphib != nullptr, "dphi and dphib go together");
+  PACO_CHECK(with_grads_ || (!want_dparams && !want_dw), "forward-only layer: no dphi or dw");
 
   // dX_τ = dY_τ W_τᵀ (masked by the ReLU of X when X is a ReLU output)
   if (g.dX) {

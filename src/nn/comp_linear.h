@@ -52,7 +52,8 @@ struct LayerGrads {
 class CompLinear {
  public:
   CompLinear() = default;
-  explicit CompLinear(const CompLinearShape& shape);
+  // with_grads = false: a forward-only layer (a target net) without the backward's workspace
+  explicit CompLinear(const CompLinearShape& shape, bool with_grads = true);
 
   const CompLinearShape& shape() const { return s_; }
 
@@ -83,6 +84,7 @@ class CompLinear {
 
  private:
   CompLinearShape s_;
+  bool with_grads_ = true;
   std::vector<float> W_;           // (T, in, out) composed weights (compositional only)
   std::vector<float> b_;           // (T, out) composed biases (compositional only)
   std::vector<float> dW_;          // (T, in, out) per-task weight grads (compositional only)

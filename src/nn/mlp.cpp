@@ -23,15 +23,16 @@ Mlp::Mlp(const MlpConfig& cfg) : cfg_(cfg) {
     s.T = cfg.T;
     s.kind = cfg.kinds[l];
     s.K = s.kind == LayerKind::shared ? 1 : s.kind == LayerKind::per_task ? cfg.T : cfg.K;
-    layers_.emplace_back(s);
+    layers_.emplace_back(s, !cfg.forward_only);
     off_.push_back(n);
     n += s.param_count();
     if (l < L - 1) max_hidden = std::max(max_hidden, s.out);
   }
   params_.assign(n, 0.f);
-  grads_.assign(n, 0.f);
   acts_.resize(L);
   for (int l = 0; l < L; ++l) acts_[l].assign((size_t)cfg.max_rows * cfg.dims[l + 1], 0.f);
+  if (cfg.forward_only) return;
+  grads_.assign(n, 0.f);
   for (auto& d : dbuf_) d.assign((size_t)cfg.max_rows * max_hidden, 0.f);
 }
 
@@ -90,6 +91,7 @@ void Mlp::forward(const int* offset, const float* x) {
 void Mlp::backward(const int* offset, const float* x, const float* dy, const float* w,
                    const MlpGrads& g) {
   const int L = num_layers();
+  PACO_CHECK(!cfg_.forward_only, "backward of a forward-only net");
   for (int l = L - 1; l >= 0; --l) {
     const float* in = l == 0 ? x : acts_[l - 1].data();
     const float* dY = l == L - 1 ? dy : dbuf_[l % 2].data();

@@ -23,6 +23,7 @@ struct MlpConfig {
   int K = 1;                     // parameter sets of compositional layers
   int T = 1;                     // tasks (row groups); per_task layers get T sets
   int max_rows = 0;              // batch capacity N (rows over all tasks)
+  bool forward_only = false;     // no backward (target nets): no gradient buffers or workspace
 };
 
 // what one backward computes
@@ -48,7 +49,7 @@ class Mlp {
 
   float* params() { return params_.data(); }  // (num_params) flat, layer by layer: phi then phib
   const float* params() const { return params_.data(); }
-  float* grads() { return grads_.data(); }  // (num_params) same layout
+  float* grads() { return grads_.data(); }  // (num_params) same layout; empty if forward_only
   const float* grads() const { return grads_.data(); }
   float* layer_phi(int l) { return params_.data() + off_[l]; }  // (K, in, out)
   float* layer_phib(int l) { return layer_phi(l) + layers_[l].shape().weight_size(); }  // (K, out)

@@ -120,7 +120,9 @@ Agent::Agent(const Config& cfg) : cfg_(cfg) {
   actor_ = nn::Mlp(ac);
   for (int i = 0; i < 2; ++i) {
     critic_[i] = nn::Mlp(cc);
-    target_[i] = nn::Mlp(cc);
+    nn::MlpConfig tc = cc;
+    tc.forward_only = true;  // targets never backprop: no gradient workspace
+    target_[i] = nn::Mlp(tc);
   }
   K_w_ = (actor_.uses_w() || critic_[0].uses_w()) ? cfg_.K : 0;
 
