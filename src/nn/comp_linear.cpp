@@ -15,8 +15,9 @@ namespace {
 // elements per chunk of the memory-bound compose / mixing passes: Φ, W and dW chunks of all sets
 // and tasks stay in L2 while they are combined. Fixed (not thread-dependent) for determinism.
 constexpr size_t kChunk = 2048;
-// row tile of shared layers (one GEMM per tile, OpenMP over tiles)
-constexpr int kRowTile = 128;
+// row tile of shared layers (one GEMM per tile, OpenMP over tiles): 640 rows gives both cores a
+// tile of the 1280-row batch; larger tiles run faster than 128-row ones (fewer packings of Φ)
+constexpr int kRowTile = 640;
 
 size_t num_chunks(size_t n) { return (n + kChunk - 1) / kChunk; }
 
