@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <iterator>
@@ -149,4 +150,28 @@ TEST_CASE("bench train (tiny): JSON has the agreed shape") {
     CHECK_MESSAGE(j["phases_ms"].contains(p), p);
   CHECK(j["peak_rss_mb"].get<double>() > 1);
   std::system(("rm -rf '" + d + "'").c_str());
+}
+
+TEST_CASE("mt10 train: --assets runs the same task code on genuine scenes; a bad dir is one line") {
+  std::string base = "/tmp/paco_test_assets_" + std::to_string(getpid());
+  app::make_dirs(base);
+  // a folder without the scene files: exit code 2 and one stderr line naming the missing file
+  int rc = run_wait({"train", "--profile", "tiny", "--assets", base + "/none", "--run-dir",
+                     base + "/bad"},
+                    base, false, "");
+  CHECK(rc == 2);
+  std::string err = slurp(base + "/err.txt");
+  CHECK(err.find("sawyer_reach_v2.xml") != std::string::npos);
+  CHECK(std::count(err.begin(), err.end(), '\n') == 1);
+  // the genuine Meta-World scenes (skipped when ../shared is absent), fresh task vectors
+  std::string genuine = std::string(PACO_SOURCE_DIR) + "/../shared/metaworld_v2_assets";
+  if (!app::file_exists(genuine + "/sawyer_xyz/sawyer_reach_v2.xml")) return;
+  rc = run_wait({"train", "--profile", "tiny", "--assets", genuine, "--variation", "fresh",
+                 "--env-steps", "1000", "--run-dir", base + "/genuine"},
+                base, false, "");
+  CHECK(rc == 0);
+  auto cfg = nlohmann::json::parse(slurp(base + "/genuine/config.json"));
+  CHECK(cfg["assets"] == genuine);
+  CHECK(cfg["variation"] == "fresh");
+  CHECK(app::file_exists(base + "/genuine/eval.csv"));
 }

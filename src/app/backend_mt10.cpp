@@ -42,7 +42,10 @@ class Mt10Envs : public TaskEnvs {
     // the env's instance streams hang off a seed derived from (run seed, stream, index)
     vc.seed = util::Rng::stream((uint64_t)c.seed, ("env/" + stream).c_str(), index).next();
     vc.max_steps = c.episode_length;
-    vc.variation = c.variation == "fixed" ? env::Variation::mt10_fixed : env::Variation::mt10_rand;
+    vc.variation = c.variation == "fixed"   ? env::Variation::mt10_fixed
+                   : c.variation == "fresh" ? env::Variation::fresh
+                                            : env::Variation::mt10_rand;
+    vc.assets = c.assets;
     vc.threads = c.threads;
     env_ = std::make_unique<env::VecEnv>(vc);
     env_->reset_all();

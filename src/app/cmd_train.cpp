@@ -26,6 +26,7 @@ static const std::vector<std::pair<const char*, const char*>> kKeyFlags = {
     {"ckpt-every", "ckpt_every"},
     {"keep-checkpoints", "keep_checkpoints"},
     {"variation", "variation"},
+    {"assets", "assets"},
     {"episode-length", "episode_length"},
     {"log-every", "log_every"},
     {"stop-after", "stop_after"},

@@ -352,7 +352,9 @@ void add_train_fields(ConfigTable& t, TrainConfig& c) {
   t.add_int("seed", &c.seed, 0, 9.007199254740992e15, "root seed");
   t.add_int("threads", &c.threads, 1, 1024, "OpenMP threads");
   t.add_string("run_dir", &c.run_dir, "run folder");
-  t.add_choice("variation", &c.variation, {"rand", "fixed"}, "MT10-rand or MT10-fixed");
+  t.add_choice("variation", &c.variation, {"rand", "fixed", "fresh"},
+               "MT10-rand, MT10-fixed, or fresh uniform draws");
+  t.add_string("assets", &c.assets, "genuine Meta-World V2 assets dir (empty: our scenes)");
   t.add_int("episode_length", &c.episode_length, 1, 100000, "env steps per episode");
   t.add_int("log_every", &c.log_every, 1, 1e12, "env steps between train.csv rows");
   t.add_bool("tensorboard", &c.tensorboard, "write a TensorBoard event file");

@@ -84,7 +84,8 @@ struct TrainConfig {
   int64_t seed = 1;                        // root seed of every random stream
   int32_t threads = 2;                     // OpenMP threads (env stepping and update)
   std::string run_dir;                     // empty: runs/<timestamp>-<preset>-s<seed>
-  std::string variation = "rand";          // rand (MT10-rand) | fixed (MT10-fixed)
+  std::string variation = "rand";          // rand (MT10-rand) | fixed (MT10-fixed) | fresh
+  std::string assets;                      // "" = our scenes; else a Meta-World V2 assets dir
   int32_t episode_length = 150;            // env steps per episode (time limit)
   int64_t log_every = 10000;               // env steps between train.csv rows
   bool tensorboard = true;                 // write RUN/tb/events.out.tfevents.*
