@@ -13,14 +13,14 @@
   <worldbody>
     <!-- the peg: explicit inertia so large that it practically cannot rotate -->
     <body name="peg" pos="0 0.6 0.03">
-      <inertial pos="0 0 0" mass="0.1" diaginertia="100000 100000 100000"/>
+      <inertial mass="0.1" pos="0 0 0" diaginertia="1e5 1e5 1e5"/>
       <joint name="peg_free" type="free" limited="false" damping="0.005"/>
       <geom name="peg" type="box" size="0.12 0.015 0.015" contype="1" conaffinity="1" condim="3"
             group="1" rgba="0.3 1 0.3 1"/>
       <!-- the end that goes in, the far end, and the point the gripper aims at -->
-      <site name="pegHead" pos="-0.1 0 0" size="0.005" rgba="0.8 0 0 1"/>
-      <site name="pegEnd" pos="0.1 0 0" size="0.005" rgba="0.8 0 0 1"/>
-      <site name="pegGrasp" pos="0.03 0 0.01" size="0.005" rgba="0.8 0 0 1"/>
+      <site name="pegHead" pos="-0.1 0 0" size="0.004" rgba="0.9 0.2 0.1 1"/>
+      <site name="pegEnd" pos="0.1 0 0" size="0.004" rgba="0.9 0.2 0.1 1"/>
+      <site name="pegGrasp" pos="0.03 0 0.01" size="0.004" rgba="0.2 0.2 0.9 1"/>
     </body>
 
     <!-- the block at Q; tunnel cross-section y in +-0.03, z in [0.10, 0.16], open at x = +-0.096 -->
