@@ -286,3 +286,29 @@ TEST_CASE("bad flags and config values: one-line errors, exit code 2") {
     CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
   }
 }
+
+TEST_CASE("a running job's eval.csv and train.csv show each row as it is written") {
+  std::string d = scratch("watch");
+  // no checkpoint before the end, an evaluation every 200000 env steps (≈ 0.3 s apart), a long run
+  pid_t pid = spawn(with(kToy, {"--env-steps", "100000000", "--ckpt-every", "0", "--eval-every",
+                                "200000", "--log-every", "200000", "--run-dir", d + "/r"}),
+                    d);
+  // poll (while the child runs) until eval.csv holds data: rows pushed one at a time show up as
+  // header + exactly one row first; buffered rows would only appear in stdio-buffer-sized chunks
+  auto lines = [](const std::string& s) { return (int)std::count(s.begin(), s.end(), '\n'); };
+  int first_eval = 0, first_train = 0;
+  auto t0 = std::chrono::steady_clock::now();
+  while ((first_eval < 2 || first_train < 2) &&
+         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 60) {
+    int st;
+    if (waitpid(pid, &st, WNOHANG) == pid) break;
+    int e = lines(slurp(d + "/r/eval.csv")), t = lines(slurp(d + "/r/train.csv"));
+    if (first_eval < 2 && e >= 2) first_eval = e;
+    if (first_train < 2 && t >= 2) first_train = t;
+    std::this_thread::sleep_for(std::chrono::microseconds(500));
+  }
+  kill(pid, SIGKILL);
+  waitpid(pid, nullptr, 0);
+  CHECK(first_eval == 2);
+  CHECK(first_train == 2);
+}

@@ -167,11 +167,15 @@ void RunLogs::scalar(const std::string& tag, int64_t step, float value) {
   tb_.scalar(tag, step, value, tv.tv_sec + 1e-6 * tv.tv_usec);
 }
 
-LogPositions RunLogs::positions() {
+void RunLogs::flush() {
   train_.flush();
   eval_.flush();
   if (jsonl_) std::fflush(jsonl_);
   tb_.flush();
+}
+
+LogPositions RunLogs::positions() {
+  flush();
   LogPositions p;
   p.train_csv = file_size(dir_ + "/train.csv");
   p.eval_csv = file_size(dir_ + "/eval.csv");

@@ -52,6 +52,9 @@ class RunLogs {
   void eval_row(const std::vector<double>& v) { eval_.row(v); }
   void eval_json(const nlohmann::json& j);
   void scalar(const std::string& tag, int64_t step, float value);
+  // push written rows to the files (so a running job can be watched; resume still truncates to
+  // the checkpoint's positions)
+  void flush();
   // flush everything and return the current byte lengths
   LogPositions positions();
   void close();

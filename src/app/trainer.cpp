@@ -274,6 +274,7 @@ void Trainer::log_row(double env_rate, double upd_rate) {
     tb("train/success/" + task_names_[t], succ[t]);
     tb("train/alpha/" + task_names_[t], st_.win_alpha[t] / u);
   }
+  logs_.flush();
   reset_window();
 }
 
@@ -292,6 +293,7 @@ void Trainer::run_eval() {
   logs_.scalar("eval/return_mean", st_.env_steps, (float)r.return_mean);
   for (size_t t = 0; t < task_names_.size(); ++t)
     logs_.scalar("eval/success/" + task_names_[t], st_.env_steps, (float)r.success[t]);
+  logs_.flush();
   t_eval_ += now_seconds() - t0;
 }
 
