@@ -17,33 +17,18 @@
 #include <vector>
 
 #include "app/checkpoint.h"
+#include "child_process.h"
 #include "app/logger.h"
 
 #include <nlohmann/json.hpp>
 
-extern char** environ;
-
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
+using test_util::slurp;
 
 int run_wait(const std::vector<std::string>& args, const std::string& dir, bool kill_at_ckpt,
              const std::string& ckpt_latest) {
-  std::vector<std::string> all = {PACO_MAIN_BINARY};
-  all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : all) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, (dir + "/out.txt").c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-  posix_spawn_file_actions_addopen(&fa, 2, (dir + "/err.txt").c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-  pid_t pid;
-  REQUIRE(posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ) == 0);
-  posix_spawn_file_actions_destroy(&fa);
+  pid_t pid = test_util::spawn_main(args, dir + "/out.txt", dir + "/err.txt", true);
   int st = 0;
   if (kill_at_ckpt) {
     while (!app::file_exists(ckpt_latest)) {

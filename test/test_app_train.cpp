@@ -22,10 +22,9 @@
 #include <vector>
 
 #include "app/checkpoint.h"
+#include "child_process.h"
 #include "app/logger.h"
 #include "app/tensorboard.h"
-
-extern char** environ;
 
 namespace {
 
@@ -36,10 +35,7 @@ std::string scratch(const std::string& name) {
   return d;
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
+using test_util::slurp;
 
 struct Result {
   int code;
@@ -57,19 +53,7 @@ Result run(const std::vector<std::string>& args, const std::string& dir) {
 
 // start the binary in the background (stdout/stderr to files in dir)
 pid_t spawn(const std::vector<std::string>& args, const std::string& dir) {
-  std::vector<std::string> all = {PACO_MAIN_BINARY};
-  all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : all) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, (dir + "/bg_out.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&fa, 2, (dir + "/bg_err.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  pid_t pid;
-  REQUIRE(posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ) == 0);
-  posix_spawn_file_actions_destroy(&fa);
-  return pid;
+  return test_util::spawn_main(args, dir + "/bg_out.txt", dir + "/bg_err.txt", false);
 }
 
 // wait until `path` exists (or the child ended); true if it appeared while the child ran
