@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "util/aligned.h"
+
 namespace nn {
 
 struct AdamConfig {
@@ -35,8 +37,8 @@ class Adam {
 
   size_t size() const { return m.size(); }
   AdamConfig cfg;
-  std::vector<float> m;  // (n) first moment (checkpointed)
-  std::vector<float> v;  // (n) second moment (checkpointed)
+  util::FloatBuffer m;  // (n) first moment (checkpointed)
+  util::FloatBuffer v;  // (n) second moment (checkpointed)
   int64_t t = 0;         // steps taken (checkpointed)
 
  private:

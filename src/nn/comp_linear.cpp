@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "nn/gemm.h"
+#include "nn/tile_gemm.h"
 #include "util/error.h"
 
 namespace nn {
@@ -15,9 +16,9 @@ namespace {
 // elements per chunk of the memory-bound compose / mixing passes: Φ, W and dW chunks of all sets
 // and tasks stay in L2 while they are combined. Fixed (not thread-dependent) for determinism.
 constexpr size_t kChunk = 2048;
-// row tile of shared layers (one GEMM per tile, OpenMP over tiles): 640 rows gives both cores a
-// tile of the 1280-row batch; larger tiles run faster than 128-row ones (fewer packings of Φ)
-constexpr int kRowTile = 640;
+// row tile of shared layers (one kernel call per tile, OpenMP over tiles); the tile kernels do not
+// pack, so small tiles cost nothing and balance the threads
+constexpr int kRowTile = 64;
 
 size_t num_chunks(size_t n) { return (n + kChunk - 1) / kChunk; }
 
@@ -32,17 +33,6 @@ double coef(const CompLinearShape& s, const float* w, int t, int k) {
       return k == t ? 1.0 : 0.0;
   }
   return 0.0;
-}
-
-// Y (rows, out) += bias, then ReLU if asked
-void add_bias_relu(float* Y, int rows, int out, const float* b, bool relu) {
-  for (int r = 0; r < rows; ++r) {
-    float* y = Y + (size_t)r * out;
-    if (relu)
-      for (int j = 0; j < out; ++j) y[j] = std::max(y[j] + b[j], 0.f);
-    else
-      for (int j = 0; j < out; ++j) y[j] += b[j];
-  }
 }
 
 // db (out) = (or +=) column sums of dY (rows, out)
@@ -69,11 +59,16 @@ void CompLinearShape::validate() const {
 CompLinear::CompLinear(const CompLinearShape& shape, bool with_grads)
     : s_(shape), with_grads_(with_grads) {
   s_.validate();
-  gemm_setup();  // single-threaded BLAS before any GEMM runs inside an OpenMP region
+  gemm_setup();  // BLAS stays single-threaded for the probes and tests that still call it
   if (s_.kind == LayerKind::compositional) {
     const size_t E = (size_t)s_.in * s_.out;
     W_.assign((size_t)s_.T * E, 0.f);
     b_.assign((size_t)s_.T * s_.out, 0.f);
+  }
+  // transposed weights for the input grad: composed ones, or a copy of Φ made by backward
+  if (with_grads_) {
+    const int sets = s_.kind == LayerKind::shared ? 1 : s_.T;
+    Wt_.assign((size_t)sets * s_.in * s_.out, 0.f);
   }
   if (s_.kind == LayerKind::compositional && with_grads_) {
     const size_t E = (size_t)s_.in * s_.out;
@@ -111,25 +106,12 @@ const float* CompLinear::task_bias(const float* phib, int t) const {
 void CompLinear::compose(const float* phi, const float* phib, const float* w) {
   if (s_.kind != LayerKind::compositional) return;
   const int T = s_.T, K = s_.K;
-  const size_t E = (size_t)s_.in * s_.out;
-  const int nc = (int)num_chunks(E);
-  float* W = W_.data();
-  // W_τ = Σ_k w_τk Φ_k, chunk by chunk so the K Φ chunks are read from memory once
+  // W_τ = Σ_k w_τk Φ_k (and Wᵀ_τ for the input grad) in strips of 16 rows of all tasks
+  const int in = s_.in, out = s_.out;
+  float* Wt = with_grads_ ? Wt_.data() : nullptr;
 #pragma omp parallel for schedule(static)
-  for (int c = 0; c < nc; ++c) {
-    const size_t e0 = (size_t)c * kChunk, e1 = std::min(E, e0 + kChunk);
-    for (int t = 0; t < T; ++t) {
-      float* dst = W + t * E;
-      const float w0 = w[(size_t)t * K];
-      const float* p0 = phi;
-      for (size_t e = e0; e < e1; ++e) dst[e] = w0 * p0[e];
-      for (int k = 1; k < K; ++k) {
-        const float wk = w[(size_t)t * K + k];
-        const float* pk = phi + k * E;
-        for (size_t e = e0; e < e1; ++e) dst[e] += wk * pk[e];
-      }
-    }
-  }
+  for (int i0 = 0; i0 < in; i0 += 16)
+    compose_rows(in, out, K, T, phi, w, W_.data(), Wt, i0, std::min(in, i0 + 16));
   // biases: T·K·out, small
   for (int t = 0; t < T; ++t) {
     float* dst = b_.data() + (size_t)t * s_.out;
@@ -150,9 +132,8 @@ void CompLinear::forward(const int* offset, const float* X, const float* phi, co
 #pragma omp parallel for schedule(static)
     for (int i = 0; i < ntiles; ++i) {
       const int r0 = i * kRowTile, rows = std::min(N, r0 + kRowTile) - r0;
-      float* y = Y + (size_t)r0 * out;
-      sgemm(false, false, rows, out, in, 1.f, X + (size_t)r0 * in, in, phi, out, 0.f, y, out);
-      add_bias_relu(y, rows, out, phib, relu);
+      tg_linear(rows, out, in, X + (size_t)r0 * in, in, phi, out, phib, relu,
+                Y + (size_t)r0 * out, out);
     }
     return;
   }
@@ -161,10 +142,8 @@ void CompLinear::forward(const int* offset, const float* X, const float* phi, co
   for (int t = 0; t < s_.T; ++t) {
     const int r0 = offset[t], rows = offset[t + 1] - r0;
     if (rows <= 0) continue;
-    float* y = Y + (size_t)r0 * out;
-    sgemm(false, false, rows, out, in, 1.f, X + (size_t)r0 * in, in, task_weight(phi, t), out, 0.f,
-          y, out);
-    add_bias_relu(y, rows, out, task_bias(phib, t), relu);
+    tg_linear(rows, out, in, X + (size_t)r0 * in, in, task_weight(phi, t), out,
+              task_bias(phib, t), relu, Y + (size_t)r0 * out, out);
   }
 }
 
@@ -182,36 +161,39 @@ void CompLinear::backward(const int* offset, const float* X, const float* dY, co
   if (g.dX) {
     PACO_CHECK(g.dx_col0 >= 0 && g.dx_col0 < in && (g.dx_col0 == 0 || !g.dx_relu_mask),
                "dx_col0 in [0, in), without the ReLU mask");
+    PACO_CHECK(with_grads_, "forward-only layer: no dX");
     const int c0 = g.dx_col0, nx = in - c0;  // dX columns computed
     const bool shared = s_.kind == LayerKind::shared;
+    // Wᵀ (out, in) of every set in use: compose() made the composed ones; Φ is transposed here
+    if (shared) {
+#pragma omp parallel for schedule(static)
+      for (int i = 0; i < in; i += 16)
+        transpose(std::min(16, in - i), out, phi + (size_t)i * out, out, Wt_.data() + i, in);
+    } else if (s_.kind == LayerKind::per_task) {
+#pragma omp parallel for schedule(static)
+      for (int t = 0; t < T; ++t)
+        if (offset[t + 1] > offset[t]) transpose(in, out, phi + t * E, out, Wt_.data() + t * E, in);
+    }
     const int ntiles = shared ? (N + kRowTile - 1) / kRowTile : T;
 #pragma omp parallel for schedule(static)
     for (int i = 0; i < ntiles; ++i) {
       const int r0 = shared ? i * kRowTile : offset[i];
       const int rows = shared ? std::min(N, r0 + kRowTile) - r0 : offset[i + 1] - r0;
       if (rows <= 0) continue;
-      float* dx = g.dX + (size_t)r0 * nx;
-      sgemm(false, true, rows, nx, out, 1.f, dY + (size_t)r0 * out, out,
-            task_weight(phi, shared ? 0 : i) + (size_t)c0 * out, out, 0.f, dx, nx);
-      if (g.dx_relu_mask) {
-        const float* x = X + (size_t)r0 * in;
-        for (size_t e = 0; e < (size_t)rows * in; ++e) dx[e] = x[e] > 0.f ? dx[e] : 0.f;
-      }
+      const float* wt = Wt_.data() + (shared ? 0 : (size_t)i * E) + c0;
+      tg_input_grad(rows, nx, out, dY + (size_t)r0 * out, out, wt, in,
+                    g.dx_relu_mask ? X + (size_t)r0 * in : nullptr, in, g.dX + (size_t)r0 * nx, nx);
     }
   }
   if (!want_dparams && !want_dw) return;
-  const float beta = g.accumulate ? 1.f : 0.f;
 
   if (s_.kind == LayerKind::shared) {
-    // dΦ = Xᵀ dY over all rows, tiled over Φ's rows (fixed tiling: thread-count independent)
-    const int ntiles = std::min(8, (in + 15) / 16), ib = (in + ntiles - 1) / ntiles;
+    // dΦ = Xᵀ dY over all rows, in strips of Φ's rows (each element one sum over the rows)
+    constexpr int kStrip = 16;
 #pragma omp parallel for schedule(static)
-    for (int i = 0; i < ntiles; ++i) {
-      const int i0 = i * ib, rows = std::min(in, i0 + ib) - i0;
-      if (rows <= 0) continue;
-      sgemm(true, false, rows, out, N, 1.f, X + i0, in, dY, out, beta, g.dphi + (size_t)i0 * out,
-            out);
-    }
+    for (int i0 = 0; i0 < in; i0 += kStrip)
+      tg_at_b(std::min(kStrip, in - i0), out, N, X + i0, in, dY, out, g.accumulate,
+              g.dphi + (size_t)i0 * out, out);
     col_sums(dY, N, out, g.dphib, g.accumulate);
     return;
   }
@@ -230,8 +212,8 @@ void CompLinear::backward(const int* offset, const float* X, const float* dY, co
         }
         continue;
       }
-      sgemm(true, false, in, out, rows, 1.f, X + (size_t)r0 * in, in, dY + (size_t)r0 * out, out,
-            beta, dphi, out);
+      tg_at_b(in, out, rows, X + (size_t)r0 * in, in, dY + (size_t)r0 * out, out, g.accumulate,
+              dphi, out);
       col_sums(dY + (size_t)r0 * out, rows, out, dphib, g.accumulate);
     }
     return;
@@ -244,8 +226,8 @@ void CompLinear::backward(const int* offset, const float* X, const float* dY, co
   for (int t = 0; t < T; ++t) {
     const int r0 = offset[t], rows = offset[t + 1] - r0;
     if (rows <= 0) continue;
-    sgemm(true, false, in, out, rows, 1.f, X + (size_t)r0 * in, in, dY + (size_t)r0 * out, out, 0.f,
-          dW + t * E, out);
+    tg_at_b(in, out, rows, X + (size_t)r0 * in, in, dY + (size_t)r0 * out, out, false, dW + t * E,
+            out);
     col_sums(dY + (size_t)r0 * out, rows, out, db + (size_t)t * out, false);
   }
   // tasks with rows (the others have dW_τ = 0 and are skipped)

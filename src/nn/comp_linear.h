@@ -17,6 +17,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "util/aligned.h"
+
 namespace nn {
 
 enum class LayerKind { shared, compositional, per_task };
@@ -85,10 +87,11 @@ class CompLinear {
  private:
   CompLinearShape s_;
   bool with_grads_ = true;
-  std::vector<float> W_;           // (T, in, out) composed weights (compositional only)
-  std::vector<float> b_;           // (T, out) composed biases (compositional only)
-  std::vector<float> dW_;          // (T, in, out) per-task weight grads (compositional only)
-  std::vector<float> db_;          // (T, out) per-task bias grads (compositional only)
+  util::FloatBuffer W_;            // (T, in, out) composed weights (compositional only)
+  util::FloatBuffer b_;            // (T, out) composed biases (compositional only)
+  util::FloatBuffer Wt_;           // (T or 1, out, in) transposed weights for dX (with grads)
+  util::FloatBuffer dW_;           // (T, in, out) per-task weight grads (compositional only)
+  util::FloatBuffer db_;           // (T, out) per-task bias grads (compositional only)
   std::vector<float> dw_partial_;  // (chunks, T, K) per-chunk ⟨Φ_k, dW_τ⟩ for a fixed-order sum
 };
 

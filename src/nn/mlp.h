@@ -13,6 +13,7 @@
 
 #include "nn/comp_linear.h"
 #include "nn/init.h"
+#include "util/aligned.h"
 #include "util/rng.h"
 
 namespace nn {
@@ -85,10 +86,10 @@ class Mlp {
   MlpConfig cfg_;
   std::vector<CompLinear> layers_;
   std::vector<size_t> off_;               // (L) offset of layer l's phi in params_
-  std::vector<float> params_;             // (num_params)
-  std::vector<float> grads_;              // (num_params)
-  std::vector<std::vector<float>> acts_;  // acts_[l]: (max_rows, dims[l+1]) layer l's output
-  std::vector<float> dbuf_[2];            // (max_rows, max hidden) ping-pong grads of activations
+  util::FloatBuffer params_;              // (num_params)
+  util::FloatBuffer grads_;               // (num_params)
+  std::vector<util::FloatBuffer> acts_;   // acts_[l]: (max_rows, dims[l+1]) layer l's output
+  util::FloatBuffer dbuf_[2];             // (max_rows, max hidden) ping-pong grads of activations
 };
 
 // the same stack with the reference layers (for tests): forward into ys[l] (N, dims[l+1]) each

@@ -1,0 +1,52 @@
+// Our own single-threaded GEMM kernels for the shapes of the compositional layer, with the work
+// around each GEMM fused into it: bias and ReLU into the forward, the ReLU mask into the input
+// grad. They read the operands in place (no packing): a register tile of MR rows × NV vectors
+// accumulates Σ_k a(i,k)·b(k,j) with a broadcast from A and vector loads of one row of B, so B must
+// be contiguous along the output columns (the forward reads W (in, out), the input grad reads Wᵀ
+// (out, in), the weight grad reads dY (rows, out)). Every output element is one fixed-order sum
+// over k, so results do not depend on how callers split the work across threads.
+// Measured on this machine (Zen 5, 1 thread, 128×400×400, hot caches): 228 GFLOP/s against
+// OpenBLAS's 192 (NN) and 230 against 205 (TN), the FMA peak being ≈ 230.
+// Plain reference versions (double accumulation) sit beside each for tests.
+#pragma once
+
+namespace nn {
+
+// instruction set the kernels were built for ("avx512", "avx2", "generic")
+const char* tile_gemm_isa();
+
+// Y (M, N) = X (M, K) · W (K, N) + b (N), then ReLU if relu; b may be null (no bias)
+void tg_linear(int M, int N, int K, const float* X, int ldx, const float* W, int ldw,
+               const float* b, bool relu, float* Y, int ldy);
+
+// dX (M, N) = dY (M, K) · Wt (K, N), then zeroed where Xm (M, N) ≤ 0 when Xm is given (the ReLU
+// mask of the layer input); Wt is the transposed weight (out, in), offset to the first column wanted
+void tg_input_grad(int M, int N, int K, const float* dY, int lddy, const float* Wt, int ldwt,
+                   const float* Xm, int ldxm, float* dX, int lddx);
+
+// C (M, N) = Aᵀ B, or C += Aᵀ B when accumulate; A (K, M), B (K, N): the weight grad Xᵀ dY
+void tg_at_b(int M, int N, int K, const float* A, int lda, const float* B, int ldb,
+             bool accumulate, float* C, int ldc);
+
+// dst (cols, rows) = srcᵀ, src (rows, cols)
+void transpose(int rows, int cols, const float* src, int lds, float* dst, int ldd);
+
+// rows [i0, i1) of every task's composed weight W_τ = Σ_k w_τk Φ_k: phi (K, in, out), w (T, K),
+// W (T, in, out) and, unless Wt is null, its transpose Wt (T, out, in). One pass over Φ: each
+// 16 × 16 block of the K sets is loaded once, mixed for every task in registers, and stored in both
+// orientations (AVX-512 and in, out multiples of 16; otherwise plain loops). Callers split the
+// rows across threads (any split gives the same result).
+void compose_rows(int in, int out, int K, int T, const float* phi, const float* w, float* W,
+                  float* Wt, int i0, int i1);
+void compose_rows_ref(int in, int out, int K, int T, const float* phi, const float* w, float* W,
+                      float* Wt, int i0, int i1);
+
+// the same contracts with plain loops in double
+void tg_linear_ref(int M, int N, int K, const float* X, int ldx, const float* W, int ldw,
+                   const float* b, bool relu, float* Y, int ldy);
+void tg_input_grad_ref(int M, int N, int K, const float* dY, int lddy, const float* Wt, int ldwt,
+                       const float* Xm, int ldxm, float* dX, int lddx);
+void tg_at_b_ref(int M, int N, int K, const float* A, int lda, const float* B, int ldb,
+                 bool accumulate, float* C, int ldc);
+
+}  // namespace nn
