@@ -73,6 +73,10 @@ class Mlp {
   const float* output() const { return acts_.back().data(); }       // (N, dims.back())
   const float* activation(int l) const { return acts_[l].data(); }  // (N, dims[l+1]) post-ReLU
 
+  // keep only rows[0..n) (ascending) of the last forward's activations, moved to rows 0..n-1: a
+  // backward may then run over that gathered batch (its own offsets and x rows)
+  void keep_rows(const int* rows, int n);
+
   // backward of the last forward (same offset and x): dy (N, dims.back()) = dL/d(output);
   // w (T, K) as composed (null if !uses_w()). Computes what g asks for.
   void backward(const int* offset, const float* x, const float* dy, const float* w,

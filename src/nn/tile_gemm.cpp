@@ -2,6 +2,7 @@
 #include "nn/tile_gemm.h"
 
 #include <algorithm>
+#include <cstdint>
 
 #include "nn/simd.h"
 
@@ -69,12 +70,19 @@ inline void tail_rows(int rem, int K, const float* A, long ars, long acs, const 
   }
 }
 
+// next (nullable): the next panel's B, whose rows are fetched into L2 a slice per row tile, so
+// that panel does not start on memory latency (≈ 10% of a cold 128 × 400 × 400 GEMM)
 template <int NV, bool TAIL, class Epi>
 void panel(int M, int K, const float* A, long ars, long acs, const float* B, long brs, int nlast,
-           int j0, const Epi& ep) {
+           int j0, const Epi& ep, const float* next) {
+  const int tiles = M / kMR;
   int i = 0;
-  for (; i + kMR <= M; i += kMR)
+  for (int m = 0; i + kMR <= M; i += kMR, ++m) {
+    if (next)
+      for (int k = (int)((long)K * m / tiles), k1 = (int)((long)K * (m + 1) / tiles); k < k1; ++k)
+        for (int l = 0; l < NV * kLanes; l += 16) _mm_prefetch((const char*)(next + k * brs + l), _MM_HINT_T1);
     tile<kMR, NV, TAIL>(K, A + i * ars, ars, acs, B, brs, nlast, i, j0, ep);
+  }
   if (i < M) tail_rows<NV, TAIL>(M - i, K, A + i * ars, ars, acs, B, brs, nlast, i, j0, ep);
 }
 
@@ -85,7 +93,7 @@ inline void tail_panel(int nv, int M, int K, const float* A, long ars, long acs,
                        long brs, int nlast, int j0, const Epi& ep) {
   if constexpr (NVT >= 1) {
     if (nv == NVT) {
-      panel<NVT, true>(M, K, A, ars, acs, B + j0, brs, nlast, j0, ep);
+      panel<NVT, true>(M, K, A, ars, acs, B + j0, brs, nlast, j0, ep, nullptr);
       return;
     }
     tail_panel<Epi, NVT - 1>(nv, M, K, A, ars, acs, B, brs, nlast, j0, ep);
@@ -98,7 +106,8 @@ void run(int M, int N, int K, const float* A, long ars, long acs, const float* B
   if (M <= 0 || N <= 0) return;
   constexpr int NR = kNV * kLanes;
   int j = 0;
-  for (; j + NR <= N; j += NR) panel<kNV, false>(M, K, A, ars, acs, B + j, brs, kLanes, j, ep);
+  for (; j + NR <= N; j += NR)
+    panel<kNV, false>(M, K, A, ars, acs, B + j, brs, kLanes, j, ep, j + NR < N ? B + j + NR : nullptr);
   if (j < N) {
     const int r = N - j, nv = (r + kLanes - 1) / kLanes;
     tail_panel(nv, M, K, A, ars, acs, B, brs, r - (nv - 1) * kLanes, j, ep);
@@ -233,7 +242,11 @@ void compose_rows(int in, int out, int K, int T, const float* phi, const float* 
                   float* Wt, int i0, int i1) {
   const long E = (long)in * out;
 #if defined(__AVX512F__)
-  if (in % 16 == 0 && out % 16 == 0 && i0 % 16 == 0 && i1 % 16 == 0) {
+  // the register path; its stores bypass the caches (non-temporal): the composed weights of every
+  // net are written before any is read, more than the caches hold, so write-allocating them would
+  // only add a read of each line. Needs 64-byte aligned rows.
+  const bool aligned = ((uintptr_t)W | (uintptr_t)(Wt ? Wt : W) | (uintptr_t)phi) % 64 == 0;
+  if (aligned && in % 16 == 0 && out % 16 == 0 && i0 % 16 == 0 && i1 % 16 == 0) {
     for (int r0 = i0; r0 < i1; r0 += 16)
       for (int c0 = 0; c0 < out; c0 += 16)
         for (int t = 0; t < T; ++t) {
@@ -246,12 +259,13 @@ void compose_rows(int in, int out, int K, int T, const float* phi, const float* 
             for (int k = 1; k < K; ++k)
               acc = _mm512_fmadd_ps(_mm512_set1_ps(wt[k]), _mm512_loadu_ps(p + k * E), acc);
             b[i] = acc;
-            _mm512_storeu_ps(W + t * E + (long)(r0 + i) * out + c0, acc);
+            _mm512_stream_ps(W + t * E + (long)(r0 + i) * out + c0, acc);
           }
           if (!Wt) continue;
           transpose16(b);
-          for (int i = 0; i < 16; ++i) _mm512_storeu_ps(Wt + t * E + (long)(c0 + i) * in + r0, b[i]);
+          for (int i = 0; i < 16; ++i) _mm512_stream_ps(Wt + t * E + (long)(c0 + i) * in + r0, b[i]);
         }
+    _mm_sfence();  // the streamed stores are visible before the caller reads W
     return;
   }
 #endif

@@ -183,7 +183,11 @@ Agent::Agent(const Config& cfg) : cfg_(cfg) {
   x_obs_.assign((size_t)N_ * actor_in_, 0.f);
   x_next_.assign((size_t)N_ * actor_in_, 0.f);
   x_critic_.assign((size_t)N_ * critic_in_, 0.f);
-  dx_critic_.assign((size_t)N_ * critic_in_, 0.f);
+  dx_critic_.assign((size_t)N_ * A_, 0.f);
+  x_sel_.assign((size_t)N_ * critic_in_, 0.f);
+  dq_sel_.assign(N_, 0.f);
+  sel_rows_.assign(N_, 0);
+  sel_off_.assign(T_ + 1, 0);
   eps_next_.assign((size_t)N_ * A_, 0.f);
   eps_cur_.assign((size_t)N_ * A_, 0.f);
   a_.assign((size_t)N_ * A_, 0.f);
@@ -374,18 +378,36 @@ const UpdateStats& Agent::update(const sac::Batch& b, const float* eps_next, con
     stats_.task[t].entropy = (float)(-lp / Bt_);
     stats_.task[t].alpha = alpha_[t];
   }
-  // dL/da = sum over the critics of dq_i * dq_i/da (critic parameters get no gradient)
+  // dL/da = sum over the critics of dq_i * dq_i/da (critic parameters get no gradient). A row's
+  // gradient flows through the smaller critic only (the other's dq is exactly 0), so each critic
+  // back-propagates just the rows it won, gathered per task group: half the GEMM work, the same
+  // result (a zero dq row would contribute exact zeros). Only the action columns of the input grad.
   std::fill(da_.begin(), da_.end(), 0.f);
   const int a_col = critic_in_ - A_;
   for (int i = 0; i < 2; ++i) {
+    int n = 0;
+    sel_off_[0] = 0;
+    for (int t = 0; t < T_; ++t) {
+      for (int r = off[t]; r < off[t + 1]; ++r) {
+        if (dq_[i][r] == 0.f) continue;
+        sel_rows_[n] = r;
+        dq_sel_[n] = dq_[i][r];
+        std::memcpy(&x_sel_[(size_t)n * critic_in_], &x_critic_[(size_t)r * critic_in_],
+                    sizeof(float) * critic_in_);
+        ++n;
+      }
+      sel_off_[t + 1] = n;
+    }
+    if (n == 0) continue;
+    critic_[i].keep_rows(sel_rows_.data(), n);
     nn::MlpGrads g;
     g.params = false;
     g.dw = nullptr;
     g.dx = dx_critic_.data();
-    critic_[i].backward(off, x_critic_.data(), dq_[i].data(), wc, g);
-    for (int r = 0; r < N_; ++r)
-      for (int j = 0; j < A_; ++j)
-        da_[r * A_ + j] += dx_critic_[(size_t)r * critic_in_ + a_col + j];
+    g.dx_col0 = a_col;
+    critic_[i].backward(sel_off_.data(), x_sel_.data(), dq_sel_.data(), wc, g);
+    for (int j = 0; j < n; ++j)
+      for (int c = 0; c < A_; ++c) da_[(size_t)sel_rows_[j] * A_ + c] += dx_critic_[(size_t)j * A_ + c];
   }
   // single-snapshot ordering: the critics step only now that the actor has read them
   if (!cfg_.actor_sees_updated_critics)
@@ -483,8 +505,9 @@ double Agent::gemm_flops_per_update() const {
   const double fa = actor_.forward_flops(N_), fc = critic_[0].forward_flops(N_);
   // critic step: actor fwd, 2 target fwd, 2 critic fwd, 2 critic bwd (params)
   double f = fa + 2 * fc + 2 * fc + 2 * critic_[0].backward_flops(N_, true, false);
-  // actor step: actor fwd, 2 critic fwd, 2 critic bwd (input grad only), actor bwd (params)
-  f += fa + 2 * fc + 2 * critic_[0].backward_flops(N_, false, true) +
+  // actor step: actor fwd, 2 critic fwd, the input grad (action columns) of each row through its
+  // smaller critic (N rows over both; fewer when tasks are masked), actor bwd (params)
+  f += fa + 2 * fc + critic_[0].backward_flops(N_, false, true, critic_in_ - A_) +
        actor_.backward_flops(N_, true, false);
   return f;
 }

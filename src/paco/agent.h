@@ -165,7 +165,11 @@ class Agent {
   std::vector<float> y_;          // (N) TD target
   std::vector<float> q_[2];       // (N) critic outputs
   std::vector<float> dq_[2];      // (N) grads wrt the critic outputs
-  std::vector<float> dx_critic_;  // (N, critic_in) grad of the critic input
+  std::vector<float> dx_critic_;  // (N, A) grad of the critic input's action columns
+  std::vector<float> x_sel_;      // (N, critic_in) critic input rows a critic back-propagates
+  std::vector<float> dq_sel_;     // (N) their dq
+  std::vector<int> sel_rows_;     // (N) their batch rows (ascending)
+  std::vector<int> sel_off_;      // (T+1) their task groups
   std::vector<float> da_;         // (N, A) dL/da
   std::vector<float> dlogp_;      // (N) dL/dlog pi
   std::vector<float> dhead_;      // (N, 2A)
