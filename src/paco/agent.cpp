@@ -4,6 +4,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <exception>
+
+#include <omp.h>
 
 #include "nn/gemm.h"
 #include "sac/losses.h"
@@ -32,6 +35,34 @@ std::vector<nn::LayerKind> layer_kinds(const std::string& layout, int L, bool cr
     std::fill(k.begin(), k.end(), K::per_task);
   }
   return k;
+}
+
+// f(0) and f(1) for the twin critics: concurrently on two halves of the threads when there are
+// two or more (each half runs the nets' inner OpenMP loops, so a critic pass has no barrier with
+// the other's), one after the other otherwise. f(i) touches critic i's state only; the arithmetic
+// is the same either way, so results do not depend on the thread count.
+template <class F>
+void for_both_critics(F&& f) {
+  const int nt = omp_get_max_threads();
+  if (nt < 2 || omp_in_parallel()) {
+    f(0);
+    f(1);
+    return;
+  }
+  if (nt > 3 && omp_get_max_active_levels() < 2) omp_set_max_active_levels(2);
+  std::exception_ptr err[2];
+#pragma omp parallel num_threads(2)
+  {
+    const int i = omp_get_thread_num();
+    omp_set_num_threads(i == 0 ? nt / 2 : nt - nt / 2);
+    try {
+      f(i);
+    } catch (...) {
+      err[i] = std::current_exception();
+    }
+  }
+  for (auto& e : err)
+    if (e) std::rethrow_exception(e);
 }
 
 nn::AdamConfig adam_cfg(const Config& c, double lr) {
@@ -183,17 +214,24 @@ Agent::Agent(const Config& cfg) : cfg_(cfg) {
   x_obs_.assign((size_t)N_ * actor_in_, 0.f);
   x_next_.assign((size_t)N_ * actor_in_, 0.f);
   x_critic_.assign((size_t)N_ * critic_in_, 0.f);
-  dx_critic_.assign((size_t)N_ * A_, 0.f);
-  x_sel_.assign((size_t)N_ * critic_in_, 0.f);
-  dq_sel_.assign(N_, 0.f);
-  sel_rows_.assign(N_, 0);
-  sel_off_.assign(T_ + 1, 0);
+  x_target_.assign((size_t)N_ * critic_in_, 0.f);
+  x_pi_.assign((size_t)N_ * critic_in_, 0.f);
+  a_next_.assign((size_t)N_ * A_, 0.f);
+  for (int i = 0; i < 2; ++i) {
+    sel_[i].x.assign((size_t)N_ * critic_in_, 0.f);
+    sel_[i].dq.assign(N_, 0.f);
+    sel_[i].dx.assign((size_t)N_ * A_, 0.f);
+    sel_[i].rows.assign(N_, 0);
+    sel_[i].off.assign(T_ + 1, 0);
+    dw_part_[i].assign(K_w_ > 0 ? (size_t)T_ * K_w_ : 0, 0.f);
+    q_pi_[i].assign(N_, 0.f);
+  }
   eps_next_.assign((size_t)N_ * A_, 0.f);
   eps_cur_.assign((size_t)N_ * A_, 0.f);
   a_.assign((size_t)N_ * A_, 0.f);
   da_.assign((size_t)N_ * A_, 0.f);
   dhead_.assign((size_t)N_ * 2 * A_, 0.f);
-  for (auto* v : {&logp_, &y_, &q_[0], &q_[1], &dq_[0], &dq_[1], &dlogp_, &row_mask_})
+  for (auto* v : {&logp_, &logp_next_, &y_, &q_[0], &q_[1], &dq_[0], &dq_[1], &dlogp_, &row_mask_})
     v->assign(N_, 0.f);
   J_.assign(T_, 0.f);
   extreme_.assign(T_, 0);
@@ -283,40 +321,45 @@ const UpdateStats& Agent::update(const sac::Batch& b, const float* eps_next, con
   else
     std::memcpy(eps_cur_.data(), eps_cur, sizeof(float) * N_ * A_);
 
-  // inputs and composed weights of every net
+  // inputs and composed weights of every net (the twin critics and their targets side by side)
   auto t0 = Clock::now();
   build_actor_input(b.obs.data(), off, x_obs_.data());
   build_actor_input(b.next_obs.data(), off, x_next_.data());
   actor_.compose(wa);
-  for (int i = 0; i < 2; ++i) {
+  for_both_critics([&](int i) {
     critic_[i].compose(wc);
     target_[i].compose(wt);
-  }
+  });
   times_.compose = ms_since(t0);
 
   // ---- critic step
   t0 = Clock::now();
-  // TD target y = r + gamma (1 - term) (min target q(s', a') - alpha log pi(a'|s'))
+  // the actor on s' (the TD target's a') and then on s (the actor step's a; its activations stay
+  // for the actor's backward). Neither depends on the critic step.
   actor_.forward(off, x_next_.data());
-  nn::tanh_gaussian_sample(head_cfg_, N_, actor_.output(), eps_next_.data(), a_.data(),
+  nn::tanh_gaussian_sample(head_cfg_, N_, actor_.output(), eps_next_.data(), a_next_.data(),
+                           logp_next_.data());
+  actor_.forward(off, x_obs_.data());
+  nn::tanh_gaussian_sample(head_cfg_, N_, actor_.output(), eps_cur_.data(), a_.data(),
                            logp_.data());
-  build_critic_input(b.next_obs.data(), a_.data(), off, x_critic_.data());
-  target_[0].forward(off, x_critic_.data());
-  target_[1].forward(off, x_critic_.data());
+  build_critic_input(b.next_obs.data(), a_next_.data(), off, x_target_.data());
+  build_critic_input(b.obs.data(), b.act.data(), off, x_critic_.data());
+  build_critic_input(b.obs.data(), a_.data(), off, x_pi_.data());
+  // target critics on (s', a') and critics on the batch (s, a)
+  for_both_critics([&](int i) {
+    target_[i].forward(off, x_target_.data());
+    critic_[i].forward(off, x_critic_.data());
+    std::memcpy(q_[i].data(), critic_[i].output(), sizeof(float) * N_);
+  });
+  // TD target y = r + gamma (1 - term) (min target q(s', a') - alpha log pi(a'|s'))
   for (int t = 0; t < T_; ++t) alpha_[t] = alpha_of(t);
   sac::td_target(T_, off, b.reward.data(), b.terminal.data(), target_[0].output(),
-                 target_[1].output(), logp_.data(), alpha_.data(), gamma, y_.data());
+                 target_[1].output(), logp_next_.data(), alpha_.data(), gamma, y_.data());
   // the entropy part of the maskout statistic: mean alpha_t log pi(a'|s')
   for (int t = 0; t < T_; ++t) {
     double ent = 0;
-    for (int r = off[t]; r < off[t + 1]; ++r) ent += (double)alpha_[t] * logp_[r];
+    for (int r = off[t]; r < off[t + 1]; ++r) ent += (double)alpha_[t] * logp_next_[r];
     J_[t] = (float)(ent / Bt_);
-  }
-  // critic forward on the batch (s, a)
-  build_critic_input(b.obs.data(), b.act.data(), off, x_critic_.data());
-  for (int i = 0; i < 2; ++i) {
-    critic_[i].forward(off, x_critic_.data());
-    std::memcpy(q_[i].data(), critic_[i].output(), sizeof(float) * N_);
   }
   // the maskout statistic J_t = 1/2 critic term + entropy term, then the masks
   for (int t = 0; t < T_; ++t) {
@@ -340,34 +383,36 @@ const UpdateStats& Agent::update(const sac::Batch& b, const float* eps_next, con
   sac::critic_loss(T_, off, q_[0].data(), q_[1].data(), y_.data(), row_mask_.data(), dq_[0].data(),
                    dq_[1].data(), task_tmp_.data());
   for (int t = 0; t < T_; ++t) stats_.task[t].critic_loss = task_tmp_[t];
-  std::fill(dw_actor_.begin(), dw_actor_.end(), 0.f);
-  std::fill(dw_critic_.begin(), dw_critic_.end(), 0.f);
-  float* dwc =
-      cfg_.learn_w && K_w_ > 0 ? (separate() ? dw_critic_.data() : dw_actor_.data()) : nullptr;
-  for (int i = 0; i < 2; ++i) {
+  // each critic's backward (its dw into its own buffer), then the critics on (s, a~pi) for the
+  // actor step: after the critics' Adam step and a recompose when actor_sees_updated_critics
+  const bool learn_wc = cfg_.learn_w && K_w_ > 0;
+  for_both_critics([&](int i) {
+    std::fill(dw_part_[i].begin(), dw_part_[i].end(), 0.f);
     nn::MlpGrads g;
     g.params = true;
     g.accumulate = false;
-    g.dw = critic_[i].uses_w() ? dwc : nullptr;
+    g.dw = critic_[i].uses_w() && learn_wc ? dw_part_[i].data() : nullptr;
     critic_[i].backward(off, x_critic_.data(), dq_[i].data(), wc, g);
-    if (cfg_.actor_sees_updated_critics)
+    if (cfg_.actor_sees_updated_critics) {
       critic_opt_[i].step(critic_[i].params(), critic_[i].grads());
+      critic_[i].compose(wc);
+    }
+    critic_[i].forward(off, x_pi_.data());
+    std::memcpy(q_pi_[i].data(), critic_[i].output(), sizeof(float) * N_);
+  });
+  // the critics' w grads: critic 0's then critic 1's, a fixed order
+  std::fill(dw_actor_.begin(), dw_actor_.end(), 0.f);
+  std::fill(dw_critic_.begin(), dw_critic_.end(), 0.f);
+  if (learn_wc) {
+    float* dwc = separate() ? dw_critic_.data() : dw_actor_.data();
+    for (size_t j = 0; j < dw_part_[0].size(); ++j) dwc[j] = dw_part_[0][j] + dw_part_[1][j];
   }
   times_.critic = ms_since(t0);
 
   // ---- actor step: gradient through the critics into the action only
   t0 = Clock::now();
-  actor_.forward(off, x_obs_.data());
-  nn::tanh_gaussian_sample(head_cfg_, N_, actor_.output(), eps_cur_.data(), a_.data(),
-                           logp_.data());
-  build_critic_input(b.obs.data(), a_.data(), off, x_critic_.data());
-  for (int i = 0; i < 2; ++i) {
-    if (cfg_.actor_sees_updated_critics) critic_[i].compose(wc);
-    critic_[i].forward(off, x_critic_.data());
-    std::memcpy(q_[i].data(), critic_[i].output(), sizeof(float) * N_);
-  }
   // actor loss (min Q: only the smaller critic gets the gradient) and the alpha loss
-  sac::actor_loss(T_, off, q_[0].data(), q_[1].data(), logp_.data(), alpha_.data(),
+  sac::actor_loss(T_, off, q_pi_[0].data(), q_pi_[1].data(), logp_.data(), alpha_.data(),
                   row_mask_.data(), dq_[0].data(), dq_[1].data(), dlogp_.data(), task_tmp_.data());
   sac::alpha_loss(T_, off, logp_.data(), log_alpha_.data(), (float)cfg_.target_entropy,
                   dlog_alpha_.data());
@@ -381,38 +426,41 @@ const UpdateStats& Agent::update(const sac::Batch& b, const float* eps_next, con
   // dL/da = sum over the critics of dq_i * dq_i/da (critic parameters get no gradient). A row's
   // gradient flows through the smaller critic only (the other's dq is exactly 0), so each critic
   // back-propagates just the rows it won, gathered per task group: half the GEMM work, the same
-  // result (a zero dq row would contribute exact zeros). Only the action columns of the input grad.
+  // result (a zero dq row would contribute exact zeros). Only the action columns of the input
+  // grad. The two critics write disjoint rows of da. Then (single-snapshot ordering) the critics
+  // take their Adam step, now that the actor step has read them.
   std::fill(da_.begin(), da_.end(), 0.f);
   const int a_col = critic_in_ - A_;
-  for (int i = 0; i < 2; ++i) {
+  for_both_critics([&](int i) {
+    Selection& sel = sel_[i];
     int n = 0;
-    sel_off_[0] = 0;
+    sel.off[0] = 0;
     for (int t = 0; t < T_; ++t) {
       for (int r = off[t]; r < off[t + 1]; ++r) {
         if (dq_[i][r] == 0.f) continue;
-        sel_rows_[n] = r;
-        dq_sel_[n] = dq_[i][r];
-        std::memcpy(&x_sel_[(size_t)n * critic_in_], &x_critic_[(size_t)r * critic_in_],
+        sel.rows[n] = r;
+        sel.dq[n] = dq_[i][r];
+        std::memcpy(&sel.x[(size_t)n * critic_in_], &x_pi_[(size_t)r * critic_in_],
                     sizeof(float) * critic_in_);
         ++n;
       }
-      sel_off_[t + 1] = n;
+      sel.off[t + 1] = n;
     }
-    if (n == 0) continue;
-    critic_[i].keep_rows(sel_rows_.data(), n);
-    nn::MlpGrads g;
-    g.params = false;
-    g.dw = nullptr;
-    g.dx = dx_critic_.data();
-    g.dx_col0 = a_col;
-    critic_[i].backward(sel_off_.data(), x_sel_.data(), dq_sel_.data(), wc, g);
-    for (int j = 0; j < n; ++j)
-      for (int c = 0; c < A_; ++c) da_[(size_t)sel_rows_[j] * A_ + c] += dx_critic_[(size_t)j * A_ + c];
-  }
-  // single-snapshot ordering: the critics step only now that the actor has read them
-  if (!cfg_.actor_sees_updated_critics)
-    for (int i = 0; i < 2; ++i) critic_opt_[i].step(critic_[i].params(), critic_[i].grads());
-  // through the tanh-Gaussian head and the actor
+    if (n > 0) {
+      critic_[i].keep_rows(sel.rows.data(), n);
+      nn::MlpGrads g;
+      g.params = false;
+      g.dw = nullptr;
+      g.dx = sel.dx.data();
+      g.dx_col0 = a_col;
+      critic_[i].backward(sel.off.data(), sel.x.data(), sel.dq.data(), wc, g);
+      for (int j = 0; j < n; ++j)
+        for (int c = 0; c < A_; ++c) da_[(size_t)sel.rows[j] * A_ + c] = sel.dx[(size_t)j * A_ + c];
+    }
+    if (!cfg_.actor_sees_updated_critics)
+      critic_opt_[i].step(critic_[i].params(), critic_[i].grads());
+  });
+  // through the tanh-Gaussian head and the actor (its activations are those of the s pass)
   nn::tanh_gaussian_backward(head_cfg_, N_, actor_.output(), eps_cur_.data(), da_.data(),
                              dlogp_.data(), dhead_.data());
   {
@@ -448,13 +496,13 @@ const UpdateStats& Agent::update(const sac::Batch& b, const float* eps_next, con
   // ---- Polyak target critics (and the target w copy if configured)
   t0 = Clock::now();
   const float tau = (float)cfg_.tau, keep = 1.f - tau;
-  for (int i = 0; i < 2; ++i) {
+  for_both_critics([&](int i) {
     float* pt = target_[i].params();
     const float* p = critic_[i].params();
     const long n = (long)critic_[i].num_params();
 #pragma omp parallel for schedule(static)
     for (long j = 0; j < n; ++j) pt[j] = keep * pt[j] + tau * p[j];
-  }
+  });
   if (cfg_.polyak_w)
     for (size_t j = 0; j < w_target_.size(); ++j) w_target_[j] = keep * w_target_[j] + tau * wc[j];
   times_.target = ms_since(t0);

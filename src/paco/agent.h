@@ -165,11 +165,21 @@ class Agent {
   std::vector<float> y_;          // (N) TD target
   std::vector<float> q_[2];       // (N) critic outputs
   std::vector<float> dq_[2];      // (N) grads wrt the critic outputs
-  std::vector<float> dx_critic_;  // (N, A) grad of the critic input's action columns
-  std::vector<float> x_sel_;      // (N, critic_in) critic input rows a critic back-propagates
-  std::vector<float> dq_sel_;     // (N) their dq
-  std::vector<int> sel_rows_;     // (N) their batch rows (ascending)
-  std::vector<int> sel_off_;      // (T+1) their task groups
+  std::vector<float> x_target_;   // (N, critic_in) target critics' input (s', a')
+  std::vector<float> x_pi_;       // (N, critic_in) critic input of the actor step (s, a~pi)
+  std::vector<float> a_next_;     // (N, A) a' ~ pi(.|s')
+  std::vector<float> logp_next_;  // (N) log pi(a'|s')
+  std::vector<float> q_pi_[2];    // (N) critic outputs at (s, a~pi)
+  std::vector<float> dw_part_[2]; // (T, K) each critic's w grads, summed in a fixed order
+  // the rows of the actor step one critic back-propagates (those where it is the smaller)
+  struct Selection {
+    std::vector<float> x;   // (N, critic_in) their critic input
+    std::vector<float> dq;  // (N) their dq
+    std::vector<float> dx;  // (N, A) grad of their action
+    std::vector<int> rows;  // (N) their batch rows (ascending)
+    std::vector<int> off;   // (T+1) their task groups
+  };
+  Selection sel_[2];
   std::vector<float> da_;         // (N, A) dL/da
   std::vector<float> dlogp_;      // (N) dL/dlog pi
   std::vector<float> dhead_;      // (N, 2A)
