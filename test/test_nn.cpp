@@ -538,16 +538,15 @@ TEST_CASE("one-hot w with K = T equals T independent nets (and the per_task kind
 TEST_CASE("1 vs 2 OpenMP threads give bit-identical results") {
   gemm_setup();
   using LK = LayerKind;
-  // big enough for several mixing chunks and row tiles: T = 10, 3×90 hidden
+  // big enough for several mixing chunks and row tiles: T = 10, hidden widths with full and
+  // partial column panels and register-block composes
   std::vector<int> offs = {0};
   for (int t = 0; t < 10; ++t) offs.push_back(offs.back() + 60 + 17 * (t % 4) - (t == 3 ? 60 : 0));
   const int N = offs.back();
-  const GemmBackend keep = gemm_backend();
-  for (GemmBackend be : {GemmBackend::openblas, GemmBackend::eigen})
-    for (LK kind : {LK::compositional, LK::shared}) {
-      gemm_set_backend(be);
+  for (LK kind : {LK::compositional, LK::shared}) {
+    {
       MlpConfig c;
-      c.dims = {39, 90, 90, 90, 8};
+      c.dims = {39, 96, 80, 96, 8};
       c.kinds.assign(4, kind);
       c.K = 5;
       c.T = 10;
@@ -585,56 +584,50 @@ TEST_CASE("1 vs 2 OpenMP threads give bit-identical results") {
               0);
       }
     }
-  gemm_set_backend(keep);
+  }
 }
 
 TEST_CASE("compose, forward, backward and Adam do not allocate") {
   gemm_setup();
-  const GemmBackend keep = gemm_backend();
   using LK = LayerKind;
   // a critic on the update batch (128 rows per task) and an actor on the acting batch (1 per task)
   for (int net_i = 0; net_i < 2; ++net_i)
-    for (GemmBackend be : {GemmBackend::openblas, GemmBackend::eigen})
-      for (LK kind : {LK::compositional, LK::shared, LK::per_task}) {
-        gemm_set_backend(be);
-        std::vector<int> offs = {0};
-        for (int t = 0; t < 10; ++t) offs.push_back(offs.back() + (net_i == 0 ? 128 : 1));
-        const int in = net_i == 0 ? 43 : 39, out = net_i == 0 ? 1 : 8;
-        MlpConfig c;
-        c.dims = {in, 400, 400, 400, out};
-        c.kinds.assign(4, kind);
-        c.K = 5;
-        c.T = 10;
-        c.max_rows = offs.back();
-        Mlp net(c);
-        util::Rng r = util::Rng::stream(13, "test_alloc");
-        // a cheap deterministic pattern (millions of parameters)
-        for (size_t i = 0; i < net.num_params(); ++i)
-          net.params()[i] = 0.01f * (float)(i % 17) - 0.08f;
-        auto w = randn(r, 50), x = randn(r, (size_t)offs.back() * in);
-        auto dy = randn(r, (size_t)offs.back() * out);
-        std::vector<float> dx(x.size()), dw(w.size());
-        Adam adam(net.num_params(), AdamConfig{});
-        MlpGrads g;
-        g.dx = dx.data();
-        g.dw = net.uses_w() ? dw.data() : nullptr;
-        auto run = [&] {
-          net.compose(w.data());
-          net.forward(offs.data(), x.data());
-          net.backward(offs.data(), x.data(), dy.data(), w.data(), g);
-          adam.step(net.params(), net.grads());
-        };
-        run();  // warm-up: thread pools and BLAS buffers start here
-        g_allocs = 0;
-        g_count_allocs = true;
-        run();
-        g_count_allocs = false;
-        const std::string backend = gemm_backend_name();
-        CAPTURE(backend);
-        CAPTURE((int)kind);
-        CHECK(g_allocs.load() == 0);
-      }
-  gemm_set_backend(keep);
+    for (LK kind : {LK::compositional, LK::shared, LK::per_task}) {
+      std::vector<int> offs = {0};
+      for (int t = 0; t < 10; ++t) offs.push_back(offs.back() + (net_i == 0 ? 128 : 1));
+      const int in = net_i == 0 ? 43 : 39, out = net_i == 0 ? 1 : 8;
+      MlpConfig c;
+      c.dims = {in, 400, 400, 400, out};
+      c.kinds.assign(4, kind);
+      c.K = 5;
+      c.T = 10;
+      c.max_rows = offs.back();
+      Mlp net(c);
+      util::Rng r = util::Rng::stream(13, "test_alloc");
+      // a cheap deterministic pattern (millions of parameters)
+      for (size_t i = 0; i < net.num_params(); ++i)
+        net.params()[i] = 0.01f * (float)(i % 17) - 0.08f;
+      auto w = randn(r, 50), x = randn(r, (size_t)offs.back() * in);
+      auto dy = randn(r, (size_t)offs.back() * out);
+      std::vector<float> dx(x.size()), dw(w.size());
+      Adam adam(net.num_params(), AdamConfig{});
+      MlpGrads g;
+      g.dx = dx.data();
+      g.dw = net.uses_w() ? dw.data() : nullptr;
+      auto run = [&] {
+        net.compose(w.data());
+        net.forward(offs.data(), x.data());
+        net.backward(offs.data(), x.data(), dy.data(), w.data(), g);
+        adam.step(net.params(), net.grads());
+      };
+      run();  // warm-up: thread pools and BLAS buffers start here
+      g_allocs = 0;
+      g_count_allocs = true;
+      run();
+      g_count_allocs = false;
+      CAPTURE((int)kind);
+      CHECK(g_allocs.load() == 0);
+    }
 }
 
 TEST_CASE("tanh-Gaussian: log-prob formula, mode, and finite differences of the backward") {

@@ -619,6 +619,9 @@ TEST_CASE("determinism: same seed gives bit-identical parameters, also with 1 vs
     const Snapshot a = run_updates(c, 6, 1), b = run_updates(c, 6, 1), d = run_updates(c, 6, 2);
     CHECK(identical(a, b));
     CHECK(identical(a, d));
+    // 3 and 4 threads: the twin critics on halves of the team with nested inner loops
+    CHECK(identical(a, run_updates(c, 6, 3)));
+    CHECK(identical(a, run_updates(c, 6, 4)));
     paco::Config c2 = c;
     c2.seed = 12;
     CHECK_FALSE(identical(a, run_updates(c2, 6, 1)));

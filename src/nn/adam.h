@@ -39,7 +39,7 @@ class Adam {
   AdamConfig cfg;
   util::FloatBuffer m;  // (n) first moment (checkpointed)
   util::FloatBuffer v;  // (n) second moment (checkpointed)
-  int64_t t = 0;         // steps taken (checkpointed)
+  int64_t t = 0;        // steps taken (checkpointed)
 
  private:
   float step_size_ = 0, eps_hat_ = 0;  // per-step constants from begin_step

@@ -132,8 +132,8 @@ void CompLinear::forward(const int* offset, const float* X, const float* phi, co
 #pragma omp parallel for schedule(static)
     for (int i = 0; i < ntiles; ++i) {
       const int r0 = i * kRowTile, rows = std::min(N, r0 + kRowTile) - r0;
-      tg_linear(rows, out, in, X + (size_t)r0 * in, in, phi, out, phib, relu,
-                Y + (size_t)r0 * out, out);
+      tg_linear(rows, out, in, X + (size_t)r0 * in, in, phi, out, phib, relu, Y + (size_t)r0 * out,
+                out);
     }
     return;
   }
@@ -142,8 +142,8 @@ void CompLinear::forward(const int* offset, const float* X, const float* phi, co
   for (int t = 0; t < s_.T; ++t) {
     const int r0 = offset[t], rows = offset[t + 1] - r0;
     if (rows <= 0) continue;
-    tg_linear(rows, out, in, X + (size_t)r0 * in, in, task_weight(phi, t), out,
-              task_bias(phib, t), relu, Y + (size_t)r0 * out, out);
+    tg_linear(rows, out, in, X + (size_t)r0 * in, in, task_weight(phi, t), out, task_bias(phib, t),
+              relu, Y + (size_t)r0 * out, out);
   }
 }
 

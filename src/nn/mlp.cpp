@@ -113,7 +113,8 @@ void Mlp::backward(const int* offset, const float* x, const float* dy, const flo
 
 void Mlp::keep_rows(const int* rows, int n) {
   for (int j = 1; j < n; ++j) PACO_CHECK(rows[j] > rows[j - 1], "keep_rows: rows must ascend");
-  PACO_CHECK(n == 0 || (rows[0] >= 0 && rows[n - 1] < cfg_.max_rows), "keep_rows: row out of range");
+  PACO_CHECK(n == 0 || (rows[0] >= 0 && rows[n - 1] < cfg_.max_rows),
+             "keep_rows: row out of range");
   // row j moves down from rows[j] >= j: in increasing j it never overwrites a row still to move
   for (int l = 0; l < num_layers(); ++l) {
     const size_t w = (size_t)cfg_.dims[l + 1];

@@ -89,11 +89,11 @@ class Mlp {
  private:
   MlpConfig cfg_;
   std::vector<CompLinear> layers_;
-  std::vector<size_t> off_;               // (L) offset of layer l's phi in params_
-  util::FloatBuffer params_;              // (num_params)
-  util::FloatBuffer grads_;               // (num_params)
-  std::vector<util::FloatBuffer> acts_;   // acts_[l]: (max_rows, dims[l+1]) layer l's output
-  util::FloatBuffer dbuf_[2];             // (max_rows, max hidden) ping-pong grads of activations
+  std::vector<size_t> off_;              // (L) offset of layer l's phi in params_
+  util::FloatBuffer params_;             // (num_params)
+  util::FloatBuffer grads_;              // (num_params)
+  std::vector<util::FloatBuffer> acts_;  // acts_[l]: (max_rows, dims[l+1]) layer l's output
+  util::FloatBuffer dbuf_[2];            // (max_rows, max hidden) ping-pong grads of activations
 };
 
 // the same stack with the reference layers (for tests): forward into ys[l] (N, dims[l+1]) each

@@ -28,8 +28,8 @@ constexpr int kMR = 4, kNV = 2;
 // first column); with TAIL the last vector holds nlast valid lanes.
 template <int MR, int NV, bool TAIL, class Epi>
 inline __attribute__((always_inline)) void tile(int K, const float* A, long ars, long acs,
-                                                const float* B, long brs, int nlast, int i0,
-                                                int j0, const Epi& ep) {
+                                                const float* B, long brs, int nlast, int i0, int j0,
+                                                const Epi& ep) {
   V c[MR][NV];
 #pragma GCC unroll 16
   for (int i = 0; i < MR; ++i)
@@ -41,7 +41,8 @@ inline __attribute__((always_inline)) void tile(int K, const float* A, long ars,
     const float* bk = B + k * brs;
 #pragma GCC unroll 4
     for (int v = 0; v < NV; ++v)
-      b[v] = TAIL && v == NV - 1 ? simd::load_n(bk + v * kLanes, nlast) : simd::load(bk + v * kLanes);
+      b[v] =
+          TAIL && v == NV - 1 ? simd::load_n(bk + v * kLanes, nlast) : simd::load(bk + v * kLanes);
     const float* ak = A + k * acs;
 #pragma GCC unroll 16
     for (int i = 0; i < MR; ++i) {
@@ -80,7 +81,8 @@ void panel(int M, int K, const float* A, long ars, long acs, const float* B, lon
   for (int m = 0; i + kMR <= M; i += kMR, ++m) {
     if (next)
       for (int k = (int)((long)K * m / tiles), k1 = (int)((long)K * (m + 1) / tiles); k < k1; ++k)
-        for (int l = 0; l < NV * kLanes; l += 16) _mm_prefetch((const char*)(next + k * brs + l), _MM_HINT_T1);
+        for (int l = 0; l < NV * kLanes; l += 16)
+          _mm_prefetch((const char*)(next + k * brs + l), _MM_HINT_T1);
     tile<kMR, NV, TAIL>(K, A + i * ars, ars, acs, B, brs, nlast, i, j0, ep);
   }
   if (i < M) tail_rows<NV, TAIL>(M - i, K, A + i * ars, ars, acs, B, brs, nlast, i, j0, ep);
@@ -107,14 +109,17 @@ void run(int M, int N, int K, const float* A, long ars, long acs, const float* B
   constexpr int NR = kNV * kLanes;
   int j = 0;
   for (; j + NR <= N; j += NR)
-    panel<kNV, false>(M, K, A, ars, acs, B + j, brs, kLanes, j, ep, j + NR < N ? B + j + NR : nullptr);
+    panel<kNV, false>(M, K, A, ars, acs, B + j, brs, kLanes, j, ep,
+                      j + NR < N ? B + j + NR : nullptr);
   if (j < N) {
     const int r = N - j, nv = (r + kLanes - 1) / kLanes;
     tail_panel(nv, M, K, A, ars, acs, B, brs, r - (nv - 1) * kLanes, j, ep);
   }
 }
 
-inline V load_part(const float* p, int n) { return n == kLanes ? simd::load(p) : simd::load_n(p, n); }
+inline V load_part(const float* p, int n) {
+  return n == kLanes ? simd::load(p) : simd::load_n(p, n);
+}
 inline void store_part(float* p, V a, int n) {
   if (n == kLanes)
     simd::store(p, a);
@@ -172,8 +177,8 @@ void tg_input_grad(int M, int N, int K, const float* dY, int lddy, const float* 
   run(M, N, K, dY, lddy, 1, Wt, ldwt, InputGradEpi{Xm, ldxm, dX, lddx});
 }
 
-void tg_at_b(int M, int N, int K, const float* A, int lda, const float* B, int ldb,
-             bool accumulate, float* C, int ldc) {
+void tg_at_b(int M, int N, int K, const float* A, int lda, const float* B, int ldb, bool accumulate,
+             float* C, int ldc) {
   run(M, N, K, A, 1, lda, B, ldb, AtBEpi{accumulate, C, ldc});
 }
 
@@ -263,7 +268,8 @@ void compose_rows(int in, int out, int K, int T, const float* phi, const float* 
           }
           if (!Wt) continue;
           transpose16(b);
-          for (int i = 0; i < 16; ++i) _mm512_stream_ps(Wt + t * E + (long)(c0 + i) * in + r0, b[i]);
+          for (int i = 0; i < 16; ++i)
+            _mm512_stream_ps(Wt + t * E + (long)(c0 + i) * in + r0, b[i]);
         }
     _mm_sfence();  // the streamed stores are visible before the caller reads W
     return;
@@ -290,7 +296,8 @@ void compose_rows_ref(int in, int out, int K, int T, const float* phi, const flo
     for (int i = i0; i < i1; ++i)
       for (int j = 0; j < out; ++j) {
         double acc = 0;
-        for (int k = 0; k < K; ++k) acc += (double)w[(long)t * K + k] * phi[k * E + (long)i * out + j];
+        for (int k = 0; k < K; ++k)
+          acc += (double)w[(long)t * K + k] * phi[k * E + (long)i * out + j];
         W[t * E + (long)i * out + j] = (float)acc;
         if (Wt) Wt[t * E + (long)j * in + i] = (float)acc;
       }

@@ -20,13 +20,14 @@ void tg_linear(int M, int N, int K, const float* X, int ldx, const float* W, int
                const float* b, bool relu, float* Y, int ldy);
 
 // dX (M, N) = dY (M, K) · Wt (K, N), then zeroed where Xm (M, N) ≤ 0 when Xm is given (the ReLU
-// mask of the layer input); Wt is the transposed weight (out, in), offset to the first column wanted
+// mask of the layer input); Wt is the transposed weight (out, in), offset to the first column
+// wanted
 void tg_input_grad(int M, int N, int K, const float* dY, int lddy, const float* Wt, int ldwt,
                    const float* Xm, int ldxm, float* dX, int lddx);
 
 // C (M, N) = Aᵀ B, or C += Aᵀ B when accumulate; A (K, M), B (K, N): the weight grad Xᵀ dY
-void tg_at_b(int M, int N, int K, const float* A, int lda, const float* B, int ldb,
-             bool accumulate, float* C, int ldc);
+void tg_at_b(int M, int N, int K, const float* A, int lda, const float* B, int ldb, bool accumulate,
+             float* C, int ldc);
 
 // dst (cols, rows) = srcᵀ, src (rows, cols)
 void transpose(int rows, int cols, const float* src, int lds, float* dst, int ldd);

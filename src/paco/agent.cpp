@@ -1,12 +1,12 @@
 #include "paco/agent.h"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
 #include <exception>
-
-#include <omp.h>
 
 #include "nn/gemm.h"
 #include "sac/losses.h"
@@ -49,7 +49,7 @@ void for_both_critics(F&& f) {
     f(1);
     return;
   }
-  if (nt > 3 && omp_get_max_active_levels() < 2) omp_set_max_active_levels(2);
+  if (nt > 2 && omp_get_max_active_levels() < 2) omp_set_max_active_levels(2);
   std::exception_ptr err[2];
 #pragma omp parallel num_threads(2)
   {

@@ -154,23 +154,23 @@ class Agent {
   std::vector<float> task_tmp_;    // (T) per-task loss scratch
 
   // workspace (all (N, ...) for the update; act uses the first B rows)
-  std::vector<int> offset_;       // (T+1) row offsets of the update batch
-  std::vector<float> x_obs_;      // (N, actor_in) actor input of s
-  std::vector<float> x_next_;     // (N, actor_in) actor input of s'
-  std::vector<float> x_critic_;   // (N, critic_in) critic input
-  std::vector<float> eps_next_;   // (N, A) policy noise of the target pass
-  std::vector<float> eps_cur_;    // (N, A) policy noise of the actor step
-  std::vector<float> a_;          // (N, A) sampled actions
-  std::vector<float> logp_;       // (N) log pi
-  std::vector<float> y_;          // (N) TD target
-  std::vector<float> q_[2];       // (N) critic outputs
-  std::vector<float> dq_[2];      // (N) grads wrt the critic outputs
-  std::vector<float> x_target_;   // (N, critic_in) target critics' input (s', a')
-  std::vector<float> x_pi_;       // (N, critic_in) critic input of the actor step (s, a~pi)
-  std::vector<float> a_next_;     // (N, A) a' ~ pi(.|s')
-  std::vector<float> logp_next_;  // (N) log pi(a'|s')
-  std::vector<float> q_pi_[2];    // (N) critic outputs at (s, a~pi)
-  std::vector<float> dw_part_[2]; // (T, K) each critic's w grads, summed in a fixed order
+  std::vector<int> offset_;        // (T+1) row offsets of the update batch
+  std::vector<float> x_obs_;       // (N, actor_in) actor input of s
+  std::vector<float> x_next_;      // (N, actor_in) actor input of s'
+  std::vector<float> x_critic_;    // (N, critic_in) critic input
+  std::vector<float> eps_next_;    // (N, A) policy noise of the target pass
+  std::vector<float> eps_cur_;     // (N, A) policy noise of the actor step
+  std::vector<float> a_;           // (N, A) sampled actions
+  std::vector<float> logp_;        // (N) log pi
+  std::vector<float> y_;           // (N) TD target
+  std::vector<float> q_[2];        // (N) critic outputs
+  std::vector<float> dq_[2];       // (N) grads wrt the critic outputs
+  std::vector<float> x_target_;    // (N, critic_in) target critics' input (s', a')
+  std::vector<float> x_pi_;        // (N, critic_in) critic input of the actor step (s, a~pi)
+  std::vector<float> a_next_;      // (N, A) a' ~ pi(.|s')
+  std::vector<float> logp_next_;   // (N) log pi(a'|s')
+  std::vector<float> q_pi_[2];     // (N) critic outputs at (s, a~pi)
+  std::vector<float> dw_part_[2];  // (T, K) each critic's w grads, summed in a fixed order
   // the rows of the actor step one critic back-propagates (those where it is the smaller)
   struct Selection {
     std::vector<float> x;   // (N, critic_in) their critic input
