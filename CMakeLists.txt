@@ -26,11 +26,13 @@ find_library(OPENBLAS_LIBRARY openblas REQUIRED)
 find_path(CXXOPTS_INCLUDE_DIR cxxopts.hpp REQUIRED)
 find_path(DOCTEST_INCLUDE_DIR doctest/doctest.h REQUIRED)
 
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE PACO_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT PACO_GIT_COMMIT)
-  set(PACO_GIT_COMMIT "unknown")
-endif()
+# the commit goes into a generated header on every build (not at configure time only)
+set(PACO_GIT_HEADER ${CMAKE_BINARY_DIR}/generated/paco_git_commit.h)
+add_custom_target(paco_git_commit
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${PACO_GIT_HEADER}
+          -P ${CMAKE_SOURCE_DIR}/cmake/git_commit.cmake
+  BYPRODUCTS ${PACO_GIT_HEADER}
+  COMMENT "git commit -> paco_git_commit.h")
 
 #---- one static library per module, so a test links only what it checks ----
 function(paco_module name)
@@ -49,7 +51,6 @@ endforeach()
 
 set(PACO_COMMON_DEFS
   PACO_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  PACO_GIT_COMMIT="${PACO_GIT_COMMIT}"
   PACO_BUILD_FLAGS="${CMAKE_CXX_FLAGS_RELEASE}")
 
 target_include_directories(paco_util PUBLIC ${MUJOCO_INCLUDE_DIR} ${CBLAS_INCLUDE_DIR} ${CXXOPTS_INCLUDE_DIR})
@@ -61,6 +62,8 @@ target_link_libraries(paco_nn PUBLIC paco_util)
 target_link_libraries(paco_sac PUBLIC paco_nn)
 target_link_libraries(paco_paco PUBLIC paco_sac)
 target_link_libraries(paco_app PUBLIC paco_env paco_paco)
+add_dependencies(paco_app paco_git_commit)
+target_include_directories(paco_app PUBLIC ${CMAKE_BINARY_DIR}/generated)
 
 #---- the program: ./paco_mt10 at the repo root ----
 add_executable(paco_mt10 src/app/main.cpp)

@@ -12,6 +12,7 @@
 
 #include <cxxopts.hpp>
 
+#include "paco_git_commit.h"
 #include "app/checkpoint.h"
 #include "app/commands.h"
 #include "app/eval.h"

@@ -1,4 +1,5 @@
 // The key/value configuration layer and the trainer's keys.
+#include "paco_git_commit.h"
 #include "app/config.h"
 
 #include <unistd.h>
