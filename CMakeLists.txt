@@ -85,3 +85,19 @@ foreach(t ${test_srcs})
   add_dependencies(${tname} paco_mt10)
   add_test(NAME ${tname} COMMAND ${tname} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endforeach()
+
+#---- the tile kernels' fallbacks (AVX2, plain), compiled and tested on any x86 machine ----
+foreach(isa avx2 generic)
+  add_executable(tile_gemm_${isa} test/tile_gemm_isa.cpp src/nn/tile_gemm.cpp
+                 $<TARGET_OBJECTS:paco_doctest_main>)
+  target_include_directories(tile_gemm_${isa} PRIVATE ${DOCTEST_INCLUDE_DIR} ${CMAKE_SOURCE_DIR}/test)
+  target_link_libraries(tile_gemm_${isa} PRIVATE paco_util)
+  if(isa STREQUAL "avx2")
+    target_compile_options(tile_gemm_${isa} PRIVATE -mno-avx512f -mavx2 -mfma)
+  else()
+    target_compile_options(tile_gemm_${isa} PRIVATE -mno-avx512f -mno-avx2 -mno-fma)
+  endif()
+  target_compile_definitions(tile_gemm_${isa} PRIVATE PACO_EXPECT_ISA="${isa}")
+  add_test(NAME tile_gemm_${isa} COMMAND tile_gemm_${isa} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+endforeach()
+

@@ -12,12 +12,12 @@
 
 #include <cxxopts.hpp>
 
-#include "paco_git_commit.h"
 #include "app/checkpoint.h"
 #include "app/commands.h"
 #include "app/eval.h"
 #include "app/progress.h"
 #include "app/trainer.h"
+#include "paco_git_commit.h"  // generated at build time
 #include "util/error.h"
 
 namespace app {

@@ -19,8 +19,11 @@
 
 #include "app/commands.h"
 #include "nn/bench.h"
+#include "nn/gemm.h"
+#include "nn/tile_gemm.h"
 #include "paco/agent.h"
 #include "paco/config.h"
+#include "paco_git_commit.h"  // generated at build time
 #include "sac/replay.h"
 #include "util/error.h"
 
@@ -135,9 +138,11 @@ Result run_one(const std::string& preset, int threads, int updates, int warmup, 
   return res;
 }
 
-// run the PyTorch peer (../shared/peers/torch_paco_update.py) for a preset at 1 thread with the
-// documented environment and return its median updates/s (0 when it fails or has no counterpart)
-double run_peer(const std::string& script, const std::string& preset, int repeats) {
+// run the PyTorch peer (../shared/peers/torch_paco_update.py) for a preset with one torch thread
+// (and blas_threads BLAS threads: 2 is its best on two cores) in the documented environment and
+// return its median updates/s (0 when it fails or has no counterpart)
+double run_peer(const std::string& script, const std::string& preset, int repeats,
+                int blas_threads) {
   std::string algo;
   if (preset == "paco") algo = "--algo paco --layer compose";
   if (preset == "mt-sac") algo = "--algo mtsac";
@@ -145,7 +150,8 @@ double run_peer(const std::string& script, const std::string& preset, int repeat
   const std::string cmd =
       "env -u OPENBLAS_CORETYPE MALLOC_MMAP_THRESHOLD_=4294967296 "
       "MALLOC_TRIM_THRESHOLD_=4294967296 MALLOC_TOP_PAD_=536870912 CPUGUARD=0 /usr/bin/python3 '" +
-      script + "' " + algo + " --threads 1 --repeats " + std::to_string(repeats) + " 2>&1";
+      script + "' " + algo + " --threads 1 --blas-threads " + std::to_string(blas_threads) +
+      " --repeats " + std::to_string(repeats) + " 2>&1";
   FILE* f = popen(cmd.c_str(), "r");
   if (!f) return 0;
   char line[4096];
@@ -172,8 +178,8 @@ int bench_update(int argc, char** argv) {
       "warmup", "untimed updates first", cxxopts::value<int>()->default_value("3"))(
       "seed", "seed", cxxopts::value<uint64_t>()->default_value("1"))(
       "peer",
-      "also run the PyTorch peer script at PATH (1 thread, right after ours) and report "
-      "the ratio",
+      "also run the PyTorch peer script at PATH right after ours (1 torch thread; + 2 BLAS "
+      "threads against our 2-thread run) and report the ratio",
       cxxopts::value<std::string>())("peer-repeats", "repeats of the peer",
                                      cxxopts::value<int>()->default_value("3"))("h,help",
                                                                                 "this help");
@@ -214,6 +220,9 @@ int bench_update(int argc, char** argv) {
               "upd/s", "ms/upd", "GFLOP/u", "GFLOP/s", "probe", "rss_MB", "compose", "critic",
               "actor", "alpha", "target", "reset", "sample");
   nlohmann::json out;
+  out["git_commit"] = PACO_GIT_COMMIT;
+  out["kernels"] = nn::tile_gemm_isa();                // the layers' own GEMM kernels
+  out["sgemm_probe_backend"] = nn::gemm_backend_name();  // what the bare-sgemm probe ran on
   out["results"] = nlohmann::json::array();
   for (const auto& p : presets)
     for (int t : threads) {
@@ -240,14 +249,18 @@ int bench_update(int argc, char** argv) {
                         {"actor", r.phases.actor},     {"alpha", r.phases.alpha},
                         {"target", r.phases.target},   {"reset", r.phases.reset},
                         {"replay_sample", r.sample_ms}};
-      // the peer right after our run of the same preset (same machine state), 1 thread only
-      if (a.count("peer") && t == 1) {
-        const double peer = run_peer(a["peer"].as<std::string>(), p, a["peer-repeats"].as<int>());
+      // the peer right after our run of the same preset (same machine state): against our
+      // 1-thread run one torch thread, against our 2-thread run one torch thread + 2 BLAS threads
+      if (a.count("peer") && (t == 1 || t == 2)) {
+        const double peer =
+            run_peer(a["peer"].as<std::string>(), p, a["peer-repeats"].as<int>(), t);
         if (peer > 0) {
-          j["peer_updates_per_s_1thread"] = peer;
-          j["ratio_vs_peer_1thread"] = r.updates_per_s / peer;
-          std::printf("%-16s peer (PyTorch, 1 thread) %.2f upd/s -> ours / peer = %.2f\n",
-                      p.c_str(), peer, r.updates_per_s / peer);
+          const char* how = t == 1 ? "1 thread" : "1 thread + BLAS 2";
+          j["peer_setting"] = how;
+          j["peer_updates_per_s"] = peer;
+          j["ratio_vs_peer"] = r.updates_per_s / peer;
+          std::printf("%-16s peer (PyTorch, %s) %.2f upd/s -> ours / peer = %.2f\n", p.c_str(),
+                      how, peer, r.updates_per_s / peer);
         } else {
           std::printf("%-16s peer: no result (script missing or failed)\n", p.c_str());
         }

@@ -1,5 +1,4 @@
 // The key/value configuration layer and the trainer's keys.
-#include "paco_git_commit.h"
 #include "app/config.h"
 
 #include <unistd.h>
@@ -11,6 +10,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "nn/tile_gemm.h"
+#include "paco_git_commit.h"  // generated at build time
 #include "util/error.h"
 
 namespace app {
@@ -372,6 +373,7 @@ nlohmann::json build_info(const TrainConfig& c) {
   nlohmann::json b;
   b["git_commit"] = PACO_GIT_COMMIT;
   b["build_flags"] = PACO_BUILD_FLAGS;
+  b["kernels"] = nn::tile_gemm_isa();  // the instruction set of the layers' GEMM kernels
   b["seed"] = c.seed;
   b["threads"] = c.threads;
   char host[256] = {0};

@@ -1,7 +1,7 @@
-// Row-major float32 GEMM: OpenBLAS cblas_sgemm run single-threaded, so callers can parallelise over
-// task groups or fixed tiles with OpenMP (ten 128-row GEMMs run faster that way than with threaded
-// BLAS, and a fixed tiling keeps results bit-identical for any thread count). A plain reference
-// version sits beside it for tests.
+// Row-major float32 GEMM through a library: OpenBLAS cblas_sgemm run single-threaded (or Eigen), so
+// callers can parallelise over task groups with OpenMP. The networks no longer use it (their own
+// kernels in tile_gemm.h ran faster on these shapes); it serves the bare-sgemm probe of `bench
+// update` and the tests. A plain reference version sits beside it.
 #pragma once
 
 namespace nn {
