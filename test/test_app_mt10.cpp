@@ -9,9 +9,11 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -67,6 +69,34 @@ TEST_CASE("mt10 tiny: kill -9 after a checkpoint, resume: bit-identical learner 
   REQUIRE(pa.size() > 10000);
   CHECK(pa == pb);
   CHECK(slurp(d + "/a/eval.csv") == slurp(d + "/b/eval.csv"));
+  // the final eval record carries the learned task vectors w (10 tasks x K) and their cosines
+  {
+    std::istringstream ej(slurp(d + "/a/eval.jsonl"));
+    std::string line, last;
+    while (std::getline(ej, line)) last = line;
+    const auto j = nlohmann::json::parse(last);
+    REQUIRE(j.contains("task_vectors"));
+    const auto& tv = j["task_vectors"];
+    const int K = tv["K"].get<int>();
+    CHECK(K == 5);
+    REQUIRE(tv["w"].size() == 10);
+    CHECK(tv["w"]["reach"].size() == (size_t)K);
+    CHECK(tv["cosine"]["push"]["push"].get<double>() == doctest::Approx(1.0));
+    const double c = tv["cosine"]["push"]["reach"].get<double>();
+    CHECK(c == doctest::Approx(tv["cosine"]["reach"]["push"].get<double>()));
+    CHECK(std::abs(c) <= 1.0 + 1e-9);
+  }
+  // a method without w (MT-SAC) has none
+  REQUIRE(run_wait({"train", "--preset", "mt-sac", "--profile", "tiny", "--env-steps", "200",
+                    "--warmup-vec-steps", "5", "--eval-every", "0", "--eval-episodes", "1",
+                    "--run-dir", d + "/m"},
+                   d, false, "") == 0);
+  {
+    std::istringstream ej(slurp(d + "/m/eval.jsonl"));
+    std::string line;
+    REQUIRE(std::getline(ej, line));
+    CHECK_FALSE(nlohmann::json::parse(line).contains("task_vectors"));
+  }
   std::system(("rm -rf '" + d + "'").c_str());
 }
 

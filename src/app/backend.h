@@ -68,6 +68,12 @@ class Learner {
   // fill the replay to its capacity by repeating what is in it (memory measurement)
   virtual void fill_replay_to_capacity() {}
   virtual size_t replay_size() const = 0;
+  // the learned compositional vectors w (T, K) row by row, and K; K = 0 (and no values) for
+  // methods without a w (MT-SAC, MH-SAC, single-task SAC)
+  virtual std::vector<float> task_vectors(int* K) const {
+    *K = 0;
+    return {};
+  }
 };
 
 class Backend {

@@ -101,6 +101,12 @@ class Mt10Learner : public Learner {
   }
   int num_tasks() const override { return T_; }
 
+  // the actor's w (the one w of every net unless separate_w)
+  std::vector<float> task_vectors(int* K) const override {
+    *K = agent_.w_cols();
+    return std::vector<float>(agent_.w_actor(), agent_.w_actor() + (size_t)T_ * *K);
+  }
+
   void act(const float* obs, const int32_t* task, int n, bool deterministic,
            float* actions) override {
     const int O = agent_.config().obs_dim, A = agent_.config().act_dim;

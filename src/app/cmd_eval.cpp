@@ -72,6 +72,8 @@ int cmd_eval(int argc, char** argv) {
   EvalResult res = evaluate(*s->backend, *learner, s->train, a["index"].as<uint64_t>());
   nlohmann::json j = eval_json(res, s->backend->task_names(), (int64_t)r.header.env_steps,
                                (int64_t)r.header.updates);
+  const nlohmann::json tv = task_vectors_json(*learner, s->backend->task_names());
+  if (!tv.is_null()) j["task_vectors"] = tv;
   j["checkpoint"] = ckpt;
   j["success_definition"] = "success at any step within episode_length steps";
   j["episode_length"] = s->train.episode_length;

@@ -1,6 +1,7 @@
 // Evaluation episodes with deterministic actions.
 #include "app/eval.h"
 
+#include <cmath>
 #include <vector>
 
 #include "app/progress.h"
@@ -40,6 +41,28 @@ EvalResult evaluate(Backend& backend, Learner& learner, const TrainConfig& c, ui
   }
   r.seconds = now_seconds() - t0;
   return r;
+}
+
+nlohmann::json task_vectors_json(const Learner& l, const std::vector<std::string>& names) {
+  int K = 0;
+  const std::vector<float> w = l.task_vectors(&K);
+  const int T = (int)names.size();
+  if (K <= 0 || (int)w.size() != T * K) return nullptr;
+  nlohmann::json j;
+  j["K"] = K;
+  for (int t = 0; t < T; ++t) j["w"][names[t]] = std::vector<float>(&w[t * K], &w[t * K] + K);
+  // cosine similarity between the tasks' vectors (0 when either vector is zero)
+  for (int a = 0; a < T; ++a)
+    for (int b = 0; b < T; ++b) {
+      double ab = 0, aa = 0, bb = 0;
+      for (int k = 0; k < K; ++k) {
+        ab += (double)w[a * K + k] * w[b * K + k];
+        aa += (double)w[a * K + k] * w[a * K + k];
+        bb += (double)w[b * K + k] * w[b * K + k];
+      }
+      j["cosine"][names[a]][names[b]] = aa > 0 && bb > 0 ? ab / std::sqrt(aa * bb) : 0.0;
+    }
+  return j;
 }
 
 nlohmann::json eval_json(const EvalResult& r, const std::vector<std::string>& names,

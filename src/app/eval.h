@@ -24,6 +24,10 @@ struct EvalResult {
 EvalResult evaluate(Backend& backend, Learner& learner, const TrainConfig& c, uint64_t index);
 
 // {"env_steps":..., "success_mean":..., "tasks": {"reach": {"success":..., "return":...}, ...}}
+// the learned w of a learner as JSON: {"K", "w": {task: [K values]}, "cosine": {task: {task: c}}}
+// (cosine similarity of the task vectors); null when the method has no w
+nlohmann::json task_vectors_json(const Learner& l, const std::vector<std::string>& task_names);
+
 nlohmann::json eval_json(const EvalResult& r, const std::vector<std::string>& task_names,
                          int64_t env_steps, int64_t updates);
 

@@ -288,7 +288,19 @@ void Trainer::run_eval() {
   for (double v : r.success) row.push_back(v);
   for (double v : r.ret) row.push_back(v);
   logs_.eval_row(row);
-  logs_.eval_json(eval_json(r, task_names_, st_.env_steps, st_.updates));
+  // the record, with the learned task vectors w at this point (PaCo's methods only)
+  nlohmann::json rec = eval_json(r, task_names_, st_.env_steps, st_.updates);
+  const nlohmann::json tv = task_vectors_json(*learner_, task_names_);
+  if (!tv.is_null()) {
+    rec["task_vectors"] = tv;
+    for (size_t t = 0; t < task_names_.size(); ++t) {
+      const auto& wt = tv["w"][task_names_[t]];
+      for (size_t k = 0; k < wt.size(); ++k)
+        logs_.scalar("w/" + task_names_[t] + "/" + std::to_string(k), st_.env_steps,
+                     wt[k].get<float>());
+    }
+  }
+  logs_.eval_json(rec);
   logs_.scalar("eval/success_mean", st_.env_steps, (float)r.success_mean);
   logs_.scalar("eval/return_mean", st_.env_steps, (float)r.return_mean);
   for (size_t t = 0; t < task_names_.size(); ++t)

@@ -117,6 +117,7 @@ class Agent {
   bool has_w() const { return K_w_ > 0; }
   int w_cols() const { return K_w_; }           // K of w (0 if no net uses w)
   float* w_actor() { return w_actor_.data(); }  // (T, K) the actor's w
+  const float* w_actor() const { return w_actor_.data(); }
   float* w_critic() { return separate() ? w_critic_.data() : w_actor_.data(); }  // (T, K)
   float* w_target() { return cfg_.polyak_w ? w_target_.data() : w_critic(); }    // (T, K)
   float* log_alpha() { return log_alpha_.data(); }                               // (T)
