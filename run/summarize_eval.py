@@ -4,7 +4,9 @@
 Usage: /usr/bin/python3 run/summarize_eval.py runs/*/eval.csv [--out DIR]
 Runs are grouped by preset (the name in the run's config.json); seeds of a preset are averaged
 (mean and standard deviation over seeds) at each evaluation step they share. Writes DIR/summary.md,
-DIR/summary.json and DIR/success.svg. Standard library only.
+DIR/summary.json and DIR/success.svg; for each run whose eval.jsonl carries the learned task
+vectors (PaCo), also DIR/w_<run>.svg: the cosine similarity of the tasks' w at the last evaluation,
+with the w table in summary.md. Standard library only.
 """
 import argparse
 import csv
@@ -73,6 +75,50 @@ def svg_plot(groups, path):
         f.write("\n".join(out) + "\n")
 
 
+def last_task_vectors(csv_path):
+    """the task_vectors of the last eval.jsonl record that has them, with its env step, or None"""
+    path = os.path.join(os.path.dirname(csv_path), "eval.jsonl")
+    found = None
+    if os.path.exists(path):
+        with open(path) as f:
+            for line in f:
+                try:
+                    j = json.loads(line)
+                except ValueError:
+                    continue  # a torn last line of a running job
+                if "task_vectors" in j:
+                    found = (j["env_steps"], j["task_vectors"])
+    return found
+
+
+def svg_cosine(tv, title, path):
+    """heatmap of the tasks' pairwise cosine similarity (blue -1 .. white 0 .. red +1)"""
+    names = sorted(tv["cosine"])
+    n, cell, ml, mt = len(names), 34, 150, 40
+    size_w, size_h = ml + n * cell + 150, mt + n * cell + 130
+    out = ['<svg xmlns="http://www.w3.org/2000/svg" width="%d" height="%d" '
+           'font-family="sans-serif" font-size="11">' % (size_w, size_h),
+           '<rect width="100%" height="100%" fill="white"/>',
+           '<text x="10" y="20" font-size="13">%s</text>' % title]
+    for i, a in enumerate(names):
+        out.append('<text x="%d" y="%d" text-anchor="end">%s</text>' %
+                   (ml - 5, mt + i * cell + cell // 2 + 4, a))
+        out.append('<text transform="translate(%d,%d) rotate(60)">%s</text>' %
+                   (ml + i * cell + cell // 2, mt + n * cell + 6, a))
+        for k, b in enumerate(names):
+            c = max(-1.0, min(1.0, tv["cosine"][a][b]))
+            r, g, bl = (255, int(255 * (1 - c)), int(255 * (1 - c))) if c >= 0 else \
+                       (int(255 * (1 + c)), int(255 * (1 + c)), 255)
+            x, y = ml + k * cell, mt + i * cell
+            out.append('<rect x="%d" y="%d" width="%d" height="%d" fill="rgb(%d,%d,%d)"/>' %
+                       (x, y, cell, cell, r, g, bl))
+            out.append('<text x="%d" y="%d" text-anchor="middle" font-size="9">%.2f</text>' %
+                       (x + cell // 2, y + cell // 2 + 3, c))
+    out.append("</svg>")
+    with open(path, "w") as f:
+        f.write("\n".join(out) + "\n")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("csv", nargs="+")
@@ -123,6 +169,20 @@ def main():
             md.append("| %s | %.1f ± %.1f %% |" % (t, 100 * m, 100 * sd))
         summary.setdefault("presets", {})[preset] = {
             "env_steps": s, "seeds": len(rs), "success_mean": g["mean"][-1], "success_std": g["std"][-1]}
+    # the learned task vectors of each PaCo run at its last evaluation
+    for r in runs:
+        found = last_task_vectors(r["path"])
+        if not found:
+            continue
+        step, tv = found
+        name = os.path.basename(os.path.dirname(os.path.abspath(r["path"])))
+        md.append("\n## task vectors w of %s at %d env steps (K = %d)\n" % (name, step, tv["K"]))
+        md.append("| task | w |\n|---|---|")
+        for t in sorted(tv["w"]):
+            md.append("| %s | %s |" % (t, " ".join("%+.2f" % x for x in tv["w"][t])))
+        svg = os.path.join(a.out, "w_%s.svg" % name)
+        svg_cosine(tv, "cosine similarity of the task vectors w: %s, %d env steps" % (name, step), svg)
+        md.append("\ncosine similarities: `%s`" % os.path.basename(svg))
     with open(os.path.join(a.out, "summary.md"), "w") as f:
         f.write("\n".join(md) + "\n")
     with open(os.path.join(a.out, "summary.json"), "w") as f:
