@@ -37,7 +37,7 @@ TEST_CASE("tile GEMM kernels equal their references on every tile and tail shape
   CAPTURE(tile_gemm_isa());
   // sizes around the register tile (rows 1..17, columns across one and several vector panels)
   for (int M : {1, 3, 7, 8, 9, 16, 17})
-    for (int N : {1, 4, 8, 15, 16, 17, 33, 47, 48, 49, 100})
+    for (int N : {1, 4, 8, 15, 16, 17, 33, 47, 48, 49, 100, 400})
       for (int K : {0, 1, 5, 39}) {
         CAPTURE(M);
         CAPTURE(N);
