@@ -53,12 +53,15 @@ void for_both_critics(F&& f) {
   std::exception_ptr err[2];
 #pragma omp parallel num_threads(2)
   {
-    const int i = omp_get_thread_num();
-    omp_set_num_threads(i == 0 ? nt / 2 : nt - nt / 2);
-    try {
-      f(i);
-    } catch (...) {
-      err[i] = std::current_exception();
+    // the runtime may grant one thread only (a thread limit): that one then runs both
+    const int got = omp_get_num_threads(), me = omp_get_thread_num();
+    omp_set_num_threads(got < 2 ? nt : me == 0 ? nt / 2 : nt - nt / 2);
+    for (int i = me; i < 2; i += got) {
+      try {
+        f(i);
+      } catch (...) {
+        err[i] = std::current_exception();
+      }
     }
   }
   for (auto& e : err)
