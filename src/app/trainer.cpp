@@ -343,6 +343,9 @@ int Trainer::run() {
   double t_start = now_seconds(), t_win = t_start;
   int64_t steps_win = st_.env_steps, upd_win = st_.updates;
   int64_t start_steps = st_.env_steps, start_updates = st_.updates;
+  double t_rate = t_start;  // start of the status line's rate window
+  int64_t steps_rate = st_.env_steps, upd_rate = st_.updates;
+  bool rate_set = false;
   int exit_code = 0;
   bool stopped = false;
 
@@ -377,11 +380,19 @@ int Trainer::run() {
       for (size_t t = 0; t < upd_.task_loss.size() && t < st_.win_task_loss.size(); ++t)
         st_.win_task_loss[t] += upd_.task_loss[t];
     }
-    // rates over the window since the last row (wall-clock: not part of the learning state)
+    // the status line's rates over the last >= 10 s (since the start until then), so it and its
+    // ETA follow the current speed (wall-clock: not part of the learning state)
     double now = now_seconds();
     ps.env_steps = st_.env_steps;
     ps.updates = st_.updates;
-    if (now > t_win) {
+    if (now - t_rate >= 10.0) {
+      ps.env_steps_per_s = (st_.env_steps - steps_rate) / (now - t_rate);
+      ps.updates_per_s = (st_.updates - upd_rate) / (now - t_rate);
+      t_rate = now;
+      steps_rate = st_.env_steps;
+      upd_rate = st_.updates;
+      rate_set = true;
+    } else if (!rate_set && now > t_start) {
       ps.env_steps_per_s = (st_.env_steps - start_steps) / (now - t_start);
       ps.updates_per_s = (st_.updates - start_updates) / (now - t_start);
     }
