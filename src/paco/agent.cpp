@@ -460,9 +460,11 @@ const UpdateStats& Agent::update(const sac::Batch& b, const float* eps_next, con
       for (int j = 0; j < n; ++j)
         for (int c = 0; c < A_; ++c) da_[(size_t)sel.rows[j] * A_ + c] = sel.dx[(size_t)j * A_ + c];
     }
-    if (!cfg_.actor_sees_updated_critics)
-      critic_opt_[i].step(critic_[i].params(), critic_[i].grads());
   });
+  // the critics' Adam steps after the pair (memory-bound: each runs faster on every thread than
+  // both side by side on one each)
+  if (!cfg_.actor_sees_updated_critics)
+    for (int i = 0; i < 2; ++i) critic_opt_[i].step(critic_[i].params(), critic_[i].grads());
   // through the tanh-Gaussian head and the actor (its activations are those of the s pass)
   nn::tanh_gaussian_backward(head_cfg_, N_, actor_.output(), eps_cur_.data(), da_.data(),
                              dlogp_.data(), dhead_.data());
