@@ -4,6 +4,10 @@
 //
 // One update() = critic step -> actor step -> alpha step -> Polyak targets -> w-reset, on a
 // task-grouped batch, with no allocation inside (every buffer is sized at construction).
+// How it runs (the same arithmetic in any order of threads): both actor passes (s' and s) come
+// first, since neither depends on the critic step; the twin critics and their targets run side
+// by side on two halves of the threads; in the actor step each row's dQ/da is back-propagated
+// through its smaller critic only (the other's gradient is exactly zero).
 //
 // Choices (documented here, see also paco_reference.md §1-§2):
 //  * w: one (T, K) matrix shared by the actor and both critics (the paper's theta_tau = Phi w_tau
