@@ -148,6 +148,7 @@ double run_peer(const std::string& script, const std::string& preset, int repeat
   if (preset == "mt-sac") algo = "--algo mtsac";
   if (algo.empty()) return 0;
   const std::string cmd =
+      std::string(std::getenv("PACO_OMP_WAIT_DEFAULTED") ? "env -u OMP_WAIT_POLICY " : "") +
       "env -u OPENBLAS_CORETYPE MALLOC_MMAP_THRESHOLD_=4294967296 "
       "MALLOC_TRIM_THRESHOLD_=4294967296 MALLOC_TOP_PAD_=536870912 CPUGUARD=0 /usr/bin/python3 '" +
       script + "' " + algo + " --threads 1 --blas-threads " + std::to_string(blas_threads) +
@@ -223,6 +224,8 @@ int bench_update(int argc, char** argv) {
   out["git_commit"] = PACO_GIT_COMMIT;
   out["kernels"] = nn::tile_gemm_isa();                // the layers' own GEMM kernels
   out["sgemm_probe_backend"] = nn::gemm_backend_name();  // what the bare-sgemm probe ran on
+  const char* wait = std::getenv("OMP_WAIT_POLICY");
+  out["omp_wait_policy"] = wait ? wait : "runtime default";
   out["results"] = nlohmann::json::array();
   for (const auto& p : presets)
     for (int t : threads) {

@@ -374,6 +374,8 @@ nlohmann::json build_info(const TrainConfig& c) {
   b["git_commit"] = PACO_GIT_COMMIT;
   b["build_flags"] = PACO_BUILD_FLAGS;
   b["kernels"] = nn::tile_gemm_isa();  // the instruction set of the layers' GEMM kernels
+  const char* wait = std::getenv("OMP_WAIT_POLICY");
+  b["omp_wait_policy"] = wait ? wait : "runtime default";
   b["seed"] = c.seed;
   b["threads"] = c.threads;
   char host[256] = {0};

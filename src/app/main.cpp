@@ -1,5 +1,8 @@
 // ./paco_mt10 [SUBCOMMAND] [FLAGS]: with no subcommand it trains PaCo on MT10-rand (paper settings).
+#include <unistd.h>
+
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <string>
@@ -17,7 +20,21 @@ static void usage() {
       "       paco_mt10 SUBCOMMAND --help    flags of a subcommand\n");
 }
 
+// OpenMP threads spin while they wait by default. With another job on the cores (a second seed, an
+// eval) that makes a 2-thread update 3.3x slower: two 2-thread PaCo updates side by side ran at
+// 3.4 upd/s each spinning, 11.1 each waiting passively; alone, passive costs about 1.5 %.
+// libgomp reads OMP_WAIT_POLICY before main, so unless the user chose a policy the program
+// re-executes itself once with "passive" (PACO_OMP_WAIT_DEFAULTED marks that it did).
+static void default_to_passive_wait(char** argv) {
+  if (std::getenv("OMP_WAIT_POLICY")) return;
+  setenv("OMP_WAIT_POLICY", "passive", 1);
+  setenv("PACO_OMP_WAIT_DEFAULTED", "1", 1);
+  execv("/proc/self/exe", argv);
+  // exec failed: carry on with the runtime's default (nothing else depends on it)
+}
+
 int main(int argc, char** argv) {
+  default_to_passive_wait(argv);
   util::install_mujoco_handlers();
   try {
     // no subcommand, or a flag first: train
