@@ -328,7 +328,10 @@ const UpdateStats& Agent::update(const sac::Batch& b, const float* eps_next, con
   auto t0 = Clock::now();
   build_actor_input(b.obs.data(), off, x_obs_.data());
   build_actor_input(b.next_obs.data(), off, x_next_.data());
-  actor_.compose(wa);
+  // the actor is composed already when act() ran since the last update changed it (the trainer
+  // acts once per vector step, then updates): composing is memory-bound, so do it once
+  if (!actor_composed_) actor_.compose(wa);
+  actor_composed_ = true;
   for_both_critics([&](int i) {
     critic_[i].compose(wc);
     target_[i].compose(wt);
