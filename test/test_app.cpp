@@ -4,10 +4,12 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <functional>
 #include <iterator>
 #include <string>
+#include <vector>
 
 #include "app/checkpoint.h"
 #include "app/config.h"
@@ -16,12 +18,23 @@
 #include "app/tensorboard.h"
 #include "util/error.h"
 
+// this process's scratch folders, removed when the test binary exits (PACO_KEEP_TEST_DIRS=1 keeps
+// them for a look after a failure)
+static struct ScratchDirs {
+  std::vector<std::string> dirs;
+  ~ScratchDirs() {
+    if (std::getenv("PACO_KEEP_TEST_DIRS")) return;
+    for (const auto& d : dirs) (void)std::system(("rm -rf '" + d + "'").c_str());
+  }
+} g_scratch;
+
 // a fresh scratch folder under the build's temp space
 static std::string scratch(const std::string& name) {
   std::string d = "/tmp/paco_test_app_" + std::to_string(getpid()) + "_" + name;
   std::string cmd = "rm -rf '" + d + "'";
   REQUIRE(std::system(cmd.c_str()) == 0);
   app::make_dirs(d);
+  g_scratch.dirs.push_back(d);
   return d;
 }
 
