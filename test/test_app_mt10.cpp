@@ -170,6 +170,11 @@ TEST_CASE("bench train (tiny): JSON has the agreed shape") {
 TEST_CASE("mt10 train: --assets runs the same task code on genuine scenes; a bad dir is one line") {
   std::string base = "/tmp/paco_test_assets_" + std::to_string(getpid());
   app::make_dirs(base);
+  // removed however the case ends
+  struct Cleanup {
+    std::string d;
+    ~Cleanup() { (void)std::system(("rm -rf '" + d + "'").c_str()); }
+  } cleanup{base};
   // a folder without the scene files: exit code 2 and one stderr line naming the missing file
   int rc = run_wait({"train", "--profile", "tiny", "--assets", base + "/none", "--run-dir",
                      base + "/bad"},
