@@ -16,26 +16,12 @@
 #include "app/logger.h"
 #include "app/progress.h"
 #include "app/tensorboard.h"
+#include "scratch.h"
 #include "util/error.h"
 
-// this process's scratch folders, removed when the test binary exits (PACO_KEEP_TEST_DIRS=1 keeps
-// them for a look after a failure)
-static struct ScratchDirs {
-  std::vector<std::string> dirs;
-  ~ScratchDirs() {
-    if (std::getenv("PACO_KEEP_TEST_DIRS")) return;
-    for (const auto& d : dirs) (void)std::system(("rm -rf '" + d + "'").c_str());
-  }
-} g_scratch;
-
-// a fresh scratch folder under the build's temp space
+// a fresh scratch folder, removed at exit
 static std::string scratch(const std::string& name) {
-  std::string d = "/tmp/paco_test_app_" + std::to_string(getpid()) + "_" + name;
-  std::string cmd = "rm -rf '" + d + "'";
-  REQUIRE(std::system(cmd.c_str()) == 0);
-  app::make_dirs(d);
-  g_scratch.dirs.push_back(d);
-  return d;
+  return test_util::scratch_dir("paco_test_app", name);
 }
 
 static std::string error_of(const std::function<void()>& f) {

@@ -23,16 +23,14 @@
 
 #include "app/checkpoint.h"
 #include "child_process.h"
+#include "scratch.h"
 #include "app/logger.h"
 #include "app/tensorboard.h"
 
 namespace {
 
 std::string scratch(const std::string& name) {
-  std::string d = "/tmp/paco_test_train_" + std::to_string(getpid()) + "_" + name;
-  REQUIRE(std::system(("rm -rf '" + d + "'").c_str()) == 0);
-  app::make_dirs(d);
-  return d;
+  return test_util::scratch_dir("paco_test_train", name);
 }
 
 using test_util::slurp;
