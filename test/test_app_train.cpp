@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -105,6 +106,10 @@ TEST_CASE("train (toy, tiny): every run-folder file, well-formed TensorBoard, ev
   CHECK(cfg["preset"] == "paco");
   CHECK(cfg["env_steps"] == 2000);
   CHECK(cfg["build"]["git_commit"].is_string());
+  // threads wait passively unless the environment chose a policy (main re-executes itself)
+  const char* policy = std::getenv("OMP_WAIT_POLICY");
+  CHECK(cfg["build"]["omp_wait_policy"] == std::string(policy ? policy : "passive"));
+  CHECK(cfg["build"]["kernels"].is_string());
   CHECK(cfg["build"].contains("hostname"));
   CHECK(r.out.find("\"env_steps\": 2000") != std::string::npos);  // printed at start
   // eval.jsonl: one object per evaluation (every 1000 steps of 2000)
