@@ -705,11 +705,14 @@ TEST_CASE("bad shapes are rejected with util::Error") {
 }
 
 TEST_CASE("bench kernels (run explicitly)" * doctest::skip()) {
+  // the layers (own tile kernels), then bare sgemm on each library backend
+  std::printf("== layers, tile kernels %s, %d OpenMP threads\n", tile_gemm_isa(),
+              omp_get_max_threads());
+  print_kernel_results(bench_kernels());
   for (GemmBackend be : {GemmBackend::openblas, GemmBackend::eigen}) {
     gemm_set_backend(be);
-    std::printf("== %s, %d OpenMP threads\n", gemm_backend_name(), omp_get_max_threads());
+    std::printf("== sgemm on %s\n", gemm_backend_name());
     print_kernel_results(bench_gemm_shapes());
-    print_kernel_results(bench_kernels());
     std::printf("sgemm probe: %.1f GFLOP/s\n", sgemm_probe_gflops());
   }
 }

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cstring>
 
-#include "nn/gemm.h"
 #include "nn/tile_gemm.h"
 #include "util/error.h"
 
@@ -13,8 +12,8 @@ namespace nn {
 
 namespace {
 
-// elements per chunk of the memory-bound compose / mixing passes: Φ, W and dW chunks of all sets
-// and tasks stay in L2 while they are combined. Fixed (not thread-dependent) for determinism.
+// elements per chunk of the memory-bound dΦ/dw mixing pass: the Φ, dΦ and dW chunks of all sets and
+// tasks stay in L2 while they are combined. Fixed (not thread-dependent) for determinism.
 constexpr size_t kChunk = 2048;
 // row tile of shared layers (one kernel call per tile, OpenMP over tiles); the tile kernels do not
 // pack, so small tiles cost nothing and balance the threads
@@ -59,7 +58,6 @@ void CompLinearShape::validate() const {
 CompLinear::CompLinear(const CompLinearShape& shape, bool with_grads)
     : s_(shape), with_grads_(with_grads) {
   s_.validate();
-  gemm_setup();  // BLAS stays single-threaded for the probes and tests that still call it
   if (s_.kind == LayerKind::compositional) {
     const size_t E = (size_t)s_.in * s_.out;
     W_.assign((size_t)s_.T * E, 0.f);

@@ -8,7 +8,6 @@
 #include <cstring>
 #include <exception>
 
-#include "nn/gemm.h"
 #include "sac/losses.h"
 #include "util/error.h"
 
@@ -124,7 +123,6 @@ void get_adam(std::istream& in, const char* tag, nn::Adam* a) {
 
 Agent::Agent(const Config& cfg) : cfg_(cfg) {
   validate(cfg_);
-  nn::gemm_setup();  // single-threaded BLAS inside the OpenMP regions over task groups
   T_ = cfg_.num_tasks;
   Bt_ = cfg_.batch_per_task;
   N_ = T_ * Bt_;
