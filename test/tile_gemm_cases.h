@@ -120,3 +120,81 @@ TEST_CASE("tile GEMM kernels equal their references on every tile and tail shape
   for (int i = 0; i < 19; ++i)
     for (int j = 0; j < 17; ++j) REQUIRE(dst[(size_t)j * 20 + i] == src[(size_t)i * 21 + j]);
 }
+
+TEST_CASE(
+    "fused weight grad + mixing equals its reference (tails, empty groups, any K, > 16 tasks)") {
+  using namespace nn;
+  using tile_cases::max_rel;
+  using tile_cases::randn;
+  util::Rng r = util::Rng::stream(2, "test_tile_gemm_mix");
+  CAPTURE(tile_gemm_isa());
+  struct Case {
+    int M, N, K, T;
+  };
+  // register-tile multiples and ragged edges; K through every compiled set count and the plain
+  // path (9); T = 20 needs two buffer fills
+  for (Case c : {Case{16, 48, 5, 3}, Case{17, 49, 5, 4}, Case{9, 1, 1, 3}, Case{40, 100, 2, 20},
+                 Case{23, 33, 3, 5}, Case{8, 16, 4, 2}, Case{13, 20, 6, 3}, Case{12, 57, 7, 2},
+                 Case{21, 96, 8, 3}, Case{10, 30, 9, 4}})
+    for (int acc = 0; acc < 2; ++acc) {
+      CAPTURE(c.M);
+      CAPTURE(c.N);
+      CAPTURE(c.K);
+      CAPTURE(c.T);
+      CAPTURE(acc);
+      // uneven groups, task 1 empty (and the last one when T > 3)
+      std::vector<int> off(c.T + 1, 0);
+      for (int t = 0; t < c.T; ++t) {
+        const bool empty = t == 1 || (c.T > 3 && t == c.T - 1);
+        off[t + 1] = off[t] + (empty ? 0 : 1 + (7 * t + 3) % 11);
+      }
+      const int rows = off[c.T];
+      const int ldx = c.M + 3, lddy = c.N + 1;
+      const size_t E = (size_t)c.M * c.N;
+      auto X = randn(r, (size_t)rows * ldx), dY = randn(r, (size_t)rows * lddy);
+      auto phi = randn(r, c.K * E), w = randn(r, (size_t)c.T * c.K), d0 = randn(r, c.K * E);
+      AtBMix a;
+      a.M = c.M;
+      a.N = c.N;
+      a.K = c.K;
+      a.T = c.T;
+      a.offset = off.data();
+      a.X = X.data();
+      a.ldx = ldx;
+      a.dY = dY.data();
+      a.lddy = lddy;
+      a.w = w.data();
+      a.phi = phi.data();
+      a.accumulate = acc;
+      std::vector<float> dphi1 = d0, dphi2 = d0;
+      std::vector<float> dwv((size_t)c.T * c.K * tg_lanes(), 0.f), dw1(c.T * c.K, 0.f),
+          dw2(c.T * c.K, 0.f);
+      a.dphi = dphi1.data();
+      a.dwv = dwv.data();
+      // an uneven split into blocks: rows in thirds, columns in one-and-a-half tile panels
+      const int bi = std::max(1, c.M / 3), bj = tg_tile_cols() * 3 / 2;
+      auto run_blocks = [&] {
+        for (int i0 = 0; i0 < c.M; i0 += bi)
+          for (int j0 = 0; j0 < c.N; j0 += bj)
+            tg_at_b_mix(a, i0, std::min(c.M, i0 + bi), j0, std::min(c.N, j0 + bj));
+      };
+      run_blocks();
+      for (size_t q = 0; q < dw1.size(); ++q)
+        for (int l = 0; l < tg_lanes(); ++l) dw1[q] += dwv[q * tg_lanes() + l];
+      a.dphi = dphi2.data();
+      tg_at_b_mix_ref(a, dw2.data());
+      CHECK(max_rel(dphi1.data(), dphi2.data(), dphi1.size()) < 1e-5);
+      CHECK(max_rel(dw1.data(), dw2.data(), dw1.size()) < 1e-4);
+      // the empty task gets no w grad at all; dΦ alone and ⟨Φ, dW⟩ alone give the same values
+      for (int k = 0; k < c.K; ++k) CHECK(dw1[(size_t)1 * c.K + k] == 0.f);
+      std::vector<float> dphi3 = d0, dwv3(dwv.size(), 0.f);
+      a.dphi = dphi3.data();
+      a.dwv = nullptr;
+      run_blocks();
+      CHECK(dphi3 == dphi1);
+      a.dphi = nullptr;
+      a.dwv = dwv3.data();
+      run_blocks();
+      CHECK(dwv3 == dwv);
+    }
+}

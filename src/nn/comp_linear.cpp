@@ -1,5 +1,5 @@
-// The compositional linear layer: compose, per-task-group GEMM forward, backward with the fused
-// dΦ/dw mixing pass, and the plain reference versions.
+// The compositional linear layer: compose, per-task-group GEMM forward, backward (the weight grad
+// fused with its dΦ/dw mixing), and the plain reference versions.
 #include "nn/comp_linear.h"
 
 #include <algorithm>
@@ -12,14 +12,9 @@ namespace nn {
 
 namespace {
 
-// elements per chunk of the memory-bound dΦ/dw mixing pass: the Φ, dΦ and dW chunks of all sets and
-// tasks stay in L2 while they are combined. Fixed (not thread-dependent) for determinism.
-constexpr size_t kChunk = 2048;
 // row tile of shared layers (one kernel call per tile, OpenMP over tiles); the tile kernels do not
 // pack, so small tiles cost nothing and balance the threads
 constexpr int kRowTile = 64;
-
-size_t num_chunks(size_t n) { return (n + kChunk - 1) / kChunk; }
 
 // mixing coefficient of set k for task t: w for compositional, 1 for shared, one-hot for per_task
 double coef(const CompLinearShape& s, const float* w, int t, int k) {
@@ -69,12 +64,12 @@ CompLinear::CompLinear(const CompLinearShape& shape, bool with_grads)
     Wt_.assign((size_t)sets * s_.in * s_.out, 0.f);
   }
   if (s_.kind == LayerKind::compositional && with_grads_) {
-    const size_t E = (size_t)s_.in * s_.out;
-    dW_.assign((size_t)s_.T * E, 0.f);
     db_.assign((size_t)s_.T * s_.out, 0.f);
-    dw_partial_.assign(num_chunks(E) * s_.T * s_.K, 0.f);
+    dw_vec_.assign((size_t)blocks_i() * blocks_j() * s_.T * s_.K * tg_lanes(), 0.f);
   }
 }
+
+int CompLinear::blocks_j() const { return (s_.out + tg_tile_cols() - 1) / tg_tile_cols(); }
 
 const float* CompLinear::task_weight(const float* phi, int t) const {
   const size_t E = (size_t)s_.in * s_.out;
@@ -217,73 +212,51 @@ void CompLinear::backward(const int* offset, const float* X, const float* dY, co
     return;
   }
 
-  // compositional: per-task dW_τ = X_τᵀ dY_τ and db_τ (empty groups: zero)
-  float* dW = dW_.data();
+  // compositional: dΦ and ⟨Φ_k, dW_τ⟩ with dW_τ = X_τᵀ dY_τ made tile by tile and mixed in L1
+  // (tg_at_b_mix) over a fixed grid of weight blocks (so any thread count gives the same bits),
+  // and the per-task column sums db_τ
   float* db = db_.data();
-#pragma omp parallel for schedule(static)
-  for (int t = 0; t < T; ++t) {
-    const int r0 = offset[t], rows = offset[t + 1] - r0;
-    if (rows <= 0) continue;
-    tg_at_b(in, out, rows, X + (size_t)r0 * in, in, dY + (size_t)r0 * out, out, false, dW + t * E,
-            out);
-    col_sums(dY + (size_t)r0 * out, rows, out, db + (size_t)t * out, false);
-  }
-  // tasks with rows (the others have dW_τ = 0 and are skipped)
-  int active[256];  // T <= 256 (validated)
+  int active[256];  // T <= 256 (validated); tasks with rows
   int na = 0;
   for (int t = 0; t < T; ++t)
     if (offset[t + 1] > offset[t]) active[na++] = t;
-
-  // fused mixing, chunk by chunk so each dW_τ chunk is read from memory once and reused from L1/L2:
-  // dΦ_k = Σ_τ w_τk dW_τ (tasks in a fixed order) and the per-chunk partials of ⟨Φ_k, dW_τ⟩
-  // (omp simd lets the dot products vectorise without -ffast-math; the order is fixed per binary)
-  const int nc = (int)num_chunks(E);
-  float* part = dw_partial_.data();  // (nc, T, K)
+  AtBMix m;
+  m.M = in;
+  m.N = out;
+  m.K = K;
+  m.T = T;
+  m.offset = offset;
+  m.X = X;
+  m.ldx = in;
+  m.dY = dY;
+  m.lddy = out;
+  m.w = w;
+  m.phi = phi;
+  m.dphi = want_dparams ? g.dphi : nullptr;
+  m.accumulate = g.accumulate;
+  const int L = tg_lanes(), nb_i = blocks_i(), nb_j = blocks_j(), nblocks = nb_i * nb_j;
+  const size_t per_block = (size_t)T * K * L;
+  float* dwv = dw_vec_.data();  // (blocks, T, K, L)
 #pragma omp parallel for schedule(static)
-  for (int c = 0; c < nc; ++c) {
-    const size_t e0 = (size_t)c * kChunk, n = std::min(E, e0 + kChunk) - e0;
-    if (want_dparams && !g.accumulate)
-      for (int k = 0; k < K; ++k) std::fill(g.dphi + k * E + e0, g.dphi + k * E + e0 + n, 0.f);
-    float* pc = part + (size_t)c * T * K;
-    for (int a = 0; a < na; ++a) {
-      const int t = active[a];
-      const float* src = dW + t * E + e0;
-      // dΦ_k += w_τk dW_τ
-      if (want_dparams)
-        for (int k = 0; k < K; ++k) {
-          float* dst = g.dphi + k * E + e0;
-          const float wk = w[(size_t)t * K + k];
-#pragma omp simd
-          for (size_t e = 0; e < n; ++e) dst[e] += wk * src[e];
-        }
-      // ⟨Φ_k, dW_τ⟩ four sets per pass: four independent accumulators hide the FMA latency
-      if (want_dw) {
-        int k = 0;
-        for (; k + 4 <= K; k += 4) {
-          const float *p0 = phi + k * E + e0, *p1 = p0 + E, *p2 = p1 + E, *p3 = p2 + E;
-          float d0 = 0.f, d1 = 0.f, d2 = 0.f, d3 = 0.f;
-#pragma omp simd reduction(+ : d0, d1, d2, d3)
-          for (size_t e = 0; e < n; ++e) {
-            const float x = src[e];
-            d0 += p0[e] * x;
-            d1 += p1[e] * x;
-            d2 += p2[e] * x;
-            d3 += p3[e] * x;
-          }
-          pc[t * K + k] = d0;
-          pc[t * K + k + 1] = d1;
-          pc[t * K + k + 2] = d2;
-          pc[t * K + k + 3] = d3;
-        }
-        for (; k < K; ++k) {
-          const float* pk = phi + k * E + e0;
-          float d = 0.f;
-#pragma omp simd reduction(+ : d)
-          for (size_t e = 0; e < n; ++e) d += pk[e] * src[e];
-          pc[t * K + k] = d;
+  for (int b = 0; b < nblocks; ++b) {
+    const int bi = b / nb_j, bj = b % nb_j;
+    AtBMix mb = m;
+    mb.dwv = want_dw ? dwv + b * per_block : nullptr;
+    if (want_dw) std::fill(mb.dwv, mb.dwv + per_block, 0.f);
+    const int i0 = bi * kBlockRows, j0 = bj * tg_tile_cols();
+    const int i1 = std::min(in, i0 + kBlockRows), j1 = std::min(out, j0 + tg_tile_cols());
+    tg_at_b_mix(mb, i0, i1, j0, j1);
+    // the first row of blocks also sums dY's columns [j0, j1) into db_τ
+    if (bi == 0)
+      for (int a = 0; a < na; ++a) {
+        const int t = active[a];
+        float* d = db + (size_t)t * out;
+        std::fill(d + j0, d + j1, 0.f);
+        for (int r = offset[t]; r < offset[t + 1]; ++r) {
+          const float* y = dY + (size_t)r * out;
+          for (int j = j0; j < j1; ++j) d[j] += y[j];
         }
       }
-    }
   }
   // biases: db_k = Σ_τ w_τk db_τ
   if (want_dparams) {
@@ -297,13 +270,16 @@ void CompLinear::backward(const int* offset, const float* X, const float* dY, co
       }
     }
   }
-  // dw_τk += Σ_chunks partial + ⟨b_k, db_τ⟩, summed in a fixed order
+  // dw_τk += Σ_blocks Σ_lanes partial + ⟨b_k, db_τ⟩, summed in a fixed order
   if (want_dw) {
     for (int a = 0; a < na; ++a) {
       const int t = active[a];
       for (int k = 0; k < K; ++k) {
         float acc = 0.f;
-        for (int c = 0; c < nc; ++c) acc += part[((size_t)c * T + t) * K + k];
+        for (int b = 0; b < nblocks; ++b) {
+          const float* v = dwv + b * per_block + ((size_t)t * K + k) * L;
+          for (int l = 0; l < L; ++l) acc += v[l];
+        }
         const float* bk = phib + (size_t)k * out;
         for (int j = 0; j < out; ++j) acc += bk[j] * db[(size_t)t * out + j];
         g.dw[(size_t)t * K + k] += acc;

@@ -87,12 +87,15 @@ class CompLinear {
  private:
   CompLinearShape s_;
   bool with_grads_ = true;
-  util::FloatBuffer W_;            // (T, in, out) composed weights (compositional only)
-  util::FloatBuffer b_;            // (T, out) composed biases (compositional only)
-  util::FloatBuffer Wt_;           // (T or 1, out, in) transposed weights for dX (with grads)
-  util::FloatBuffer dW_;           // (T, in, out) per-task weight grads (compositional only)
-  util::FloatBuffer db_;           // (T, out) per-task bias grads (compositional only)
-  std::vector<float> dw_partial_;  // (chunks, T, K) per-chunk ⟨Φ_k, dW_τ⟩ for a fixed-order sum
+  util::FloatBuffer W_;   // (T, in, out) composed weights (compositional only)
+  util::FloatBuffer b_;   // (T, out) composed biases (compositional only)
+  util::FloatBuffer Wt_;  // (T or 1, out, in) transposed weights for dX (with grads)
+  util::FloatBuffer db_;  // (T, out) per-task bias grads (compositional only)
+  util::FloatBuffer dw_vec_;  // (blocks, T, K, lanes) per-block ⟨Φ_k, dW_τ⟩ lanes, fixed-order sum
+  // the fixed grid of weight blocks of the fused weight grad: kBlockRows rows × one tile panel
+  static constexpr int kBlockRows = 80;
+  int blocks_i() const { return (s_.in + kBlockRows - 1) / kBlockRows; }
+  int blocks_j() const;
 };
 
 // plain reference implementations (per-row loops in double, composing on the fly); same contracts

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <vector>
 
 #include "nn/simd.h"
 
@@ -180,6 +181,243 @@ void tg_input_grad(int M, int N, int K, const float* dY, int lddy, const float* 
 void tg_at_b(int M, int N, int K, const float* A, int lda, const float* B, int ldb, bool accumulate,
              float* C, int ldc) {
   run(M, N, K, A, 1, lda, B, ldb, AtBEpi{accumulate, C, ldc});
+}
+
+int tg_lanes() { return kLanes; }
+int tg_tile_cols() { return kNV * kLanes; }
+
+namespace {
+
+// tasks whose tiles are buffered together before mixing (a bound on the L1 buffer: 16 tiles)
+constexpr int kMixTasks = 16;
+
+// one task's register tile into its slot of the buffer: (MR, NV) vectors, row-major
+struct BufEpi {
+  V* buf;
+  int nv;
+  V init(int, int, int) const { return simd::zero(); }
+  void store(int i, int j, int, V c) const { buf[i * nv + j / kLanes] = c; }
+};
+
+template <int MR, int NV, bool TAIL>
+void task_tile(int rows, const float* A, long lda, const float* B, long ldb, int nlast, V* buf) {
+  tile<MR, NV, TAIL>(rows, A, 1, lda, B, ldb, nlast, 0, 0, BufEpi{buf, NV});
+}
+using TaskTileFn = void (*)(int, const float*, long, const float*, long, int, V*);
+
+template <int MR, int NV = kNV>
+TaskTileFn pick_nv(int nv, bool tail) {
+  if constexpr (NV >= 1) {
+    if (nv == NV) return tail ? &task_tile<MR, NV, true> : &task_tile<MR, NV, false>;
+    return pick_nv<MR, NV - 1>(nv, tail);
+  }
+  return nullptr;
+}
+template <int MR = kMR>
+TaskTileFn pick_task_tile(int mr, int nv, bool tail) {
+  if constexpr (MR >= 1) {
+    if (mr == MR) return pick_nv<MR>(nv, tail);
+    return pick_task_tile<MR - 1>(mr, nv, tail);
+  }
+  return nullptr;
+}
+
+// the geometry of one output tile inside the (M, N) weight: rows [i, i + mr), nv vectors from
+// column j, the last holding nlast lanes
+struct TileAt {
+  int i, j, mr, nv, nlast;
+  long E, N;  // set stride (M·N) and row stride
+  long off(int r, int v) const { return (long)(i + r) * N + j + v * kLanes; }
+  int lanes(int v) const { return v == nv - 1 ? nlast : kLanes; }
+};
+
+// dΦ_k tile (+)= Σ_a w_τa,k buf_a for the na buffered tasks; init from dphi when from_dphi. KK
+// sets at once, NV vectors of a row at once (KK·NV independent sums).
+template <int KK, int NV>
+void mix_dphi(const TileAt& t, int na, const int* task, const float* w, int K, const V* buf,
+              bool from_dphi, float* dphi) {
+  const int P = t.mr * NV;
+  for (int r = 0; r < t.mr; ++r) {
+    V acc[KK][NV];
+#pragma GCC unroll 8
+    for (int k = 0; k < KK; ++k)
+#pragma GCC unroll 4
+      for (int v = 0; v < NV; ++v)
+        acc[k][v] = from_dphi ? load_part(dphi + k * t.E + t.off(r, v), t.lanes(v)) : simd::zero();
+    for (int a = 0; a < na; ++a) {
+      const V* b = buf + (long)a * P + r * NV;
+      const float* wa = w + (long)task[a] * K;
+#pragma GCC unroll 8
+      for (int k = 0; k < KK; ++k) {
+        const V wk = simd::bcast(wa[k]);
+#pragma GCC unroll 4
+        for (int v = 0; v < NV; ++v) acc[k][v] = simd::fmadd(wk, b[v], acc[k][v]);
+      }
+    }
+#pragma GCC unroll 8
+    for (int k = 0; k < KK; ++k)
+#pragma GCC unroll 4
+      for (int v = 0; v < NV; ++v) store_part(dphi + k * t.E + t.off(r, v), acc[k][v], t.lanes(v));
+  }
+}
+
+// dwv[τ_a·K + k] += Φ_k tile · buf_a (lane-wise) for TC buffered tasks from a0 (TC·KK sums)
+template <int KK, int TC>
+void mix_dw(const TileAt& t, int a0, const int* task, int K, const V* buf, int P, const float* phi,
+            float* dwv) {
+  V acc[TC][KK];
+#pragma GCC unroll 20
+  for (int c = 0; c < TC; ++c)
+#pragma GCC unroll 8
+    for (int k = 0; k < KK; ++k)
+      acc[c][k] = simd::load(dwv + ((long)task[a0 + c] * K + k) * kLanes);
+  for (int r = 0; r < t.mr; ++r)
+    for (int v = 0; v < t.nv; ++v) {
+      V ph[KK];
+#pragma GCC unroll 8
+      for (int k = 0; k < KK; ++k) ph[k] = load_part(phi + k * t.E + t.off(r, v), t.lanes(v));
+#pragma GCC unroll 20
+      for (int c = 0; c < TC; ++c) {
+        const V b = buf[(long)(a0 + c) * P + r * t.nv + v];
+#pragma GCC unroll 8
+        for (int k = 0; k < KK; ++k) acc[c][k] = simd::fmadd(ph[k], b, acc[c][k]);
+      }
+    }
+#pragma GCC unroll 20
+  for (int c = 0; c < TC; ++c)
+#pragma GCC unroll 8
+    for (int k = 0; k < KK; ++k)
+      simd::store(dwv + ((long)task[a0 + c] * K + k) * kLanes, acc[c][k]);
+}
+
+// the remainder of the tasks, TC at a time then fewer
+template <int KK, int TC>
+void mix_dw_tasks(const TileAt& t, int a0, int na, const int* task, int K, const V* buf, int P,
+                  const float* phi, float* dwv) {
+  for (; a0 + TC <= na; a0 += TC) mix_dw<KK, TC>(t, a0, task, K, buf, P, phi, dwv);
+  if constexpr (TC > 1)
+    if (a0 < na) mix_dw_tasks<KK, TC - 1>(t, a0, na, task, K, buf, P, phi, dwv);
+}
+
+// the mixing of one buffered tile with KK = K known at compile time
+template <int KK>
+void mix_tile_k(const TileAt& t, int na, const int* task, const float* w, const V* buf,
+                bool from_dphi, const float* phi, float* dphi, float* dwv) {
+  constexpr int TC = 20 / KK > 0 ? 20 / KK : 1;
+  if (dphi) {
+    // whole rows of a full-width tile at once when the sums fit the registers
+    bool done = false;
+    if constexpr (KK * kNV <= 24) {
+      done = t.nv == kNV;
+      if (done) mix_dphi<KK, kNV>(t, na, task, w, KK, buf, from_dphi, dphi);
+    }
+    // otherwise a vector of the row at a time, on a view with nv = 1
+    for (int v = 0; !done && v < t.nv; ++v) {
+      // buffered vectors of column v: gather them to a one-vector-per-row layout
+      V col[kMixTasks * kMR];
+      for (int a = 0; a < na; ++a)
+        for (int r = 0; r < t.mr; ++r)
+          col[a * t.mr + r] = buf[(long)a * t.mr * t.nv + r * t.nv + v];
+      TileAt tv = t;
+      tv.j = t.j + v * kLanes;
+      tv.nv = 1;
+      tv.nlast = t.lanes(v);
+      mix_dphi<KK, 1>(tv, na, task, w, KK, col, from_dphi, dphi);
+    }
+  }
+  if (dwv) mix_dw_tasks<KK, TC>(t, 0, na, task, KK, buf, t.mr * t.nv, phi, dwv);
+}
+
+// any K: plain loops over the buffer (the same sums in the same order)
+void mix_tile_any(const TileAt& t, int na, const int* task, const float* w, int K, const V* buf,
+                  bool from_dphi, const float* phi, float* dphi, float* dwv) {
+  const int P = t.mr * t.nv;
+  for (int r = 0; r < t.mr; ++r)
+    for (int v = 0; v < t.nv; ++v) {
+      const long o = t.off(r, v);
+      const int n = t.lanes(v);
+      for (int k = 0; k < K; ++k) {
+        const V ph = load_part(phi + k * t.E + o, n);
+        V acc = dphi && from_dphi ? load_part(dphi + k * t.E + o, n) : simd::zero();
+        for (int a = 0; a < na; ++a) {
+          const V b = buf[(long)a * P + r * t.nv + v];
+          acc = simd::fmadd(simd::bcast(w[(long)task[a] * K + k]), b, acc);
+          if (dwv) {
+            float* d = dwv + ((long)task[a] * K + k) * kLanes;
+            simd::store(d, simd::fmadd(ph, b, simd::load(d)));
+          }
+        }
+        if (dphi) store_part(dphi + k * t.E + o, acc, n);
+      }
+    }
+}
+
+template <int KK = 8>
+void mix_tile(const TileAt& t, int na, const int* task, const float* w, int K, const V* buf,
+              bool from_dphi, const float* phi, float* dphi, float* dwv) {
+  if constexpr (KK >= 1) {
+    if (K == KK) return mix_tile_k<KK>(t, na, task, w, buf, from_dphi, phi, dphi, dwv);
+    return mix_tile<KK - 1>(t, na, task, w, K, buf, from_dphi, phi, dphi, dwv);
+  }
+  mix_tile_any(t, na, task, w, K, buf, from_dphi, phi, dphi, dwv);
+}
+
+}  // namespace
+
+void tg_at_b_mix(const AtBMix& a, int i0, int i1, int j0, int j1) {
+  if (i0 >= i1 || j0 >= j1) return;
+  // tasks with rows, in increasing order
+  int task[256];
+  int na = 0;
+  for (int t = 0; t < a.T && na < 256; ++t)
+    if (a.offset[t + 1] > a.offset[t]) task[na++] = t;
+  const long E = (long)a.M * a.N;
+  V buf[kMixTasks * kMR * kNV];
+  float* dwv = a.dwv;
+  constexpr int NR = kNV * kLanes;
+  for (int j = j0; j < j1; j += NR)
+    for (int i = i0; i < i1; i += kMR) {
+      const int cols = std::min(NR, j1 - j), nv = (cols + kLanes - 1) / kLanes;
+      TileAt at{i, j, std::min(kMR, i1 - i), nv, cols - (nv - 1) * kLanes, E, a.N};
+      const TaskTileFn fn = pick_task_tile(at.mr, nv, at.nlast != kLanes);
+      // the tasks a buffer at a time: their tiles, then the mixing (later chunks add to dΦ)
+      for (int c0 = 0; c0 < na || c0 == 0; c0 += kMixTasks) {
+        const int nc = std::min(kMixTasks, na - c0);
+        for (int q = 0; q < nc; ++q) {
+          const int r0 = a.offset[task[c0 + q]], rows = a.offset[task[c0 + q] + 1] - r0;
+          fn(rows, a.X + (long)r0 * a.ldx + i, a.ldx, a.dY + (long)r0 * a.lddy + j, a.lddy,
+             at.nlast, buf + (long)q * at.mr * nv);
+        }
+        mix_tile(at, nc, task + c0, a.w, a.K, buf, a.accumulate || c0 > 0, a.phi, a.dphi, dwv);
+        if (na == 0) break;
+      }
+    }
+}
+
+void tg_at_b_mix_ref(const AtBMix& a, float* dw) {
+  const long E = (long)a.M * a.N;
+  std::vector<double> dW(E);
+  std::vector<double> dphi(a.dphi ? (size_t)a.K * E : 0, 0.0);
+  if (a.dphi && a.accumulate)
+    for (long e = 0; e < (long)a.K * E; ++e) dphi[e] = a.dphi[e];
+  for (int t = 0; t < a.T; ++t) {
+    std::fill(dW.begin(), dW.end(), 0.0);
+    for (int r = a.offset[t]; r < a.offset[t + 1]; ++r)
+      for (int i = 0; i < a.M; ++i) {
+        const double x = a.X[(long)r * a.ldx + i];
+        for (int j = 0; j < a.N; ++j) dW[(long)i * a.N + j] += x * a.dY[(long)r * a.lddy + j];
+      }
+    for (int k = 0; k < a.K; ++k) {
+      double d = 0;
+      for (long e = 0; e < E; ++e) {
+        d += (double)a.phi[k * E + e] * dW[e];
+        if (a.dphi) dphi[k * E + e] += (double)a.w[(long)t * a.K + k] * dW[e];
+      }
+      if (dw) dw[(long)t * a.K + k] += (float)d;
+    }
+  }
+  if (a.dphi)
+    for (long e = 0; e < (long)a.K * E; ++e) a.dphi[e] = (float)dphi[e];
 }
 
 #if defined(__AVX512F__)

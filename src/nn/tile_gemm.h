@@ -29,6 +29,33 @@ void tg_input_grad(int M, int N, int K, const float* dY, int lddy, const float* 
 void tg_at_b(int M, int N, int K, const float* A, int lda, const float* B, int ldb, bool accumulate,
              float* C, int ldc);
 
+// The compositional weight grad fused with its mixing, over one block of the weight, rows
+// [i0, i1) × columns [j0, j1) of (M, N) = (in, out). Task τ owns rows [offset[τ], offset[τ+1]) of
+// X (rows, M) and dY (rows, N); its grad dW_τ = X_τᵀ dY_τ is computed a register tile at a time
+// and never stored: each tile of every task is mixed at once, in L1, into
+//   dΦ_k = Σ_τ w_τk dW_τ      (phi, dphi (K, M, N); = or += by accumulate; skipped if dphi null)
+//   dwv[τ·K + k] += ⟨Φ_k, dW_τ⟩ over the block, as lane vectors of tg_lanes() floats (the caller
+//                   sums the lanes; skipped if dwv is null)
+// Tasks with no rows are skipped, the others are summed in increasing τ, so a fixed block split
+// gives the same bits on any thread count.
+struct AtBMix {
+  int M = 0, N = 0, K = 0, T = 0;
+  const int* offset = nullptr;  // (T + 1) row groups
+  const float* X = nullptr;     // (rows, ldx) layer input
+  int ldx = 0;
+  const float* dY = nullptr;  // (rows, lddy) grad of the pre-activation output
+  int lddy = 0;
+  const float* w = nullptr;    // (T, K)
+  const float* phi = nullptr;  // (K, M, N)
+  float* dphi = nullptr;       // (K, M, N) or null
+  bool accumulate = false;
+  float* dwv = nullptr;  // (T, K, tg_lanes()) or null
+};
+void tg_at_b_mix(const AtBMix& a, int i0, int i1, int j0, int j1);
+// floats per vector of the kernels (the lane count of dwv) and the columns of one register tile
+int tg_lanes();
+int tg_tile_cols();
+
 // dst (cols, rows) = srcᵀ, src (rows, cols)
 void transpose(int rows, int cols, const float* src, int lds, float* dst, int ldd);
 
@@ -47,6 +74,8 @@ void tg_linear_ref(int M, int N, int K, const float* X, int ldx, const float* W,
                    const float* b, bool relu, float* Y, int ldy);
 void tg_input_grad_ref(int M, int N, int K, const float* dY, int lddy, const float* Wt, int ldwt,
                        const float* Xm, int ldxm, float* dX, int lddx);
+// dΦ and ⟨Φ_k, dW_τ⟩ for the whole weight in double (dw (T, K) accumulated as plain floats)
+void tg_at_b_mix_ref(const AtBMix& a, float* dw);
 void tg_at_b_ref(int M, int N, int K, const float* A, int lda, const float* B, int ldb,
                  bool accumulate, float* C, int ldc);
 
