@@ -461,11 +461,18 @@ const UpdateStats& Agent::update(const sac::Batch& b, const float* eps_next, con
       for (int j = 0; j < n; ++j)
         for (int c = 0; c < A_; ++c) da_[(size_t)sel.rows[j] * A_ + c] = sel.dx[(size_t)j * A_ + c];
     }
+    // then, on the same threads, this critic's Adam step (the actor step has read it: single
+    // snapshot) and its target's Polyak average: memory-bound work that fills the time the other
+    // critic's (larger) selection takes
+    if (!cfg_.actor_sees_updated_critics)
+      critic_opt_[i].step(critic_[i].params(), critic_[i].grads());
+    const float tau = (float)cfg_.tau, keep = 1.f - tau;
+    float* pt = target_[i].params();
+    const float* p = critic_[i].params();
+    const long np = (long)critic_[i].num_params();
+#pragma omp parallel for schedule(static)
+    for (long j = 0; j < np; ++j) pt[j] = keep * pt[j] + tau * p[j];
   });
-  // the critics' Adam steps after the pair (memory-bound: each runs faster on every thread than
-  // both side by side on one each)
-  if (!cfg_.actor_sees_updated_critics)
-    for (int i = 0; i < 2; ++i) critic_opt_[i].step(critic_[i].params(), critic_[i].grads());
   // through the tanh-Gaussian head and the actor (its activations are those of the s pass)
   nn::tanh_gaussian_backward(head_cfg_, N_, actor_.output(), eps_cur_.data(), da_.data(),
                              dlogp_.data(), dhead_.data());
@@ -499,16 +506,9 @@ const UpdateStats& Agent::update(const sac::Batch& b, const float* eps_next, con
   }
   times_.alpha = ms_since(t0);
 
-  // ---- Polyak target critics (and the target w copy if configured)
+  // ---- the target w copy if configured (the target critics' Polyak step ran in the actor step)
   t0 = Clock::now();
   const float tau = (float)cfg_.tau, keep = 1.f - tau;
-  for_both_critics([&](int i) {
-    float* pt = target_[i].params();
-    const float* p = critic_[i].params();
-    const long n = (long)critic_[i].num_params();
-#pragma omp parallel for schedule(static)
-    for (long j = 0; j < n; ++j) pt[j] = keep * pt[j] + tau * p[j];
-  });
   if (cfg_.polyak_w)
     for (size_t j = 0; j < w_target_.size(); ++j) w_target_[j] = keep * w_target_[j] + tau * wc[j];
   times_.target = ms_since(t0);

@@ -7,7 +7,9 @@
 // How it runs (the same arithmetic in any order of threads): both actor passes (s' and s) come
 // first, since neither depends on the critic step; the twin critics and their targets run side
 // by side on two halves of the threads; in the actor step each row's dQ/da is back-propagated
-// through its smaller critic only (the other's gradient is exactly zero).
+// through its smaller critic only (the other's gradient is exactly zero), and each critic's Adam
+// step and its target's Polyak average follow on the same threads (so PhaseTimes::actor includes
+// them and PhaseTimes::target is the polyak_w copy only).
 //
 // Choices (documented here, see also paco_reference.md §1-§2):
 //  * w: one (T, K) matrix shared by the actor and both critics (the paper's theta_tau = Phi w_tau
