@@ -17,9 +17,9 @@
 #include "nn/init.h"
 #include "nn/mlp.h"
 #include "nn/tanh_gaussian.h"
+#include "tile_gemm_cases.h"
 #include "util/error.h"
 #include "util/rng.h"
-#include "tile_gemm_cases.h"
 
 using namespace nn;
 
@@ -116,7 +116,6 @@ TEST_CASE("sgemm matches the reference for every transpose combination and backe
   gemm_set_backend(keep);
 }
 
-
 TEST_CASE("comp layer: optimised forward/backward equal the reference (all kinds, empty groups)") {
   gemm_setup();
   util::Rng r = util::Rng::stream(2, "test_layer_ref");
@@ -130,7 +129,7 @@ TEST_CASE("comp layer: optimised forward/backward equal the reference (all kinds
                         : kind == LayerKind::per_task ? T
                                                       : 3,
                         T, kind};
-      CompLinear layer(s);
+      CompLinear layer(s, true, N);
       auto phi = randn(r, s.weight_size()), phib = randn(r, s.bias_size()),
            w = randn(r, (size_t)T * 3);
       auto X = randn(r, (size_t)N * s.in), dY = randn(r, (size_t)N * s.out);
@@ -196,7 +195,7 @@ TEST_CASE("comp layer: finite differences of dX, dPhi, db, dw") {
   util::Rng r = util::Rng::stream(3, "test_layer_fd");
   const int T = (int)kOffsets.size() - 1, N = kOffsets.back(), K = 3;
   CompLinearShape s{7, 5, K, T, LayerKind::compositional};
-  CompLinear layer(s);
+  CompLinear layer(s, true, N);
   auto phi = randn(r, s.weight_size()), phib = randn(r, s.bias_size()), w = randn(r, (size_t)T * K);
   auto X = randn(r, (size_t)N * s.in), G = randn(r, (size_t)N * s.out);
   std::vector<float> Y((size_t)N * s.out);
@@ -300,6 +299,44 @@ TEST_CASE("mlp: forward equals the reference stack") {
   mlp_forward_ref(net, kOffsets.data(), x.data(), w.data(), ys);
   for (int l = 0; l < net.num_layers(); ++l)
     CHECK(max_rel(net.activation(l), ys[l].data(), ys[l].size()) < 1e-5);
+}
+
+TEST_CASE("mlp: keep_rows gathers rows (with padding places) for a backward of the subset") {
+  util::Rng r = util::Rng::stream(8, "test_mlp_keep_rows");
+  Mlp net(small_config({LayerKind::compositional, LayerKind::shared, LayerKind::compositional}, 3));
+  init_random(net, r);
+  const int T = net.config().T, N = kOffsets.back();
+  auto w = randn(r, (size_t)T * 3);
+  auto x = randn(r, (size_t)N * 5), dy = randn(r, (size_t)N * 3);
+  net.compose(w.data());
+  // the full batch's input grad
+  net.forward(kOffsets.data(), x.data());
+  std::vector<float> dx_full((size_t)N * 5);
+  MlpGrads g;
+  g.params = false;
+  g.dx = dx_full.data();
+  net.backward(kOffsets.data(), x.data(), dy.data(), w.data(), g);
+  // rows 1 and 2 of task 0, then a padding place, rows 4 and 9 of task 2, another padding place,
+  // row 10 of task 3
+  const std::vector<int> rows = {1, 2, -1, 4, 9, -1, 10};
+  const std::vector<int> off = {0, 3, 3, 6, 7, 7};
+  const int n = (int)rows.size();
+  net.forward(kOffsets.data(), x.data());
+  net.keep_rows(rows.data(), n);
+  std::vector<float> xs((size_t)n * 5, 0.f), dys((size_t)n * 3, 0.f), dxs((size_t)n * 5);
+  for (int j = 0; j < n; ++j)
+    if (rows[j] >= 0) {
+      std::copy_n(&x[(size_t)rows[j] * 5], 5, &xs[(size_t)j * 5]);
+      std::copy_n(&dy[(size_t)rows[j] * 3], 3, &dys[(size_t)j * 3]);
+    }
+  g.dx = dxs.data();
+  net.backward(off.data(), xs.data(), dys.data(), w.data(), g);
+  for (int j = 0; j < n; ++j)
+    for (int c = 0; c < 5; ++c)
+      if (rows[j] >= 0)
+        CHECK(dxs[(size_t)j * 5 + c] == dx_full[(size_t)rows[j] * 5 + c]);
+      else
+        CHECK(dxs[(size_t)j * 5 + c] == 0.f);  // a zero output grad gives exact zeros
 }
 
 TEST_CASE("mlp: a forward-only net computes the same forward without gradient buffers") {
@@ -699,6 +736,20 @@ TEST_CASE("bad shapes are rejected with util::Error") {
   CHECK_THROWS_AS(CompLinear(CompLinearShape{4, 4, 2, 3, LayerKind::shared}), util::Error);
   CHECK_THROWS_AS(CompLinear(CompLinearShape{4, 4, 2, 3, LayerKind::per_task}), util::Error);
   CHECK_THROWS_AS(CompLinear(CompLinearShape{4, 4, 2, 300, LayerKind::compositional}), util::Error);
+  // a compositional layer's dX needs the rows it was built for
+  {
+    const int T = (int)kOffsets.size() - 1, N = kOffsets.back();
+    CompLinearShape s{4, 3, 2, T, LayerKind::compositional};
+    CompLinear layer(s, true, N - 1);
+    std::vector<float> phi(s.weight_size(), 0.1f), phib(s.bias_size(), 0.f), w((size_t)T * 2, 1.f);
+    std::vector<float> X((size_t)N * 4, 1.f), dY((size_t)N * 3, 1.f), dX((size_t)N * 4);
+    layer.compose(phi.data(), phib.data(), w.data());
+    LayerGrads g;
+    g.dX = dX.data();
+    CHECK_THROWS_AS(
+        layer.backward(kOffsets.data(), X.data(), dY.data(), phi.data(), phib.data(), w.data(), g),
+        util::Error);
+  }
   c = small_config({LayerKind::shared, LayerKind::shared, LayerKind::shared}, 1);
   c.max_rows = 0;
   CHECK_THROWS_AS(Mlp{c}, util::Error);

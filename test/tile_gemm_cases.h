@@ -113,6 +113,28 @@ TEST_CASE("tile GEMM kernels equal their references on every tile and tail shape
         for (int j = 0; j < cols; ++j)
           REQUIRE(dst[(size_t)j * (rows + 2) + i] == src[(size_t)i * (cols + 1) + j]);
     }
+  // the masked transpose: register blocks and ragged edges, zero where the mask is not positive
+  // (NaN included)
+  for (int rows : {16, 32, 35})
+    for (int cols : {16, 48, 17}) {
+      CAPTURE(rows);
+      CAPTURE(cols);
+      auto src = randn(r, (size_t)rows * (cols + 1)), m = randn(r, (size_t)cols * (rows + 3));
+      m[0] = NAN;
+      std::vector<float> dst((size_t)cols * (rows + 2), 7.f);
+      transpose_masked(rows, cols, src.data(), cols + 1, m.data(), rows + 3, dst.data(), rows + 2);
+      for (int i = 0; i < rows; ++i)
+        for (int j = 0; j < cols; ++j) {
+          const float want =
+              m[(size_t)j * (rows + 3) + i] > 0.f ? src[(size_t)i * (cols + 1) + j] : 0.f;
+          REQUIRE(dst[(size_t)j * (rows + 2) + i] == want);
+        }
+      // without a mask: the plain transpose
+      transpose_masked(rows, cols, src.data(), cols + 1, nullptr, 0, dst.data(), rows + 2);
+      for (int i = 0; i < rows; ++i)
+        for (int j = 0; j < cols; ++j)
+          REQUIRE(dst[(size_t)j * (rows + 2) + i] == src[(size_t)i * (cols + 1) + j]);
+    }
   // transpose of a ragged block
   std::vector<float> src(19 * 21), dst(21 * 20);
   for (size_t i = 0; i < src.size(); ++i) src[i] = (float)i;

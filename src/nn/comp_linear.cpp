@@ -50,19 +50,22 @@ void CompLinearShape::validate() const {
     util::fail("comp linear: per_task layer needs K=T=%d (got K=%d)", T, K);
 }
 
-CompLinear::CompLinear(const CompLinearShape& shape, bool with_grads)
-    : s_(shape), with_grads_(with_grads) {
+CompLinear::CompLinear(const CompLinearShape& shape, bool with_grads, int max_rows)
+    : s_(shape), with_grads_(with_grads), max_rows_(std::max(0, max_rows)) {
   s_.validate();
   if (s_.kind == LayerKind::compositional) {
     const size_t E = (size_t)s_.in * s_.out;
     W_.assign((size_t)s_.T * E, 0.f);
     b_.assign((size_t)s_.T * s_.out, 0.f);
   }
-  // transposed weights for the input grad: composed ones, or a copy of Φ made by backward
-  if (with_grads_) {
+  // the input grad's workspace: a transposed copy of Φ made by backward (shared, per_task), or
+  // the transposes of dY and dX (compositional: its dX reads W_τ as composed)
+  if (with_grads_ && s_.kind != LayerKind::compositional) {
     const int sets = s_.kind == LayerKind::shared ? 1 : s_.T;
     Wt_.assign((size_t)sets * s_.in * s_.out, 0.f);
   }
+  if (with_grads_ && s_.kind == LayerKind::compositional)
+    dx_work_.assign((size_t)max_rows_ * (s_.in + s_.out), 0.f);
   if (s_.kind == LayerKind::compositional && with_grads_) {
     db_.assign((size_t)s_.T * s_.out, 0.f);
     dw_vec_.assign((size_t)blocks_i() * blocks_j() * s_.T * s_.K * tg_lanes(), 0.f);
@@ -99,12 +102,11 @@ const float* CompLinear::task_bias(const float* phib, int t) const {
 void CompLinear::compose(const float* phi, const float* phib, const float* w) {
   if (s_.kind != LayerKind::compositional) return;
   const int T = s_.T, K = s_.K;
-  // W_τ = Σ_k w_τk Φ_k (and Wᵀ_τ for the input grad) in strips of 16 rows of all tasks
+  // W_τ = Σ_k w_τk Φ_k in strips of 16 rows of all tasks
   const int in = s_.in, out = s_.out;
-  float* Wt = with_grads_ ? Wt_.data() : nullptr;
 #pragma omp parallel for schedule(static)
   for (int i0 = 0; i0 < in; i0 += 16)
-    compose_rows(in, out, K, T, phi, w, W_.data(), Wt, i0, std::min(in, i0 + 16));
+    compose_rows(in, out, K, T, phi, w, W_.data(), nullptr, i0, std::min(in, i0 + 16));
   // biases: T·K·out, small
   for (int t = 0; t < T; ++t) {
     float* dst = b_.data() + (size_t)t * s_.out;
@@ -157,25 +159,48 @@ void CompLinear::backward(const int* offset, const float* X, const float* dY, co
     PACO_CHECK(with_grads_, "forward-only layer: no dX");
     const int c0 = g.dx_col0, nx = in - c0;  // dX columns computed
     const bool shared = s_.kind == LayerKind::shared;
-    // Wᵀ (out, in) of every set in use: compose() made the composed ones; Φ is transposed here
-    if (shared) {
+    if (s_.kind == LayerKind::compositional) {
+      // dX_τᵀ = W_τ dY_τᵀ on the composed W_τ (in, out) as it is: transpose dY_τ, one GEMM,
+      // transpose back (with the ReLU mask). The same sums as dY_τ W_τᵀ, in the same order.
+      if (N > max_rows_)
+        util::fail("comp linear: dX for %d rows, but the layer was built for %d", N, max_rows_);
+      float* yt = dx_work_.data();               // task t's dYᵀ (out, rows) at r0·out
+      float* xt = yt + (size_t)max_rows_ * out;  // task t's dXᵀ (nx, rows) at r0·nx
 #pragma omp parallel for schedule(static)
-      for (int i = 0; i < in; i += 16)
-        transpose(std::min(16, in - i), out, phi + (size_t)i * out, out, Wt_.data() + i, in);
-    } else if (s_.kind == LayerKind::per_task) {
+      for (int t = 0; t < T; ++t) {
+        const int r0 = offset[t], rows = offset[t + 1] - r0;
+        if (rows <= 0) continue;
+        float* ytt = yt + (size_t)r0 * out;
+        float* xtt = xt + (size_t)r0 * nx;
+        transpose(rows, out, dY + (size_t)r0 * out, out, ytt, rows);
+        tg_linear(nx, rows, out, W_.data() + t * E + (size_t)c0 * out, out, ytt, rows, nullptr,
+                  false, xtt, rows);
+        transpose_masked(nx, rows, xtt, rows, g.dx_relu_mask ? X + (size_t)r0 * in : nullptr, in,
+                         g.dX + (size_t)r0 * nx, nx);
+      }
+    } else {
+      // Wᵀ (out, in) of every set in use: Φ is transposed here
+      if (shared) {
 #pragma omp parallel for schedule(static)
-      for (int t = 0; t < T; ++t)
-        if (offset[t + 1] > offset[t]) transpose(in, out, phi + t * E, out, Wt_.data() + t * E, in);
-    }
-    const int ntiles = shared ? (N + kRowTile - 1) / kRowTile : T;
+        for (int i = 0; i < in; i += 16)
+          transpose(std::min(16, in - i), out, phi + (size_t)i * out, out, Wt_.data() + i, in);
+      } else if (s_.kind == LayerKind::per_task) {
 #pragma omp parallel for schedule(static)
-    for (int i = 0; i < ntiles; ++i) {
-      const int r0 = shared ? i * kRowTile : offset[i];
-      const int rows = shared ? std::min(N, r0 + kRowTile) - r0 : offset[i + 1] - r0;
-      if (rows <= 0) continue;
-      const float* wt = Wt_.data() + (shared ? 0 : (size_t)i * E) + c0;
-      tg_input_grad(rows, nx, out, dY + (size_t)r0 * out, out, wt, in,
-                    g.dx_relu_mask ? X + (size_t)r0 * in : nullptr, in, g.dX + (size_t)r0 * nx, nx);
+        for (int t = 0; t < T; ++t)
+          if (offset[t + 1] > offset[t])
+            transpose(in, out, phi + t * E, out, Wt_.data() + t * E, in);
+      }
+      const int ntiles = shared ? (N + kRowTile - 1) / kRowTile : T;
+#pragma omp parallel for schedule(static)
+      for (int i = 0; i < ntiles; ++i) {
+        const int r0 = shared ? i * kRowTile : offset[i];
+        const int rows = shared ? std::min(N, r0 + kRowTile) - r0 : offset[i + 1] - r0;
+        if (rows <= 0) continue;
+        const float* wt = Wt_.data() + (shared ? 0 : (size_t)i * E) + c0;
+        tg_input_grad(rows, nx, out, dY + (size_t)r0 * out, out, wt, in,
+                      g.dx_relu_mask ? X + (size_t)r0 * in : nullptr, in, g.dX + (size_t)r0 * nx,
+                      nx);
+      }
     }
   }
   if (!want_dparams && !want_dw) return;

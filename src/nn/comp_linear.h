@@ -54,8 +54,9 @@ struct LayerGrads {
 class CompLinear {
  public:
   CompLinear() = default;
-  // with_grads = false: a forward-only layer (a target net) without the backward's workspace
-  explicit CompLinear(const CompLinearShape& shape, bool with_grads = true);
+  // with_grads = false: a forward-only layer (a target net) without the backward's workspace;
+  // max_rows: the most rows a compositional layer's dX is asked for (its transposes' workspace)
+  explicit CompLinear(const CompLinearShape& shape, bool with_grads = true, int max_rows = 0);
 
   const CompLinearShape& shape() const { return s_; }
 
@@ -89,8 +90,10 @@ class CompLinear {
   bool with_grads_ = true;
   util::FloatBuffer W_;   // (T, in, out) composed weights (compositional only)
   util::FloatBuffer b_;   // (T, out) composed biases (compositional only)
-  util::FloatBuffer Wt_;  // (T or 1, out, in) transposed weights for dX (with grads)
-  util::FloatBuffer db_;  // (T, out) per-task bias grads (compositional only)
+  util::FloatBuffer Wt_;  // (T or 1, out, in) transposed Φ for dX (shared and per_task, with grads)
+  int max_rows_ = 0;
+  util::FloatBuffer dx_work_;  // (max_rows, out + in) compositional dX: dYᵀ and dXᵀ per task
+  util::FloatBuffer db_;       // (T, out) per-task bias grads (compositional only)
   util::FloatBuffer dw_vec_;  // (blocks, T, K, lanes) per-block ⟨Φ_k, dW_τ⟩ lanes, fixed-order sum
   // the fixed grid of weight blocks of the fused weight grad: kBlockRows rows × one tile panel
   static constexpr int kBlockRows = 80;

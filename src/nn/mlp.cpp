@@ -24,7 +24,7 @@ Mlp::Mlp(const MlpConfig& cfg) : cfg_(cfg) {
     s.T = cfg.T;
     s.kind = cfg.kinds[l];
     s.K = s.kind == LayerKind::shared ? 1 : s.kind == LayerKind::per_task ? cfg.T : cfg.K;
-    layers_.emplace_back(s, !cfg.forward_only);
+    layers_.emplace_back(s, !cfg.forward_only, cfg.max_rows);
     off_.push_back(n);
     n += s.param_count();
     if (l < L - 1) max_hidden = std::max(max_hidden, s.out);
@@ -112,15 +112,21 @@ void Mlp::backward(const int* offset, const float* x, const float* dy, const flo
 }
 
 void Mlp::keep_rows(const int* rows, int n) {
-  for (int j = 1; j < n; ++j) PACO_CHECK(rows[j] > rows[j - 1], "keep_rows: rows must ascend");
-  PACO_CHECK(n == 0 || (rows[0] >= 0 && rows[n - 1] < cfg_.max_rows),
-             "keep_rows: row out of range");
+  PACO_CHECK(n <= cfg_.max_rows, "keep_rows: more rows than the net holds");
+  int last = -1;
+  for (int j = 0; j < n; ++j) {
+    if (rows[j] < 0) continue;  // a padding row: left as it is
+    PACO_CHECK(rows[j] > last && rows[j] >= j && rows[j] < cfg_.max_rows,
+               "keep_rows: rows must ascend, each at or after its new place");
+    last = rows[j];
+  }
   // row j moves down from rows[j] >= j: in increasing j it never overwrites a row still to move
   for (int l = 0; l < num_layers(); ++l) {
     const size_t w = (size_t)cfg_.dims[l + 1];
     float* a = acts_[l].data();
     for (int j = 0; j < n; ++j)
-      if (rows[j] != j) std::memcpy(a + j * w, a + (size_t)rows[j] * w, sizeof(float) * w);
+      if (rows[j] >= 0 && rows[j] != j)
+        std::memcpy(a + j * w, a + (size_t)rows[j] * w, sizeof(float) * w);
   }
 }
 

@@ -74,7 +74,8 @@ class Mlp {
   const float* activation(int l) const { return acts_[l].data(); }  // (N, dims[l+1]) post-ReLU
 
   // keep only rows[0..n) (ascending) of the last forward's activations, moved to rows 0..n-1: a
-  // backward may then run over that gathered batch (its own offsets and x rows)
+  // backward may then run over that gathered batch (its own offsets and x rows). A row of -1 is
+  // padding: that place keeps whatever activation it holds (give it a zero output grad).
   void keep_rows(const int* rows, int n);
 
   // backward of the last forward (same offset and x): dy (N, dims.back()) = dL/d(output);

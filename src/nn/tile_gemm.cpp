@@ -108,10 +108,19 @@ void run(int M, int N, int K, const float* A, long ars, long acs, const float* B
          const Epi& ep) {
   if (M <= 0 || N <= 0) return;
   constexpr int NR = kNV * kLanes;
+  // a last panel of one vector holds a third of the accumulators: with three-vector panels, the
+  // last full one and it become two of two vectors (e.g. 64 = 32 + 32 rather than 48 + 16)
+  const int end_full =
+      kNV == 3 && N > NR && N % NR != 0 && N % NR <= kLanes ? N / NR * NR - NR : N / NR * NR;
   int j = 0;
-  for (; j + NR <= N; j += NR)
+  for (; j < end_full; j += NR)
     panel<kNV, false>(M, K, A, ars, acs, B + j, brs, kLanes, j, ep,
                       j + NR < N ? B + j + NR : nullptr);
+  if constexpr (kNV == 3)
+    if (N - j > NR) {
+      panel<2, false>(M, K, A, ars, acs, B + j, brs, kLanes, j, ep, B + j + 2 * kLanes);
+      j += 2 * kLanes;
+    }
   if (j < N) {
     const int r = N - j, nv = (r + kLanes - 1) / kLanes;
     tail_panel(nv, M, K, A, ars, acs, B, brs, r - (nv - 1) * kLanes, j, ep);
@@ -479,6 +488,33 @@ void transpose(int rows, int cols, const float* src, int lds, float* dst, int ld
       for (int c = c0; c < c1; ++c)
         for (int r = r0; r < r1; ++r) dst[(long)c * ldd + r] = src[(long)r * lds + c];
     }
+}
+
+void transpose_masked(int rows, int cols, const float* src, int lds, const float* Xm, int ldm,
+                      float* dst, int ldd) {
+  if (!Xm) return transpose(rows, cols, src, lds, dst, ldd);
+#if defined(__AVX512F__)
+  // full 16 × 16 blocks in registers, masked on the way out; the ragged edges by the loop below
+  const int r16 = rows / 16 * 16, c16 = cols / 16 * 16;
+  for (int r0 = 0; r0 < r16; r0 += 16)
+    for (int c0 = 0; c0 < c16; c0 += 16) {
+      __m512 b[16];
+      for (int i = 0; i < 16; ++i) b[i] = _mm512_loadu_ps(src + (long)(r0 + i) * lds + c0);
+      transpose16(b);
+      for (int i = 0; i < 16; ++i) {
+        const V m = simd::load(Xm + (long)(c0 + i) * ldm + r0);
+        simd::store(dst + (long)(c0 + i) * ldd + r0, simd::keep_where_positive(V{b[i]}, m));
+      }
+    }
+  for (int r = 0; r < rows; ++r)
+    for (int c = r < r16 ? c16 : 0; c < cols; ++c)
+      dst[(long)c * ldd + r] = Xm[(long)c * ldm + r] > 0.f ? src[(long)r * lds + c] : 0.f;
+  return;
+#endif
+  transpose(rows, cols, src, lds, dst, ldd);
+  for (int c = 0; c < cols; ++c)
+    for (int r = 0; r < rows; ++r)
+      if (!(Xm[(long)c * ldm + r] > 0.f)) dst[(long)c * ldd + r] = 0.f;
 }
 
 void compose_rows(int in, int out, int K, int T, const float* phi, const float* w, float* W,

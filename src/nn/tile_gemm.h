@@ -58,6 +58,10 @@ int tg_tile_cols();
 
 // dst (cols, rows) = srcᵀ, src (rows, cols)
 void transpose(int rows, int cols, const float* src, int lds, float* dst, int ldd);
+// the same, then zeroed where Xm (cols, rows) ≤ 0 (a ReLU mask in dst's orientation) unless Xm
+// is null
+void transpose_masked(int rows, int cols, const float* src, int lds, const float* Xm, int ldm,
+                      float* dst, int ldd);
 
 // rows [i0, i1) of every task's composed weight W_τ = Σ_k w_τk Φ_k: phi (K, in, out), w (T, K),
 // W (T, in, out) and, unless Wt is null, its transpose Wt (T, out, in). One pass over Φ: each

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <exception>
 
+#include "nn/tile_gemm.h"
 #include "sac/losses.h"
 #include "util/error.h"
 
@@ -435,6 +436,9 @@ const UpdateStats& Agent::update(const sac::Batch& b, const float* eps_next, con
   // take their Adam step, now that the actor step has read them.
   std::fill(da_.begin(), da_.end(), 0.f);
   const int a_col = critic_in_ - A_;
+  // each gathered group is padded to whole vectors with zero-dq rows (exact zeros; the input grad
+  // runs its GEMM with the rows as the vector dimension), when every padded group still fits
+  const int pad = Bt_ % nn::tg_lanes() == 0 ? nn::tg_lanes() : 1;
   for_both_critics([&](int i) {
     Selection& sel = sel_[i];
     int n = 0;
@@ -448,6 +452,12 @@ const UpdateStats& Agent::update(const sac::Batch& b, const float* eps_next, con
                     sizeof(float) * critic_in_);
         ++n;
       }
+      while ((n - sel.off[t]) % pad != 0) {
+        sel.rows[n] = -1;
+        sel.dq[n] = 0.f;
+        std::fill_n(&sel.x[(size_t)n * critic_in_], critic_in_, 0.f);
+        ++n;
+      }
       sel.off[t + 1] = n;
     }
     if (n > 0) {
@@ -459,7 +469,9 @@ const UpdateStats& Agent::update(const sac::Batch& b, const float* eps_next, con
       g.dx_col0 = a_col;
       critic_[i].backward(sel.off.data(), sel.x.data(), sel.dq.data(), wc, g);
       for (int j = 0; j < n; ++j)
-        for (int c = 0; c < A_; ++c) da_[(size_t)sel.rows[j] * A_ + c] = sel.dx[(size_t)j * A_ + c];
+        if (sel.rows[j] >= 0)
+          for (int c = 0; c < A_; ++c)
+            da_[(size_t)sel.rows[j] * A_ + c] = sel.dx[(size_t)j * A_ + c];
     }
     // then, on the same threads, this critic's Adam step (the actor step has read it: single
     // snapshot) and its target's Polyak average: memory-bound work that fills the time the other
