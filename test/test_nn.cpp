@@ -301,6 +301,38 @@ TEST_CASE("mlp: forward equals the reference stack") {
     CHECK(max_rel(net.activation(l), ys[l].data(), ys[l].size()) < 1e-5);
 }
 
+TEST_CASE("mlp: forward_pair equals two forwards, and keep_rows gathers from its second batch") {
+  util::Rng r = util::Rng::stream(9, "test_mlp_pair");
+  for (LayerKind kind : {LayerKind::compositional, LayerKind::shared, LayerKind::per_task}) {
+    CAPTURE((int)kind);
+    MlpConfig c = small_config({kind, kind, LayerKind::compositional}, 3);
+    c.second_batch = true;
+    Mlp net(c);
+    init_random(net, r);
+    const int T = c.T, N = kOffsets.back();
+    const std::vector<int> off2 = {0, 1, 4, 4, 9, 12};  // another grouping, task 2 empty
+    const int N2 = off2.back();
+    auto w = randn(r, (size_t)T * 3);
+    auto x1 = randn(r, (size_t)N * 5), x2 = randn(r, (size_t)N2 * 5);
+    net.compose(w.data());
+    net.forward(kOffsets.data(), x1.data());
+    std::vector<float> y1(net.output(), net.output() + (size_t)N * 3);
+    net.forward(off2.data(), x2.data());
+    std::vector<float> y2(net.output(), net.output() + (size_t)N2 * 3);
+    std::vector<float> a2(net.activation(1), net.activation(1) + (size_t)N2 * 7);
+    net.forward_pair(kOffsets.data(), x1.data(), off2.data(), x2.data());
+    CHECK(std::equal(y1.begin(), y1.end(), net.output()));
+    CHECK(std::equal(y2.begin(), y2.end(), net.output2()));
+    // rows 0 and 5 of the second batch, gathered into the first batch's places 0 and 2
+    const std::vector<int> rows = {0, -1, 5};
+    net.keep_rows(rows.data(), 3, true);
+    for (int j = 0; j < 7; ++j) {
+      CHECK(net.activation(1)[j] == a2[j]);
+      CHECK(net.activation(1)[2 * 7 + j] == a2[5 * 7 + j]);
+    }
+  }
+}
+
 TEST_CASE("mlp: keep_rows gathers rows (with padding places) for a backward of the subset") {
   util::Rng r = util::Rng::stream(8, "test_mlp_keep_rows");
   Mlp net(small_config({LayerKind::compositional, LayerKind::shared, LayerKind::compositional}, 3));

@@ -56,6 +56,14 @@ TEST_CASE("tile GEMM kernels equal their references on every tile and tail shape
                         Y2.data(), ldc);
           CHECK(max_rel(Y1.data(), Y2.data(), Y1.size()) < 1e-5);
         }
+        // two row blocks on one W: each as its own forward (the second block: X's rows from 1)
+        if (M > 1) {
+          std::vector<float> P1 = Y1, P2 = Y1;
+          tg_linear_pair(1, X.data(), P1.data(), M - 1, X.data() + lda, P1.data() + ldc, N, K, lda,
+                         W.data(), ldb, b.data(), true, ldc);
+          tg_linear(M, N, K, X.data(), lda, W.data(), ldb, b.data(), true, P2.data(), ldc);
+          CHECK(P1 == P2);
+        }
         // input grad with and without the ReLU mask
         for (int mask = 0; mask < 2; ++mask) {
           tg_input_grad(M, N, K, X.data(), lda, W.data(), ldb, mask ? Xm.data() : nullptr, ldc,

@@ -142,6 +142,26 @@ void CompLinear::forward(const int* offset, const float* X, const float* phi, co
   }
 }
 
+void CompLinear::forward_pair(const int* offset1, const float* X1, float* Y1, const int* offset2,
+                              const float* X2, float* Y2, const float* phi, const float* phib,
+                              bool relu) const {
+  // one weight for all rows: nothing to share beyond what each forward's tiles reuse
+  if (s_.kind == LayerKind::shared) {
+    forward(offset1, X1, phi, phib, Y1, relu);
+    forward(offset2, X2, phi, phib, Y2, relu);
+    return;
+  }
+  const int in = s_.in, out = s_.out;
+#pragma omp parallel for schedule(static)
+  for (int t = 0; t < s_.T; ++t) {
+    const int a0 = offset1[t], na = offset1[t + 1] - a0;
+    const int b0 = offset2[t], nb = offset2[t + 1] - b0;
+    tg_linear_pair(na, X1 + (size_t)a0 * in, Y1 + (size_t)a0 * out, nb, X2 + (size_t)b0 * in,
+                   Y2 + (size_t)b0 * out, out, in, in, task_weight(phi, t), out, task_bias(phib, t),
+                   relu, out);
+  }
+}
+
 void CompLinear::backward(const int* offset, const float* X, const float* dY, const float* phi,
                           const float* phib, const float* w, const LayerGrads& g) {
   const int in = s_.in, out = s_.out, T = s_.T, K = s_.K;

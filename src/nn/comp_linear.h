@@ -74,6 +74,12 @@ class CompLinear {
   void forward(const int* offset, const float* X, const float* phi, const float* phib, float* Y,
                bool relu) const;
 
+  // the forward of two task-grouped batches (offset1, X1 → Y1 and offset2, X2 → Y2) at once: each
+  // task's weights are read once for both its groups
+  void forward_pair(const int* offset1, const float* X1, float* Y1, const int* offset2,
+                    const float* X2, float* Y2, const float* phi, const float* phib,
+                    bool relu) const;
+
   // gradients from dY (N, out) = dL/d(pre-activation output), X (N, in) the forward's input,
   // phi/phib/w as in the forward (w only read for compositional; may be null otherwise).
   // Computes what g asks for: dX_τ = dY_τ W_τᵀ, dW_τ = X_τᵀ dY_τ, db_τ = Σ_rows dY_τ,

@@ -32,6 +32,10 @@ Mlp::Mlp(const MlpConfig& cfg) : cfg_(cfg) {
   params_.assign(n, 0.f);
   acts_.resize(L);
   for (int l = 0; l < L; ++l) acts_[l].assign((size_t)cfg.max_rows * cfg.dims[l + 1], 0.f);
+  if (cfg.second_batch) {
+    acts2_.resize(L);
+    for (int l = 0; l < L; ++l) acts2_[l].assign((size_t)cfg.max_rows * cfg.dims[l + 1], 0.f);
+  }
   if (cfg.forward_only) return;
   grads_.assign(n, 0.f);
   for (auto& d : dbuf_) d.assign((size_t)cfg.max_rows * max_hidden, 0.f);
@@ -89,6 +93,21 @@ void Mlp::forward(const int* offset, const float* x) {
   }
 }
 
+void Mlp::forward_pair(const int* offset1, const float* x1, const int* offset2, const float* x2) {
+  const int L = num_layers();
+  PACO_CHECK(cfg_.second_batch, "forward_pair needs second_batch");
+  for (const int* o : {offset1, offset2}) {
+    PACO_CHECK(o[0] == 0 && o[cfg_.T] <= cfg_.max_rows, "batch exceeds max_rows");
+    for (int t = 0; t < cfg_.T; ++t) PACO_CHECK(o[t + 1] >= o[t], "offsets must not decrease");
+  }
+  for (int l = 0; l < L; ++l) {
+    const float* in1 = l == 0 ? x1 : acts_[l - 1].data();
+    const float* in2 = l == 0 ? x2 : acts2_[l - 1].data();
+    layers_[l].forward_pair(offset1, in1, acts_[l].data(), offset2, in2, acts2_[l].data(),
+                            layer_phi(l), layer_phib(l), l < L - 1);
+  }
+}
+
 void Mlp::backward(const int* offset, const float* x, const float* dy, const float* w,
                    const MlpGrads& g) {
   const int L = num_layers();
@@ -111,12 +130,13 @@ void Mlp::backward(const int* offset, const float* x, const float* dy, const flo
   }
 }
 
-void Mlp::keep_rows(const int* rows, int n) {
+void Mlp::keep_rows(const int* rows, int n, bool from_second) {
+  PACO_CHECK(!from_second || cfg_.second_batch, "keep_rows: no second batch");
   PACO_CHECK(n <= cfg_.max_rows, "keep_rows: more rows than the net holds");
   int last = -1;
   for (int j = 0; j < n; ++j) {
     if (rows[j] < 0) continue;  // a padding row: left as it is
-    PACO_CHECK(rows[j] > last && rows[j] >= j && rows[j] < cfg_.max_rows,
+    PACO_CHECK(rows[j] > last && (from_second || rows[j] >= j) && rows[j] < cfg_.max_rows,
                "keep_rows: rows must ascend, each at or after its new place");
     last = rows[j];
   }
@@ -124,9 +144,10 @@ void Mlp::keep_rows(const int* rows, int n) {
   for (int l = 0; l < num_layers(); ++l) {
     const size_t w = (size_t)cfg_.dims[l + 1];
     float* a = acts_[l].data();
+    const float* src = from_second ? acts2_[l].data() : a;
     for (int j = 0; j < n; ++j)
-      if (rows[j] >= 0 && rows[j] != j)
-        std::memcpy(a + j * w, a + (size_t)rows[j] * w, sizeof(float) * w);
+      if (rows[j] >= 0 && (from_second || rows[j] != j))
+        std::memcpy(a + j * w, src + (size_t)rows[j] * w, sizeof(float) * w);
   }
 }
 

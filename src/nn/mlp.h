@@ -25,6 +25,7 @@ struct MlpConfig {
   int T = 1;                     // tasks (row groups); per_task layers get T sets
   int max_rows = 0;              // batch capacity N (rows over all tasks)
   bool forward_only = false;     // no backward (target nets): no gradient buffers or workspace
+  bool second_batch = false;     // also keeps a second batch's activations (forward_pair)
 };
 
 // what one backward computes
@@ -70,13 +71,19 @@ class Mlp {
   // forward over a task-grouped batch: offset (T+1), x (N, dims[0]) with N = offset[T] ≤ max_rows.
   // Keeps every activation for backward; the result is output().
   void forward(const int* offset, const float* x);
+  // the same forward on two batches at once, each layer's weights read once for both: batch 1's
+  // activations are kept as forward()'s, batch 2's as the second batch's (needs second_batch)
+  void forward_pair(const int* offset1, const float* x1, const int* offset2, const float* x2);
+  const float* output2() const { return acts2_.back().data(); }  // (N2, dims.back())
+
   const float* output() const { return acts_.back().data(); }       // (N, dims.back())
   const float* activation(int l) const { return acts_[l].data(); }  // (N, dims[l+1]) post-ReLU
 
   // keep only rows[0..n) (ascending) of the last forward's activations, moved to rows 0..n-1: a
   // backward may then run over that gathered batch (its own offsets and x rows). A row of -1 is
   // padding: that place keeps whatever activation it holds (give it a zero output grad).
-  void keep_rows(const int* rows, int n);
+  // from_second: the rows come from the second batch of the last forward_pair.
+  void keep_rows(const int* rows, int n, bool from_second = false);
 
   // backward of the last forward (same offset and x): dy (N, dims.back()) = dL/d(output);
   // w (T, K) as composed (null if !uses_w()). Computes what g asks for.
@@ -90,11 +97,12 @@ class Mlp {
  private:
   MlpConfig cfg_;
   std::vector<CompLinear> layers_;
-  std::vector<size_t> off_;              // (L) offset of layer l's phi in params_
-  util::FloatBuffer params_;             // (num_params)
-  util::FloatBuffer grads_;              // (num_params)
-  std::vector<util::FloatBuffer> acts_;  // acts_[l]: (max_rows, dims[l+1]) layer l's output
-  util::FloatBuffer dbuf_[2];            // (max_rows, max hidden) ping-pong grads of activations
+  std::vector<size_t> off_;               // (L) offset of layer l's phi in params_
+  util::FloatBuffer params_;              // (num_params)
+  util::FloatBuffer grads_;               // (num_params)
+  std::vector<util::FloatBuffer> acts_;   // acts_[l]: (max_rows, dims[l+1]) layer l's output
+  std::vector<util::FloatBuffer> acts2_;  // the same for the second batch (second_batch only)
+  util::FloatBuffer dbuf_[2];             // (max_rows, max hidden) ping-pong grads of activations
 };
 
 // the same stack with the reference layers (for tests): forward into ys[l] (N, dims[l+1]) each

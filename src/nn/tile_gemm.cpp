@@ -103,10 +103,20 @@ inline void tail_panel(int nv, int M, int K, const float* A, long ars, long acs,
   }
 }
 
+// one stretch of rows sharing the B operand: M rows of A through ep
 template <class Epi>
-void run(int M, int N, int K, const float* A, long ars, long acs, const float* B, long brs,
-         const Epi& ep) {
-  if (M <= 0 || N <= 0) return;
+struct Rows {
+  int M;
+  const float* A;
+  Epi ep;
+};
+
+// every stretch's C-shaped output (M, N) = Σ_k a(i,k) b(k,j), a panel of B at a time for all of
+// them (the panel stays in cache across all their row tiles)
+template <class Epi>
+void run(int nseg, const Rows<Epi>* seg, int N, int K, long ars, long acs, const float* B,
+         long brs) {
+  if (N <= 0) return;
   constexpr int NR = kNV * kLanes;
   // a last panel of one vector holds a third of the accumulators: with three-vector panels, the
   // last full one and it become two of two vectors (e.g. 64 = 32 + 32 rather than 48 + 16)
@@ -114,17 +124,29 @@ void run(int M, int N, int K, const float* A, long ars, long acs, const float* B
       kNV == 3 && N > NR && N % NR != 0 && N % NR <= kLanes ? N / NR * NR - NR : N / NR * NR;
   int j = 0;
   for (; j < end_full; j += NR)
-    panel<kNV, false>(M, K, A, ars, acs, B + j, brs, kLanes, j, ep,
-                      j + NR < N ? B + j + NR : nullptr);
+    for (int q = 0; q < nseg; ++q)
+      panel<kNV, false>(seg[q].M, K, seg[q].A, ars, acs, B + j, brs, kLanes, j, seg[q].ep,
+                        q == 0 && j + NR < N ? B + j + NR : nullptr);
   if constexpr (kNV == 3)
     if (N - j > NR) {
-      panel<2, false>(M, K, A, ars, acs, B + j, brs, kLanes, j, ep, B + j + 2 * kLanes);
+      for (int q = 0; q < nseg; ++q)
+        panel<2, false>(seg[q].M, K, seg[q].A, ars, acs, B + j, brs, kLanes, j, seg[q].ep,
+                        q == 0 ? B + j + 2 * kLanes : nullptr);
       j += 2 * kLanes;
     }
   if (j < N) {
     const int r = N - j, nv = (r + kLanes - 1) / kLanes;
-    tail_panel(nv, M, K, A, ars, acs, B, brs, r - (nv - 1) * kLanes, j, ep);
+    for (int q = 0; q < nseg; ++q)
+      tail_panel(nv, seg[q].M, K, seg[q].A, ars, acs, B, brs, r - (nv - 1) * kLanes, j, seg[q].ep);
   }
+}
+
+template <class Epi>
+void run(int M, int N, int K, const float* A, long ars, long acs, const float* B, long brs,
+         const Epi& ep) {
+  if (M <= 0) return;
+  const Rows<Epi> one{M, A, ep};
+  run(1, &one, N, K, ars, acs, B, brs);
 }
 
 inline V load_part(const float* p, int n) {
@@ -180,6 +202,13 @@ const char* tile_gemm_isa() { return simd::kIsa; }
 void tg_linear(int M, int N, int K, const float* X, int ldx, const float* W, int ldw,
                const float* b, bool relu, float* Y, int ldy) {
   run(M, N, K, X, ldx, 1, W, ldw, LinearEpi{b, relu, Y, ldy});
+}
+
+void tg_linear_pair(int M1, const float* X1, float* Y1, int M2, const float* X2, float* Y2, int N,
+                    int K, int ldx, const float* W, int ldw, const float* b, bool relu, int ldy) {
+  const Rows<LinearEpi> seg[2] = {{M1, X1, LinearEpi{b, relu, Y1, ldy}},
+                                  {M2, X2, LinearEpi{b, relu, Y2, ldy}}};
+  run(2, seg, N, K, ldx, 1, W, ldw);
 }
 
 void tg_input_grad(int M, int N, int K, const float* dY, int lddy, const float* Wt, int ldwt,

@@ -19,6 +19,11 @@ const char* tile_gemm_isa();
 void tg_linear(int M, int N, int K, const float* X, int ldx, const float* W, int ldw,
                const float* b, bool relu, float* Y, int ldy);
 
+// the same for two row blocks on one W: Y1 (M1, N) from X1 (M1, K) and Y2 (M2, N) from X2, a
+// panel of W at a time for both (W is read from memory once); ldx and ldy shared
+void tg_linear_pair(int M1, const float* X1, float* Y1, int M2, const float* X2, float* Y2, int N,
+                    int K, int ldx, const float* W, int ldw, const float* b, bool relu, int ldy);
+
 // dX (M, N) = dY (M, K) · Wt (K, N), then zeroed where Xm (M, N) ≤ 0 when Xm is given (the ReLU
 // mask of the layer input); Wt is the transposed weight (out, in), offset to the first column
 // wanted

@@ -150,14 +150,21 @@ Agent::Agent(const Config& cfg) : cfg_(cfg) {
   ac.K = cc.K = cfg_.K;
   ac.T = cc.T = T_;
   ac.max_rows = cc.max_rows = N_;
+  // the actor runs s and s' together, the critics (s, a) and (s, a~pi): forward_pair
+  ac.second_batch = cc.second_batch = true;
   actor_ = nn::Mlp(ac);
   for (int i = 0; i < 2; ++i) {
     critic_[i] = nn::Mlp(cc);
     nn::MlpConfig tc = cc;
     tc.forward_only = true;  // targets never backprop: no gradient workspace
+    tc.second_batch = false;
     target_[i] = nn::Mlp(tc);
   }
   K_w_ = (actor_.uses_w() || critic_[0].uses_w()) ? cfg_.K : 0;
+  // a paired forward pays when some layer has per-task weights (shared ones are read once anyway)
+  critic_pairs_ = false;
+  for (int l = 0; l < L; ++l)
+    critic_pairs_ = critic_pairs_ || critic_[0].layer_shape(l).kind != nn::LayerKind::shared;
 
   // initialisers of the reference (paco_reference.md §1.3): actor hidden xavier, heads truncated
   // normal gain 0.3; critic hidden U(+-1/sqrt(in)), output U(+-0.003); biases 0
@@ -341,19 +348,25 @@ const UpdateStats& Agent::update(const sac::Batch& b, const float* eps_next, con
   t0 = Clock::now();
   // the actor on s' (the TD target's a') and then on s (the actor step's a; its activations stay
   // for the actor's backward). Neither depends on the critic step.
-  actor_.forward(off, x_next_.data());
-  nn::tanh_gaussian_sample(head_cfg_, N_, actor_.output(), eps_next_.data(), a_next_.data(),
+  actor_.forward_pair(off, x_obs_.data(), off, x_next_.data());
+  nn::tanh_gaussian_sample(head_cfg_, N_, actor_.output2(), eps_next_.data(), a_next_.data(),
                            logp_next_.data());
-  actor_.forward(off, x_obs_.data());
   nn::tanh_gaussian_sample(head_cfg_, N_, actor_.output(), eps_cur_.data(), a_.data(),
                            logp_.data());
   build_critic_input(b.next_obs.data(), a_next_.data(), off, x_target_.data());
   build_critic_input(b.obs.data(), b.act.data(), off, x_critic_.data());
   build_critic_input(b.obs.data(), a_.data(), off, x_pi_.data());
-  // target critics on (s', a') and critics on the batch (s, a)
+  // target critics on (s', a') and critics on the batch (s, a) and, unless the actor step is to
+  // see the updated critics (or every critic layer is shared), on (s, a~pi) in the same pass
+  const bool pi_now = !cfg_.actor_sees_updated_critics && critic_pairs_;
   for_both_critics([&](int i) {
     target_[i].forward(off, x_target_.data());
-    critic_[i].forward(off, x_critic_.data());
+    if (pi_now) {
+      critic_[i].forward_pair(off, x_critic_.data(), off, x_pi_.data());
+      std::memcpy(q_pi_[i].data(), critic_[i].output2(), sizeof(float) * N_);
+    } else {
+      critic_[i].forward(off, x_critic_.data());
+    }
     std::memcpy(q_[i].data(), critic_[i].output(), sizeof(float) * N_);
   });
   // TD target y = r + gamma (1 - term) (min target q(s', a') - alpha log pi(a'|s'))
@@ -388,8 +401,8 @@ const UpdateStats& Agent::update(const sac::Batch& b, const float* eps_next, con
   sac::critic_loss(T_, off, q_[0].data(), q_[1].data(), y_.data(), row_mask_.data(), dq_[0].data(),
                    dq_[1].data(), task_tmp_.data());
   for (int t = 0; t < T_; ++t) stats_.task[t].critic_loss = task_tmp_[t];
-  // each critic's backward (its dw into its own buffer), then the critics on (s, a~pi) for the
-  // actor step: after the critics' Adam step and a recompose when actor_sees_updated_critics
+  // each critic's backward (its dw into its own buffer); with actor_sees_updated_critics, then its
+  // Adam step and a recompose; then the critic on (s, a~pi) for the actor step unless paired
   const bool learn_wc = cfg_.learn_w && K_w_ > 0;
   for_both_critics([&](int i) {
     std::fill(dw_part_[i].begin(), dw_part_[i].end(), 0.f);
@@ -402,8 +415,10 @@ const UpdateStats& Agent::update(const sac::Batch& b, const float* eps_next, con
       critic_opt_[i].step(critic_[i].params(), critic_[i].grads());
       critic_[i].compose(wc);
     }
-    critic_[i].forward(off, x_pi_.data());
-    std::memcpy(q_pi_[i].data(), critic_[i].output(), sizeof(float) * N_);
+    if (!pi_now) {
+      critic_[i].forward(off, x_pi_.data());
+      std::memcpy(q_pi_[i].data(), critic_[i].output(), sizeof(float) * N_);
+    }
   });
   // the critics' w grads: critic 0's then critic 1's, a fixed order
   std::fill(dw_actor_.begin(), dw_actor_.end(), 0.f);
@@ -461,7 +476,7 @@ const UpdateStats& Agent::update(const sac::Batch& b, const float* eps_next, con
       sel.off[t + 1] = n;
     }
     if (n > 0) {
-      critic_[i].keep_rows(sel.rows.data(), n);
+      critic_[i].keep_rows(sel.rows.data(), n, pi_now);  // (s, a~pi): the pair's second batch
       nn::MlpGrads g;
       g.params = false;
       g.dw = nullptr;

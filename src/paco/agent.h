@@ -198,6 +198,7 @@ class Agent {
   util::Rng rng_;        // policy noise of updates
   util::Rng reset_rng_;  // w-reset draws
   bool actor_composed_ = false;
+  bool critic_pairs_ = false;  // the critics run (s, a) and (s, a~pi) as one forward_pair
   int64_t updates_ = 0;
   UpdateStats stats_;
   PhaseTimes times_;
