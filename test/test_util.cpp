@@ -1,7 +1,9 @@
 // Tests of src/util: random streams and the MuJoCo handlers.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <set>
+#include <vector>
 
 #include "util/rng.h"
 
@@ -30,4 +32,26 @@ TEST_CASE("rng uniform and normal moments") {
   CHECK(su / n == doctest::Approx(0.5).epsilon(0.01));
   CHECK(sn / n == doctest::Approx(0.0).epsilon(0.01));
   CHECK(sn2 / n == doctest::Approx(1.0).epsilon(0.01));
+}
+
+TEST_CASE("rng normal_fill: standard normal moments, pairs uncorrelated, odd lengths, repeatable") {
+  const int n = 200001;  // odd: the last pair keeps only its cosine
+  std::vector<float> z(n);
+  util::Rng r = util::Rng::stream(2, "fill");
+  r.normal_fill(z.data(), z.size());
+  double s = 0, s2 = 0, s4 = 0, pair = 0;
+  for (int i = 0; i < n; ++i) {
+    s += z[i];
+    s2 += (double)z[i] * z[i];
+    s4 += (double)z[i] * z[i] * z[i] * z[i];
+    if (i % 2 == 1) pair += (double)z[i - 1] * z[i];
+  }
+  CHECK(std::fabs(s / n) < 0.01);
+  CHECK(s2 / n == doctest::Approx(1.0).epsilon(0.01));
+  CHECK(s4 / n == doctest::Approx(3.0).epsilon(0.03));  // a Gaussian's kurtosis
+  CHECK(std::fabs(pair / (n / 2)) < 0.01);              // cos and sin of one pair: uncorrelated
+  std::vector<float> again(n);
+  util::Rng r2 = util::Rng::stream(2, "fill");
+  r2.normal_fill(again.data(), again.size());
+  CHECK(again == z);
 }

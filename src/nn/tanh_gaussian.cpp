@@ -36,6 +36,8 @@ double log1m_tanh2(double u) { return 2.0 * (kLog2 - u - softplus(-2.0 * u)); }
 void tanh_gaussian_sample(const TanhGaussianConfig& c, int N, const float* head, const float* eps,
                           float* a, float* logp) {
   const int A = c.A;
+  // rows are independent: threads over rows for a batch (not for a handful of acting rows)
+#pragma omp parallel for schedule(static) if (N >= 256)
   for (int r = 0; r < N; ++r) {
     const float* mu = head + (size_t)r * 2 * A;
     const float* raw = mu + A;
@@ -61,6 +63,7 @@ void tanh_gaussian_mode(const TanhGaussianConfig& c, int N, const float* head, f
 void tanh_gaussian_backward(const TanhGaussianConfig& c, int N, const float* head, const float* eps,
                             const float* da, const float* dlogp, float* dhead) {
   const int A = c.A;
+#pragma omp parallel for schedule(static) if (N >= 256)
   for (int r = 0; r < N; ++r) {
     const float* mu = head + (size_t)r * 2 * A;
     const float* raw = mu + A;

@@ -320,15 +320,20 @@ const UpdateStats& Agent::update(const sac::Batch& b, const float* eps_next, con
   float* wc = w_critic();
   float* wt = w_target();
 
-  // policy noise for both passes, drawn in a fixed order from the update stream
-  if (!eps_next)
-    for (int i = 0; i < N_ * A_; ++i) eps_next_[i] = (float)rng_.normal();
-  else
-    std::memcpy(eps_next_.data(), eps_next, sizeof(float) * N_ * A_);
-  if (!eps_cur)
-    for (int i = 0; i < N_ * A_; ++i) eps_cur_[i] = (float)rng_.normal();
-  else
-    std::memcpy(eps_cur_.data(), eps_cur, sizeof(float) * N_ * A_);
+  // policy noise for both passes (unless given): two streams keyed by two draws of the update
+  // stream, filled side by side (the same numbers on any thread count)
+  const uint64_t noise_key[2] = {rng_.next(), rng_.next()};
+  float* noise[2] = {eps_next_.data(), eps_cur_.data()};
+  const float* given[2] = {eps_next, eps_cur};
+#pragma omp parallel for schedule(static)
+  for (int h = 0; h < 2; ++h) {
+    if (given[h]) {
+      std::memcpy(noise[h], given[h], sizeof(float) * N_ * A_);
+    } else {
+      util::Rng r = util::Rng::stream(noise_key[h], "policy noise");
+      r.normal_fill(noise[h], (size_t)N_ * A_);
+    }
+  }
 
   // inputs and composed weights of every net (the twin critics and their targets side by side)
   auto t0 = Clock::now();

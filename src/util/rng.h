@@ -62,6 +62,17 @@ struct Rng {
     if (u1 < 1e-300) u1 = 1e-300;
     return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
   }
+  // n standard normals, both of each Box-Muller pair (half the work of n normal() calls; a
+  // different sequence)
+  void normal_fill(float* out, size_t n) {
+    for (size_t i = 0; i < n; i += 2) {
+      double u1 = uniform(), u2 = uniform();
+      if (u1 < 1e-300) u1 = 1e-300;
+      const double r = std::sqrt(-2.0 * std::log(u1)), t = 6.283185307179586 * u2;
+      out[i] = (float)(r * std::cos(t));
+      if (i + 1 < n) out[i + 1] = (float)(r * std::sin(t));
+    }
+  }
 };
 
 }  // namespace util
