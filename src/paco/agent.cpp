@@ -41,6 +41,18 @@ std::vector<nn::LayerKind> layer_kinds(const std::string& layout, int L, bool cr
 // two or more (each half runs the nets' inner OpenMP loops, so a critic pass has no barrier with
 // the other's), one after the other otherwise. f(i) touches critic i's state only; the arithmetic
 // is the same either way, so results do not depend on the thread count.
+// every value finite (no NaN, no ±inf): the exponent bits are not all ones
+bool all_finite(const float* p, size_t n) {
+  uint32_t bad = 0;
+#pragma omp simd reduction(| : bad)
+  for (size_t i = 0; i < n; ++i) {
+    uint32_t u;
+    std::memcpy(&u, p + i, sizeof u);
+    bad |= (u & 0x7f800000u) == 0x7f800000u;
+  }
+  return bad == 0;
+}
+
 template <class F>
 void for_both_critics(F&& f) {
   const int nt = omp_get_max_threads();
@@ -258,6 +270,7 @@ float Agent::alpha_of(int t) const {
 }
 
 void Agent::build_actor_input(const float* obs, const int* offset, float* out) const {
+#pragma omp parallel for schedule(static) if (offset[T_] >= 256)
   for (int t = 0; t < T_; ++t)
     for (int r = offset[t]; r < offset[t + 1]; ++r) {
       float* o = out + (size_t)r * actor_in_;
@@ -270,6 +283,7 @@ void Agent::build_actor_input(const float* obs, const int* offset, float* out) c
 void Agent::build_critic_input(const float* obs, const float* a, const int* offset,
                                float* out) const {
   const int oh = critic_onehot_ ? T_ : 0;
+#pragma omp parallel for schedule(static) if (offset[T_] >= 256)
   for (int t = 0; t < T_; ++t)
     for (int r = offset[t]; r < offset[t + 1]; ++r) {
       float* o = out + (size_t)r * critic_in_;
@@ -304,8 +318,13 @@ const UpdateStats& Agent::update(const sac::Batch& b, const float* eps_next, con
         "update: batch is %d tasks x %d rows (obs %d, act %d), the agent needs %d x %d "
         "(obs %d, act %d)",
         b.num_tasks, b.rows_per_task, b.obs_dim, b.act_dim, T_, Bt_, obs_dim_, A_);
-  // a non-finite value in the batch would poison every shared parameter: refuse it
-  for (int r = 0; r < N_; ++r) {
+  // a non-finite value in the batch would poison every shared parameter: refuse it (a branch-free
+  // scan first; the row is looked for only when it fails)
+  const bool batch_finite =
+      all_finite(b.obs.data(), b.obs.size()) && all_finite(b.next_obs.data(), b.next_obs.size()) &&
+      all_finite(b.act.data(), b.act.size()) && all_finite(b.reward.data(), b.reward.size()) &&
+      all_finite(b.terminal.data(), b.terminal.size());
+  for (int r = 0; r < N_ && !batch_finite; ++r) {
     bool ok = std::isfinite(b.reward[r]) && std::isfinite(b.terminal[r]);
     for (int j = 0; j < obs_dim_; ++j)
       ok = ok && std::isfinite(b.obs[(size_t)r * obs_dim_ + j]) &&
