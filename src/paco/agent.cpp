@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -175,8 +176,12 @@ Agent::Agent(const Config& cfg) : cfg_(cfg) {
   K_w_ = (actor_.uses_w() || critic_[0].uses_w()) ? cfg_.K : 0;
   // a paired forward pays when some layer has per-task weights (shared ones are read once anyway)
   critic_pairs_ = false;
-  for (int l = 0; l < L; ++l)
-    critic_pairs_ = critic_pairs_ || critic_[0].layer_shape(l).kind != nn::LayerKind::shared;
+  critic_all_compositional_ = true;
+  for (int l = 0; l < L; ++l) {
+    const nn::LayerKind kind = critic_[0].layer_shape(l).kind;
+    critic_pairs_ = critic_pairs_ || kind != nn::LayerKind::shared;
+    critic_all_compositional_ = critic_all_compositional_ && kind == nn::LayerKind::compositional;
+  }
 
   // initialisers of the reference (paco_reference.md §1.3): actor hidden xavier, heads truncated
   // normal gain 0.3; critic hidden U(+-1/sqrt(in)), output U(+-0.003); biases 0
@@ -478,6 +483,25 @@ const UpdateStats& Agent::update(const sac::Batch& b, const float* eps_next, con
   // each gathered group is padded to whole vectors with zero-dq rows (exact zeros; the input grad
   // runs its GEMM with the rows as the vector dimension), when every padded group still fits
   const int pad = Bt_ % nn::tg_lanes() == 0 ? nn::tg_lanes() : 1;
+  // Both critics' Adam steps and Polyak averages, as chunks shared by the two threads (each takes
+  // the next chunk once its selection is done, so the one with fewer rows does more), when the
+  // backward of the selection reads no critic parameter (every layer compositional: it reads the
+  // composed weights) and each critic has one thread. Elementwise: the same bits in any split.
+  const float tau = (float)cfg_.tau, keep = 1.f - tau;
+  const bool pool_steps = critic_all_compositional_ && omp_get_max_threads() == 2 &&
+                          !omp_in_parallel() && !cfg_.actor_sees_updated_critics;
+  constexpr long kStepChunk = 32768;
+  const long np = (long)critic_[0].num_params();
+  const long chunks_per = (np + kStepChunk - 1) / kStepChunk;
+  std::atomic<long> next_chunk{0};
+  if (pool_steps)
+    for (int i = 0; i < 2; ++i) critic_opt_[i].begin_step();
+  auto step_chunk = [&](int i, long b, long e) {
+    critic_opt_[i].step_range(critic_[i].params(), critic_[i].grads(), (size_t)b, (size_t)(e - b));
+    float* pt = target_[i].params();
+    const float* p = critic_[i].params();
+    for (long j = b; j < e; ++j) pt[j] = keep * pt[j] + tau * p[j];
+  };
   for_both_critics([&](int i) {
     Selection& sel = sel_[i];
     int n = 0;
@@ -512,15 +536,21 @@ const UpdateStats& Agent::update(const sac::Batch& b, const float* eps_next, con
           for (int c = 0; c < A_; ++c)
             da_[(size_t)sel.rows[j] * A_ + c] = sel.dx[(size_t)j * A_ + c];
     }
-    // then, on the same threads, this critic's Adam step (the actor step has read it: single
-    // snapshot) and its target's Polyak average: memory-bound work that fills the time the other
-    // critic's (larger) selection takes
+    // then, on the same threads, the Adam steps (the actor step has read the critics: single
+    // snapshot) and the targets' Polyak averages: memory-bound work that fills the time the
+    // other critic's (larger) selection takes
+    if (pool_steps) {
+      for (long c; (c = next_chunk.fetch_add(1)) < 2 * chunks_per;) {
+        const int j = (int)(c / chunks_per);
+        const long b = c % chunks_per * kStepChunk;
+        step_chunk(j, b, std::min(np, b + kStepChunk));
+      }
+      return;
+    }
     if (!cfg_.actor_sees_updated_critics)
       critic_opt_[i].step(critic_[i].params(), critic_[i].grads());
-    const float tau = (float)cfg_.tau, keep = 1.f - tau;
     float* pt = target_[i].params();
     const float* p = critic_[i].params();
-    const long np = (long)critic_[i].num_params();
 #pragma omp parallel for schedule(static)
     for (long j = 0; j < np; ++j) pt[j] = keep * pt[j] + tau * p[j];
   });
@@ -559,7 +589,6 @@ const UpdateStats& Agent::update(const sac::Batch& b, const float* eps_next, con
 
   // ---- the target w copy if configured (the target critics' Polyak step ran in the actor step)
   t0 = Clock::now();
-  const float tau = (float)cfg_.tau, keep = 1.f - tau;
   if (cfg_.polyak_w)
     for (size_t j = 0; j < w_target_.size(); ++j) w_target_[j] = keep * w_target_[j] + tau * wc[j];
   times_.target = ms_since(t0);

@@ -199,6 +199,7 @@ class Agent {
   util::Rng reset_rng_;  // w-reset draws
   bool actor_composed_ = false;
   bool critic_pairs_ = false;  // the critics run (s, a) and (s, a~pi) as one forward_pair
+  bool critic_all_compositional_ = false;  // the selection's backward reads no critic parameter
   int64_t updates_ = 0;
   UpdateStats stats_;
   PhaseTimes times_;
