@@ -164,13 +164,16 @@ void CompLinear::forward_pair(const int* offset1, const float* X1, float* Y1, co
 
 void CompLinear::backward(const int* offset, const float* X, const float* dY, const float* phi,
                           const float* phib, const float* w, const LayerGrads& g) {
-  const int in = s_.in, out = s_.out, T = s_.T, K = s_.K;
+  const int in = s_.in, out = s_.out, T = s_.T;
   const size_t E = (size_t)in * out;
   const int N = offset[T];
   const bool want_dw = g.dw != nullptr && s_.kind == LayerKind::compositional;
   const bool want_dparams = g.dphi != nullptr;
   PACO_CHECK(!want_dparams || g.dphib != nullptr, "dphi and dphib go together");
   PACO_CHECK(with_grads_ || (!want_dparams && !want_dw), "forward-only layer: no dphi or dw");
+
+  // the weight grads first, while dY (just made by the layer above) is in cache, then dX
+  if (want_dparams || want_dw) weight_grads(offset, X, dY, phi, phib, w, g);
 
   // dX_τ = dY_τ W_τᵀ (masked by the ReLU of X when X is a ReLU output)
   if (g.dX) {
@@ -223,7 +226,15 @@ void CompLinear::backward(const int* offset, const float* X, const float* dY, co
       }
     }
   }
-  if (!want_dparams && !want_dw) return;
+}
+
+void CompLinear::weight_grads(const int* offset, const float* X, const float* dY, const float* phi,
+                              const float* phib, const float* w, const LayerGrads& g) {
+  const int in = s_.in, out = s_.out, T = s_.T, K = s_.K;
+  const size_t E = (size_t)in * out;
+  const int N = offset[T];
+  const bool want_dw = g.dw != nullptr && s_.kind == LayerKind::compositional;
+  const bool want_dparams = g.dphi != nullptr;
 
   if (s_.kind == LayerKind::shared) {
     // dΦ = Xᵀ dY over all rows, in strips of Φ's rows (each element one sum over the rows)

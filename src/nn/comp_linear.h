@@ -92,6 +92,10 @@ class CompLinear {
   double backward_flops(int N, bool dx, bool dparams) const;
 
  private:
+  // backward's dΦ, db and dw (what g asks for)
+  void weight_grads(const int* offset, const float* X, const float* dY, const float* phi,
+                    const float* phib, const float* w, const LayerGrads& g);
+
   CompLinearShape s_;
   bool with_grads_ = true;
   util::FloatBuffer W_;   // (T, in, out) composed weights (compositional only)
