@@ -63,6 +63,10 @@ TEST_CASE("tile GEMM kernels equal their references on every tile and tail shape
                          W.data(), ldb, b.data(), true, ldc);
           tg_linear(M, N, K, X.data(), lda, W.data(), ldb, b.data(), true, P2.data(), ldc);
           CHECK(P1 == P2);
+          // fetching a next call's weights ahead changes nothing
+          tg_linear(M, N, K, X.data(), lda, W.data(), ldb, b.data(), true, P1.data(), ldc,
+                    W.data());
+          CHECK(P1 == P2);
         }
         // input grad with and without the ReLU mask
         for (int mask = 0; mask < 2; ++mask) {

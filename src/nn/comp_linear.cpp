@@ -138,7 +138,7 @@ void CompLinear::forward(const int* offset, const float* X, const float* phi, co
     const int r0 = offset[t], rows = offset[t + 1] - r0;
     if (rows <= 0) continue;
     tg_linear(rows, out, in, X + (size_t)r0 * in, in, task_weight(phi, t), out, task_bias(phib, t),
-              relu, Y + (size_t)r0 * out, out);
+              relu, Y + (size_t)r0 * out, out, t + 1 < s_.T ? task_weight(phi, t + 1) : nullptr);
   }
 }
 
@@ -158,7 +158,7 @@ void CompLinear::forward_pair(const int* offset1, const float* X1, float* Y1, co
     const int b0 = offset2[t], nb = offset2[t + 1] - b0;
     tg_linear_pair(na, X1 + (size_t)a0 * in, Y1 + (size_t)a0 * out, nb, X2 + (size_t)b0 * in,
                    Y2 + (size_t)b0 * out, out, in, in, task_weight(phi, t), out, task_bias(phib, t),
-                   relu, out);
+                   relu, out, t + 1 < s_.T ? task_weight(phi, t + 1) : nullptr);
   }
 }
 

@@ -93,13 +93,13 @@ void panel(int M, int K, const float* A, long ars, long acs, const float* B, lon
 // (the panel of B stays in cache across the row tiles), then one narrower panel for the rest
 template <class Epi, int NVT = kNV>
 inline void tail_panel(int nv, int M, int K, const float* A, long ars, long acs, const float* B,
-                       long brs, int nlast, int j0, const Epi& ep) {
+                       long brs, int nlast, int j0, const Epi& ep, const float* next) {
   if constexpr (NVT >= 1) {
     if (nv == NVT) {
-      panel<NVT, true>(M, K, A, ars, acs, B + j0, brs, nlast, j0, ep, nullptr);
+      panel<NVT, true>(M, K, A, ars, acs, B + j0, brs, nlast, j0, ep, next);
       return;
     }
-    tail_panel<Epi, NVT - 1>(nv, M, K, A, ars, acs, B, brs, nlast, j0, ep);
+    tail_panel<Epi, NVT - 1>(nv, M, K, A, ars, acs, B, brs, nlast, j0, ep, next);
   }
 }
 
@@ -114,8 +114,8 @@ struct Rows {
 // every stretch's C-shaped output (M, N) = Σ_k a(i,k) b(k,j), a panel of B at a time for all of
 // them (the panel stays in cache across all their row tiles)
 template <class Epi>
-void run(int nseg, const Rows<Epi>* seg, int N, int K, long ars, long acs, const float* B,
-         long brs) {
+void run(int nseg, const Rows<Epi>* seg, int N, int K, long ars, long acs, const float* B, long brs,
+         const float* next_after = nullptr) {
   if (N <= 0) return;
   constexpr int NR = kNV * kLanes;
   // a last panel of one vector holds a third of the accumulators: with three-vector panels, the
@@ -123,10 +123,13 @@ void run(int nseg, const Rows<Epi>* seg, int N, int K, long ars, long acs, const
   const int end_full =
       kNV == 3 && N > NR && N % NR != 0 && N % NR <= kLanes ? N / NR * NR - NR : N / NR * NR;
   int j = 0;
+  // each panel fetches the next one into L2 as it goes; the last one fetches next_after
   for (; j < end_full; j += NR)
     for (int q = 0; q < nseg; ++q)
       panel<kNV, false>(seg[q].M, K, seg[q].A, ars, acs, B + j, brs, kLanes, j, seg[q].ep,
-                        q == 0 && j + NR < N ? B + j + NR : nullptr);
+                        q != 0       ? nullptr
+                        : j + NR < N ? B + j + NR
+                                     : next_after);
   if constexpr (kNV == 3)
     if (N - j > NR) {
       for (int q = 0; q < nseg; ++q)
@@ -137,7 +140,8 @@ void run(int nseg, const Rows<Epi>* seg, int N, int K, long ars, long acs, const
   if (j < N) {
     const int r = N - j, nv = (r + kLanes - 1) / kLanes;
     for (int q = 0; q < nseg; ++q)
-      tail_panel(nv, seg[q].M, K, seg[q].A, ars, acs, B, brs, r - (nv - 1) * kLanes, j, seg[q].ep);
+      tail_panel(nv, seg[q].M, K, seg[q].A, ars, acs, B, brs, r - (nv - 1) * kLanes, j, seg[q].ep,
+                 q == 0 ? next_after : nullptr);
   }
 }
 
@@ -200,15 +204,18 @@ struct AtBEpi {
 const char* tile_gemm_isa() { return simd::kIsa; }
 
 void tg_linear(int M, int N, int K, const float* X, int ldx, const float* W, int ldw,
-               const float* b, bool relu, float* Y, int ldy) {
-  run(M, N, K, X, ldx, 1, W, ldw, LinearEpi{b, relu, Y, ldy});
+               const float* b, bool relu, float* Y, int ldy, const float* prefetch) {
+  if (M <= 0) return;
+  const Rows<LinearEpi> one{M, X, LinearEpi{b, relu, Y, ldy}};
+  run(1, &one, N, K, ldx, 1, W, ldw, prefetch);
 }
 
 void tg_linear_pair(int M1, const float* X1, float* Y1, int M2, const float* X2, float* Y2, int N,
-                    int K, int ldx, const float* W, int ldw, const float* b, bool relu, int ldy) {
+                    int K, int ldx, const float* W, int ldw, const float* b, bool relu, int ldy,
+                    const float* prefetch) {
   const Rows<LinearEpi> seg[2] = {{M1, X1, LinearEpi{b, relu, Y1, ldy}},
                                   {M2, X2, LinearEpi{b, relu, Y2, ldy}}};
-  run(2, seg, N, K, ldx, 1, W, ldw);
+  run(2, seg, N, K, ldx, 1, W, ldw, prefetch);
 }
 
 void tg_input_grad(int M, int N, int K, const float* dY, int lddy, const float* Wt, int ldwt,

@@ -15,14 +15,17 @@ namespace nn {
 // instruction set the kernels were built for ("avx512", "avx2", "generic")
 const char* tile_gemm_isa();
 
-// Y (M, N) = X (M, K) · W (K, N) + b (N), then ReLU if relu; b may be null (no bias)
+// Y (M, N) = X (M, K) · W (K, N) + b (N), then ReLU if relu; b may be null (no bias). prefetch
+// (nullable): the next call's W (same K rows and ldw), whose first panel is fetched into L2 while
+// this call's last panel runs
 void tg_linear(int M, int N, int K, const float* X, int ldx, const float* W, int ldw,
-               const float* b, bool relu, float* Y, int ldy);
+               const float* b, bool relu, float* Y, int ldy, const float* prefetch = nullptr);
 
 // the same for two row blocks on one W: Y1 (M1, N) from X1 (M1, K) and Y2 (M2, N) from X2, a
 // panel of W at a time for both (W is read from memory once); ldx and ldy shared
 void tg_linear_pair(int M1, const float* X1, float* Y1, int M2, const float* X2, float* Y2, int N,
-                    int K, int ldx, const float* W, int ldw, const float* b, bool relu, int ldy);
+                    int K, int ldx, const float* W, int ldw, const float* b, bool relu, int ldy,
+                    const float* prefetch = nullptr);
 
 // dX (M, N) = dY (M, K) · Wt (K, N), then zeroed where Xm (M, N) ≤ 0 when Xm is given (the ReLU
 // mask of the layer input); Wt is the transposed weight (out, in), offset to the first column
