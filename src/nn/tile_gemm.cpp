@@ -501,36 +501,19 @@ inline void transpose16(__m512 r[16]) {
 }  // namespace
 #endif
 
-void transpose(int rows, int cols, const float* src, int lds, float* dst, int ldd) {
-#if defined(__AVX512F__)
-  // full 16 × 16 blocks in registers, the ragged edges by the loop below
-  const int r16 = rows / 16 * 16, c16 = cols / 16 * 16;
-  for (int r0 = 0; r0 < r16; r0 += 16)
-    for (int c0 = 0; c0 < c16; c0 += 16) {
-      __m512 b[16];
-      for (int i = 0; i < 16; ++i) b[i] = _mm512_loadu_ps(src + (long)(r0 + i) * lds + c0);
-      transpose16(b);
-      for (int i = 0; i < 16; ++i) _mm512_storeu_ps(dst + (long)(c0 + i) * ldd + r0, b[i]);
-    }
-  for (int r = 0; r < rows; ++r)
-    for (int c = r < r16 ? c16 : 0; c < cols; ++c) dst[(long)c * ldd + r] = src[(long)r * lds + c];
-  return;
-#endif
-  // 16 × 16 blocks: both the rows read and the rows written stay in L1 within a block
-  constexpr int B = 16;
-  for (int r0 = 0; r0 < rows; r0 += B)
-    for (int c0 = 0; c0 < cols; c0 += B) {
-      const int r1 = std::min(rows, r0 + B), c1 = std::min(cols, c0 + B);
-      for (int c = c0; c < c1; ++c)
-        for (int r = r0; r < r1; ++r) dst[(long)c * ldd + r] = src[(long)r * lds + c];
-    }
-}
+namespace {
 
-void transpose_masked(int rows, int cols, const float* src, int lds, const float* Xm, int ldm,
+// dst (cols, rows) = srcᵀ, with MASK zeroed where Xm (cols, rows) ≤ 0
+template <bool MASK>
+void transpose_blocks(int rows, int cols, const float* src, int lds, const float* Xm, int ldm,
                       float* dst, int ldd) {
-  if (!Xm) return transpose(rows, cols, src, lds, dst, ldd);
+  // the value of dst(c, r): src(r, c), or 0 where the mask is not positive
+  auto kept = [&](int r, int c) {
+    const float x = src[(long)r * lds + c];
+    return MASK && !(Xm[(long)c * ldm + r] > 0.f) ? 0.f : x;
+  };
 #if defined(__AVX512F__)
-  // full 16 × 16 blocks in registers, masked on the way out; the ragged edges by the loop below
+  // full 16 × 16 blocks in registers (masked on the way out), the ragged edges by the loop below
   const int r16 = rows / 16 * 16, c16 = cols / 16 * 16;
   for (int r0 = 0; r0 < r16; r0 += 16)
     for (int c0 = 0; c0 < c16; c0 += 16) {
@@ -538,19 +521,38 @@ void transpose_masked(int rows, int cols, const float* src, int lds, const float
       for (int i = 0; i < 16; ++i) b[i] = _mm512_loadu_ps(src + (long)(r0 + i) * lds + c0);
       transpose16(b);
       for (int i = 0; i < 16; ++i) {
-        const V m = simd::load(Xm + (long)(c0 + i) * ldm + r0);
-        simd::store(dst + (long)(c0 + i) * ldd + r0, simd::keep_where_positive(V{b[i]}, m));
+        V v{b[i]};
+        if constexpr (MASK)
+          v = simd::keep_where_positive(v, simd::load(Xm + (long)(c0 + i) * ldm + r0));
+        simd::store(dst + (long)(c0 + i) * ldd + r0, v);
       }
     }
   for (int r = 0; r < rows; ++r)
-    for (int c = r < r16 ? c16 : 0; c < cols; ++c)
-      dst[(long)c * ldd + r] = Xm[(long)c * ldm + r] > 0.f ? src[(long)r * lds + c] : 0.f;
-  return;
+    for (int c = r < r16 ? c16 : 0; c < cols; ++c) dst[(long)c * ldd + r] = kept(r, c);
+#else
+  // 16 × 16 blocks: both the rows read and the rows written stay in L1 within a block
+  constexpr int B = 16;
+  for (int r0 = 0; r0 < rows; r0 += B)
+    for (int c0 = 0; c0 < cols; c0 += B) {
+      const int r1 = std::min(rows, r0 + B), c1 = std::min(cols, c0 + B);
+      for (int c = c0; c < c1; ++c)
+        for (int r = r0; r < r1; ++r) dst[(long)c * ldd + r] = kept(r, c);
+    }
 #endif
-  transpose(rows, cols, src, lds, dst, ldd);
-  for (int c = 0; c < cols; ++c)
-    for (int r = 0; r < rows; ++r)
-      if (!(Xm[(long)c * ldm + r] > 0.f)) dst[(long)c * ldd + r] = 0.f;
+}
+
+}  // namespace
+
+void transpose(int rows, int cols, const float* src, int lds, float* dst, int ldd) {
+  transpose_blocks<false>(rows, cols, src, lds, nullptr, 0, dst, ldd);
+}
+
+void transpose_masked(int rows, int cols, const float* src, int lds, const float* Xm, int ldm,
+                      float* dst, int ldd) {
+  if (Xm)
+    transpose_blocks<true>(rows, cols, src, lds, Xm, ldm, dst, ldd);
+  else
+    transpose_blocks<false>(rows, cols, src, lds, nullptr, 0, dst, ldd);
 }
 
 void compose_rows(int in, int out, int K, int T, const float* phi, const float* w, float* W,
