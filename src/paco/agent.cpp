@@ -38,10 +38,6 @@ std::vector<nn::LayerKind> layer_kinds(const std::string& layout, int L, bool cr
   return k;
 }
 
-// f(0) and f(1) for the twin critics: concurrently on two halves of the threads when there are
-// two or more (each half runs the nets' inner OpenMP loops, so a critic pass has no barrier with
-// the other's), one after the other otherwise. f(i) touches critic i's state only; the arithmetic
-// is the same either way, so results do not depend on the thread count.
 // every value finite (no NaN, no ±inf): the exponent bits are not all ones
 bool all_finite(const float* p, size_t n) {
   uint32_t bad = 0;
@@ -54,6 +50,11 @@ bool all_finite(const float* p, size_t n) {
   return bad == 0;
 }
 
+// f(0) and f(1) for the twin critics: concurrently on two halves of the threads when there are
+// two or more (each half runs the nets' inner OpenMP loops, so a critic pass has no barrier with
+// the other's), one after the other otherwise. f(i) touches critic i's state only (except the
+// actor step's shared chunks of Adam/Polyak work, see update()); the arithmetic is the same
+// either way, so results do not depend on the thread count.
 template <class F>
 void for_both_critics(F&& f) {
   const int nt = omp_get_max_threads();
@@ -375,8 +376,8 @@ const UpdateStats& Agent::update(const sac::Batch& b, const float* eps_next, con
 
   // ---- critic step
   t0 = Clock::now();
-  // the actor on s' (the TD target's a') and then on s (the actor step's a; its activations stay
-  // for the actor's backward). Neither depends on the critic step.
+  // the actor on s (the actor step's a; its activations stay for the actor's backward) and on s'
+  // (the TD target's a') in one pass. Neither depends on the critic step.
   actor_.forward_pair(off, x_obs_.data(), off, x_next_.data());
   nn::tanh_gaussian_sample(head_cfg_, N_, actor_.output2(), eps_next_.data(), a_next_.data(),
                            logp_next_.data());
