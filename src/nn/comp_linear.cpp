@@ -237,12 +237,15 @@ void CompLinear::weight_grads(const int* offset, const float* X, const float* dY
   const bool want_dparams = g.dphi != nullptr;
 
   if (s_.kind == LayerKind::shared) {
-    // dΦ = Xᵀ dY over all rows, in strips of Φ's rows (each element one sum over the rows)
-    constexpr int kStrip = 16;
+    // dΦ = Xᵀ dY over all rows (each element one sum over the rows), a block of kBlockRows rows ×
+    // one tile panel at a time: the panel of dY stays in L2 across the block's row tiles
+    const int nb_i = blocks_i(), nb_j = blocks_j(), cols = tg_tile_cols();
 #pragma omp parallel for schedule(static)
-    for (int i0 = 0; i0 < in; i0 += kStrip)
-      tg_at_b(std::min(kStrip, in - i0), out, N, X + i0, in, dY, out, g.accumulate,
-              g.dphi + (size_t)i0 * out, out);
+    for (int b = 0; b < nb_i * nb_j; ++b) {
+      const int i0 = b / nb_j * kBlockRows, j0 = b % nb_j * cols;
+      tg_at_b(std::min(kBlockRows, in - i0), std::min(cols, out - j0), N, X + i0, in, dY + j0, out,
+              g.accumulate, g.dphi + (size_t)i0 * out + j0, out);
+    }
     col_sums(dY, N, out, g.dphib, g.accumulate);
     return;
   }
