@@ -15,7 +15,6 @@
 // accumulated by flag; dw is always accumulated (one w is shared by several nets: zero it once).
 #pragma once
 #include <cstddef>
-#include <vector>
 
 #include "util/aligned.h"
 
