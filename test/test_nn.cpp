@@ -120,74 +120,84 @@ TEST_CASE("comp layer: optimised forward/backward equal the reference (all kinds
   gemm_setup();
   util::Rng r = util::Rng::stream(2, "test_layer_ref");
   const int T = (int)kOffsets.size() - 1, N = kOffsets.back();
-  for (LayerKind kind : {LayerKind::compositional, LayerKind::shared, LayerKind::per_task})
-    for (int acc = 0; acc < 2; ++acc) {
-      CAPTURE((int)kind);
-      CAPTURE(acc);
-      CompLinearShape s{9, 6,
-                        kind == LayerKind::shared     ? 1
-                        : kind == LayerKind::per_task ? T
-                                                      : 3,
-                        T, kind};
-      CompLinear layer(s, true, N);
-      auto phi = randn(r, s.weight_size()), phib = randn(r, s.bias_size()),
-           w = randn(r, (size_t)T * 3);
-      auto X = randn(r, (size_t)N * s.in), dY = randn(r, (size_t)N * s.out);
-      for (size_t i = 0; i < X.size(); i += 3) X[i] = -std::fabs(X[i]);  // some ReLU-masked inputs
-      for (int relu = 0; relu < 2; ++relu) {
-        std::vector<float> Y1((size_t)N * s.out), Y2(Y1.size());
-        layer.compose(phi.data(), phib.data(), w.data());
-        layer.forward(kOffsets.data(), X.data(), phi.data(), phib.data(), Y1.data(), relu);
-        comp_forward_ref(s, kOffsets.data(), X.data(), phi.data(), phib.data(), w.data(), Y2.data(),
-                         relu);
-        CHECK(max_rel(Y1.data(), Y2.data(), Y1.size()) < 1e-5);
+  // a narrow layer (dX from W_τᵀ), a wide one (dX through the transposes) and a one-column head
+  // (row-dot forward, transposed weight grad)
+  const int shapes[3][2] = {{9, 6}, {9, 20}, {37, 1}};
+  for (const auto& io : shapes)
+    for (LayerKind kind : {LayerKind::compositional, LayerKind::shared, LayerKind::per_task})
+      for (int acc = 0; acc < 2; ++acc) {
+        CAPTURE(io[0]);
+        CAPTURE(io[1]);
+        CAPTURE((int)kind);
+        CAPTURE(acc);
+        CompLinearShape s{io[0], io[1],
+                          kind == LayerKind::shared     ? 1
+                          : kind == LayerKind::per_task ? T
+                                                        : 3,
+                          T, kind};
+        CompLinear layer(s, true, N);
+        auto phi = randn(r, s.weight_size()), phib = randn(r, s.bias_size()),
+             w = randn(r, (size_t)T * 3);
+        auto X = randn(r, (size_t)N * s.in), dY = randn(r, (size_t)N * s.out);
+        for (size_t i = 0; i < X.size(); i += 3)
+          X[i] = -std::fabs(X[i]);  // some ReLU-masked inputs
+        for (int relu = 0; relu < 2; ++relu) {
+          std::vector<float> Y1((size_t)N * s.out), Y2(Y1.size());
+          layer.compose(phi.data(), phib.data(), w.data());
+          layer.forward(kOffsets.data(), X.data(), phi.data(), phib.data(), Y1.data(), relu);
+          comp_forward_ref(s, kOffsets.data(), X.data(), phi.data(), phib.data(), w.data(),
+                           Y2.data(), relu);
+          CHECK(max_rel(Y1.data(), Y2.data(), Y1.size()) < 1e-5);
+        }
+        // backward: start grads from a nonzero value to check overwrite vs accumulate
+        std::vector<float> dX1(X.size()), dX2(X.size());
+        auto dphi1 = randn(r, s.weight_size()), dphib1 = randn(r, s.bias_size()),
+             dw1 = randn(r, w.size());
+        auto dphi2 = dphi1, dphib2 = dphib1, dw2 = dw1;
+        LayerGrads g1{dX1.data(), true, dphi1.data(), dphib1.data(), acc == 1, dw1.data()};
+        LayerGrads g2{dX2.data(), true, dphi2.data(), dphib2.data(), acc == 1, dw2.data()};
+        layer.backward(kOffsets.data(), X.data(), dY.data(), phi.data(), phib.data(), w.data(), g1);
+        comp_backward_ref(s, kOffsets.data(), X.data(), dY.data(), phi.data(), phib.data(),
+                          w.data(), g2);
+        CHECK(max_rel(dX1.data(), dX2.data(), dX1.size()) < 1e-5);
+        CHECK(max_rel(dphi1.data(), dphi2.data(), dphi1.size()) < 1e-5);
+        CHECK(max_rel(dphib1.data(), dphib2.data(), dphib1.size()) < 1e-5);
+        CHECK(max_rel(dw1.data(), dw2.data(), dw1.size()) < 1e-5);
+        // dw alone (no dX, no dΦ), and dΦ alone
+        auto dw3 = dw1, dw4 = dw1;
+        layer.backward(kOffsets.data(), X.data(), dY.data(), phi.data(), phib.data(), w.data(),
+                       LayerGrads{nullptr, false, nullptr, nullptr, false, dw3.data()});
+        comp_backward_ref(s, kOffsets.data(), X.data(), dY.data(), phi.data(), phib.data(),
+                          w.data(),
+                          LayerGrads{nullptr, false, nullptr, nullptr, false, dw4.data()});
+        CHECK(max_rel(dw3.data(), dw4.data(), dw3.size()) < 1e-5);
+        auto dphi3 = dphi1, dphib3 = dphib1;
+        layer.backward(kOffsets.data(), X.data(), dY.data(), phi.data(), phib.data(), w.data(),
+                       LayerGrads{nullptr, false, dphi3.data(), dphib3.data(), true, nullptr});
+        comp_backward_ref(s, kOffsets.data(), X.data(), dY.data(), phi.data(), phib.data(),
+                          w.data(),
+                          LayerGrads{nullptr, false, dphi1.data(), dphib1.data(), true, nullptr});
+        CHECK(max_rel(dphi3.data(), dphi1.data(), dphi1.size()) < 1e-5);
+        CHECK(max_rel(dphib3.data(), dphib1.data(), dphib1.size()) < 1e-5);
+        // only the last 2 input columns of dX: the same numbers as the full dX (relu=false)
+        std::vector<float> dXc((size_t)N * 2), dXf(X.size());
+        LayerGrads gc;
+        gc.dX = dXc.data();
+        gc.dx_col0 = s.in - 2;
+        layer.backward(kOffsets.data(), X.data(), dY.data(), phi.data(), phib.data(), w.data(), gc);
+        LayerGrads gf;
+        gf.dX = dXf.data();
+        layer.backward(kOffsets.data(), X.data(), dY.data(), phi.data(), phib.data(), w.data(), gf);
+        for (int rr = 0; rr < N; ++rr)
+          for (int j = 0; j < 2; ++j)
+            CHECK(dXc[(size_t)rr * 2 + j] ==
+                  doctest::Approx(dXf[(size_t)rr * s.in + s.in - 2 + j]));
+        std::vector<float> dXr((size_t)N * 2);
+        gc.dX = dXr.data();
+        comp_backward_ref(s, kOffsets.data(), X.data(), dY.data(), phi.data(), phib.data(),
+                          w.data(), gc);
+        CHECK(max_rel(dXc.data(), dXr.data(), dXc.size()) < 1e-5);
       }
-      // backward: start grads from a nonzero value to check overwrite vs accumulate
-      std::vector<float> dX1(X.size()), dX2(X.size());
-      auto dphi1 = randn(r, s.weight_size()), dphib1 = randn(r, s.bias_size()),
-           dw1 = randn(r, w.size());
-      auto dphi2 = dphi1, dphib2 = dphib1, dw2 = dw1;
-      LayerGrads g1{dX1.data(), true, dphi1.data(), dphib1.data(), acc == 1, dw1.data()};
-      LayerGrads g2{dX2.data(), true, dphi2.data(), dphib2.data(), acc == 1, dw2.data()};
-      layer.backward(kOffsets.data(), X.data(), dY.data(), phi.data(), phib.data(), w.data(), g1);
-      comp_backward_ref(s, kOffsets.data(), X.data(), dY.data(), phi.data(), phib.data(), w.data(),
-                        g2);
-      CHECK(max_rel(dX1.data(), dX2.data(), dX1.size()) < 1e-5);
-      CHECK(max_rel(dphi1.data(), dphi2.data(), dphi1.size()) < 1e-5);
-      CHECK(max_rel(dphib1.data(), dphib2.data(), dphib1.size()) < 1e-5);
-      CHECK(max_rel(dw1.data(), dw2.data(), dw1.size()) < 1e-5);
-      // dw alone (no dX, no dΦ), and dΦ alone
-      auto dw3 = dw1, dw4 = dw1;
-      layer.backward(kOffsets.data(), X.data(), dY.data(), phi.data(), phib.data(), w.data(),
-                     LayerGrads{nullptr, false, nullptr, nullptr, false, dw3.data()});
-      comp_backward_ref(s, kOffsets.data(), X.data(), dY.data(), phi.data(), phib.data(), w.data(),
-                        LayerGrads{nullptr, false, nullptr, nullptr, false, dw4.data()});
-      CHECK(max_rel(dw3.data(), dw4.data(), dw3.size()) < 1e-5);
-      auto dphi3 = dphi1, dphib3 = dphib1;
-      layer.backward(kOffsets.data(), X.data(), dY.data(), phi.data(), phib.data(), w.data(),
-                     LayerGrads{nullptr, false, dphi3.data(), dphib3.data(), true, nullptr});
-      comp_backward_ref(s, kOffsets.data(), X.data(), dY.data(), phi.data(), phib.data(), w.data(),
-                        LayerGrads{nullptr, false, dphi1.data(), dphib1.data(), true, nullptr});
-      CHECK(max_rel(dphi3.data(), dphi1.data(), dphi1.size()) < 1e-5);
-      CHECK(max_rel(dphib3.data(), dphib1.data(), dphib1.size()) < 1e-5);
-      // only the last 2 input columns of dX: the same numbers as the full dX (relu=false)
-      std::vector<float> dXc((size_t)N * 2), dXf(X.size());
-      LayerGrads gc;
-      gc.dX = dXc.data();
-      gc.dx_col0 = s.in - 2;
-      layer.backward(kOffsets.data(), X.data(), dY.data(), phi.data(), phib.data(), w.data(), gc);
-      LayerGrads gf;
-      gf.dX = dXf.data();
-      layer.backward(kOffsets.data(), X.data(), dY.data(), phi.data(), phib.data(), w.data(), gf);
-      for (int rr = 0; rr < N; ++rr)
-        for (int j = 0; j < 2; ++j)
-          CHECK(dXc[(size_t)rr * 2 + j] == doctest::Approx(dXf[(size_t)rr * s.in + s.in - 2 + j]));
-      std::vector<float> dXr((size_t)N * 2);
-      gc.dX = dXr.data();
-      comp_backward_ref(s, kOffsets.data(), X.data(), dY.data(), phi.data(), phib.data(), w.data(),
-                        gc);
-      CHECK(max_rel(dXc.data(), dXr.data(), dXc.size()) < 1e-5);
-    }
 }
 
 TEST_CASE("comp layer: finite differences of dX, dPhi, db, dw") {
@@ -771,10 +781,11 @@ TEST_CASE("bad shapes are rejected with util::Error") {
   // a compositional layer's dX needs the rows it was built for
   {
     const int T = (int)kOffsets.size() - 1, N = kOffsets.back();
-    CompLinearShape s{4, 3, 2, T, LayerKind::compositional};
+    // (wide enough to take the transposed route; a narrow layer needs no row workspace)
+    CompLinearShape s{4, 17, 2, T, LayerKind::compositional};
     CompLinear layer(s, true, N - 1);
     std::vector<float> phi(s.weight_size(), 0.1f), phib(s.bias_size(), 0.f), w((size_t)T * 2, 1.f);
-    std::vector<float> X((size_t)N * 4, 1.f), dY((size_t)N * 3, 1.f), dX((size_t)N * 4);
+    std::vector<float> X((size_t)N * 4, 1.f), dY((size_t)N * 17, 1.f), dX((size_t)N * 4);
     layer.compose(phi.data(), phib.data(), w.data());
     LayerGrads g;
     g.dX = dX.data();

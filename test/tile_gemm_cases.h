@@ -86,6 +86,37 @@ TEST_CASE("tile GEMM kernels equal their references on every tile and tail shape
         for (int i = 0; i < M; ++i)
           for (int j = N; j < ldc; ++j) REQUIRE(Y1[(size_t)i * ldc + j] == 7.f);
       }
+  // one contiguous output column (a value head): the row-dot forward and the transposed weight
+  // grad, against the same references
+  for (int M : {1, 7, 8, 9, 17, 130})
+    for (int K : {0, 1, 15, 16, 17, 400}) {
+      CAPTURE(M);
+      CAPTURE(K);
+      const int ldx = K + 1, ldt = M + 3, ldy = 2;
+      auto X = randn(r, (size_t)M * ldx), w = randn(r, (size_t)std::max(K, 1)), b = randn(r, 1),
+           At = randn(r, (size_t)std::max(K, 1) * ldt), B = randn(r, (size_t)std::max(K, 1) * 2);
+      for (int relu = 0; relu < 2; ++relu) {
+        std::vector<float> Y1((size_t)M * ldy, 7.f), Y2 = Y1, P = Y1;
+        tg_linear(M, 1, K, X.data(), ldx, w.data(), 1, relu ? b.data() : nullptr, relu, Y1.data(),
+                  ldy);
+        tg_linear_ref(M, 1, K, X.data(), ldx, w.data(), 1, relu ? b.data() : nullptr, relu,
+                      Y2.data(), ldy);
+        CHECK(max_rel(Y1.data(), Y2.data(), Y1.size()) < 1e-5);
+        for (int i = 0; i < M; ++i) REQUIRE(Y1[(size_t)i * ldy + 1] == 7.f);
+        if (M > 1) {
+          tg_linear_pair(1, X.data(), P.data(), M - 1, X.data() + ldx, P.data() + ldy, 1, K, ldx,
+                         w.data(), 1, relu ? b.data() : nullptr, relu, ldy);
+          CHECK(P == Y1);
+        }
+      }
+      // C (M, 1) = Aᵀ B with B's column strided, C contiguous: overwritten, then accumulated
+      std::vector<float> C1(M, 0.5f), C2 = C1;
+      for (int acc = 0; acc < 2; ++acc) {
+        tg_at_b(M, 1, K, At.data(), ldt, B.data(), 2, acc, C1.data(), 1);
+        tg_at_b_ref(M, 1, K, At.data(), ldt, B.data(), 2, acc, C2.data(), 1);
+        CHECK(max_rel(C1.data(), C2.data(), C1.size()) < 1e-5);
+      }
+    }
   // ReLU keeps a NaN (a diverged layer must stay visible), the mask zeroes it
   std::vector<float> x = {NAN, 1.f}, w = {1.f}, y(2);
   tg_linear(2, 1, 1, x.data(), 1, w.data(), 1, nullptr, true, y.data(), 1);
@@ -167,9 +198,10 @@ TEST_CASE(
   };
   // register-tile multiples and ragged edges; K through every compiled set count and the plain
   // path (9); T = 20 needs two buffer fills
-  for (Case c : {Case{16, 48, 5, 3}, Case{17, 49, 5, 4}, Case{9, 1, 1, 3}, Case{40, 100, 2, 20},
-                 Case{23, 33, 3, 5}, Case{8, 16, 4, 2}, Case{13, 20, 6, 3}, Case{12, 57, 7, 2},
-                 Case{21, 96, 8, 3}, Case{10, 30, 9, 4}})
+  // (N = 1 runs transposed: M = 130 gives several one-row tiles and a tail in each block)
+  for (Case c : {Case{16, 48, 5, 3}, Case{17, 49, 5, 4}, Case{9, 1, 1, 3}, Case{130, 1, 5, 4},
+                 Case{40, 1, 9, 20}, Case{40, 100, 2, 20}, Case{23, 33, 3, 5}, Case{8, 16, 4, 2},
+                 Case{13, 20, 6, 3}, Case{12, 57, 7, 2}, Case{21, 96, 8, 3}, Case{10, 30, 9, 4}})
     for (int acc = 0; acc < 2; ++acc) {
       CAPTURE(c.M);
       CAPTURE(c.N);

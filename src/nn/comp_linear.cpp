@@ -64,8 +64,12 @@ CompLinear::CompLinear(const CompLinearShape& shape, bool with_grads, int max_ro
     const int sets = s_.kind == LayerKind::shared ? 1 : s_.T;
     Wt_.assign((size_t)sets * s_.in * s_.out, 0.f);
   }
-  if (with_grads_ && s_.kind == LayerKind::compositional)
-    dx_work_.assign((size_t)max_rows_ * (s_.in + s_.out), 0.f);
+  if (with_grads_ && s_.kind == LayerKind::compositional) {
+    if (direct_dx())
+      Wt_.assign((size_t)s_.T * s_.in * s_.out, 0.f);
+    else
+      dx_work_.assign((size_t)max_rows_ * (s_.in + s_.out), 0.f);
+  }
   if (s_.kind == LayerKind::compositional && with_grads_) {
     db_.assign((size_t)s_.T * s_.out, 0.f);
     dw_vec_.assign((size_t)blocks_i() * blocks_j() * s_.T * s_.K * tg_lanes(), 0.f);
@@ -182,7 +186,20 @@ void CompLinear::backward(const int* offset, const float* X, const float* dY, co
     PACO_CHECK(with_grads_, "forward-only layer: no dX");
     const int c0 = g.dx_col0, nx = in - c0;  // dX columns computed
     const bool shared = s_.kind == LayerKind::shared;
-    if (s_.kind == LayerKind::compositional) {
+    if (s_.kind == LayerKind::compositional && direct_dx()) {
+      // a narrow layer (a head): W_τᵀ (out, in) is small, so transpose it and run dY_τ W_τᵀ
+      // directly (the same sums in the same order as the transposed route below)
+#pragma omp parallel for schedule(static)
+      for (int t = 0; t < T; ++t) {
+        const int r0 = offset[t], rows = offset[t + 1] - r0;
+        if (rows <= 0) continue;
+        float* wt = Wt_.data() + t * E;
+        transpose(in, out, W_.data() + t * E, out, wt, in);
+        tg_input_grad(rows, nx, out, dY + (size_t)r0 * out, out, wt + c0, in,
+                      g.dx_relu_mask ? X + (size_t)r0 * in : nullptr, in, g.dX + (size_t)r0 * nx,
+                      nx);
+      }
+    } else if (s_.kind == LayerKind::compositional) {
       // dX_τᵀ = W_τ dY_τᵀ on the composed W_τ (in, out) as it is: transpose dY_τ, one GEMM,
       // transpose back (with the ReLU mask). The same sums as dY_τ W_τᵀ, in the same order.
       if (N > max_rows_)

@@ -97,12 +97,19 @@ class CompLinear {
 
   CompLinearShape s_;
   bool with_grads_ = true;
-  util::FloatBuffer W_;   // (T, in, out) composed weights (compositional only)
-  util::FloatBuffer b_;   // (T, out) composed biases (compositional only)
-  util::FloatBuffer Wt_;  // (T or 1, out, in) transposed Φ for dX (shared and per_task, with grads)
+  util::FloatBuffer W_;  // (T, in, out) composed weights (compositional only)
+  util::FloatBuffer b_;  // (T, out) composed biases (compositional only)
+  // (T or 1, out, in) transposed weights for dX: Φ (shared and per_task) or W_τ (compositional
+  // with direct_dx()), with grads
+  util::FloatBuffer Wt_;
   int max_rows_ = 0;
-  util::FloatBuffer dx_work_;  // (max_rows, out + in) compositional dX: dYᵀ and dXᵀ per task
-  util::FloatBuffer db_;       // (T, out) per-task bias grads (compositional only)
+  // (max_rows, out + in) compositional dX of a wide layer: dYᵀ and dXᵀ per task
+  util::FloatBuffer dx_work_;
+  // a compositional layer this narrow (a head) gets dX from W_τᵀ: transposing W_τ (in·out) costs
+  // less than transposing dY and dXᵀ (rows·(in + out))
+  static constexpr int kDirectDxOut = 16;
+  bool direct_dx() const { return s_.out <= kDirectDxOut; }
+  util::FloatBuffer db_;  // (T, out) per-task bias grads (compositional only)
   util::FloatBuffer dw_vec_;  // (blocks, T, K, lanes) per-block ⟨Φ_k, dW_τ⟩ lanes, fixed-order sum
   // the fixed grid of weight blocks of the fused weight grad: kBlockRows rows × one tile panel
   static constexpr int kBlockRows = 80;

@@ -35,7 +35,15 @@ inline V keep_where_positive(V a, V m) {
   return {_mm512_maskz_mov_ps(_mm512_cmp_ps_mask(m.v, _mm512_setzero_ps(), _CMP_GT_OQ), a.v)};
 }
 // horizontal sum in a fixed order (lanes pairwise, halves first)
-inline float hsum(V a) { return _mm512_reduce_add_ps(a.v); }
+// (zero-masked shuffles: the plain ones and _mm512_reduce_add_ps trip GCC 12's -Wuninitialized)
+inline float hsum(V a) {
+  const __mmask16 all = 0xffff;
+  __m512 s = _mm512_add_ps(a.v, _mm512_maskz_shuffle_f32x4(all, a.v, a.v, 0x4e));  // halves
+  s = _mm512_add_ps(s, _mm512_maskz_shuffle_f32x4(all, s, s, 0xb1));  // 128-bit quarters
+  s = _mm512_add_ps(s, _mm512_maskz_permute_ps(all, s, 0x4e));        // pairs
+  s = _mm512_add_ps(s, _mm512_maskz_permute_ps(all, s, 0xb1));        // neighbours
+  return _mm512_cvtss_f32(s);
+}
 
 #elif defined(__AVX2__) && defined(__FMA__)
 constexpr int kLanes = 8;

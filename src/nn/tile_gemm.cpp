@@ -199,6 +199,34 @@ struct AtBEpi {
   void store(int i, int j, int n, V c) const { store_part(C + i * ldc + j, c, n); }
 };
 
+// R rows of Y (M, 1) = X w + b: one dot product per row, a vector of k at a time (R independent
+// sums), its lanes added at the end
+template <int R>
+inline void row_dots(int K, const float* X, long ldx, const float* w, float b, bool relu, float* Y,
+                     long ldy) {
+  V acc[R];
+#pragma GCC unroll 8
+  for (int r = 0; r < R; ++r) acc[r] = simd::zero();
+  int k = 0;
+  for (; k + kLanes <= K; k += kLanes) {
+    const V wv = simd::load(w + k);
+#pragma GCC unroll 8
+    for (int r = 0; r < R; ++r) acc[r] = simd::fmadd(simd::load(X + r * ldx + k), wv, acc[r]);
+  }
+  if (k < K) {
+    const int n = K - k;
+    const V wv = simd::load_n(w + k, n);
+#pragma GCC unroll 8
+    for (int r = 0; r < R; ++r) acc[r] = simd::fmadd(simd::load_n(X + r * ldx + k, n), wv, acc[r]);
+  }
+  // y < 0 is false for a NaN: ReLU keeps it, as the tile epilogue does
+#pragma GCC unroll 8
+  for (int r = 0; r < R; ++r) {
+    const float y = b + simd::hsum(acc[r]);
+    Y[r * ldy] = relu && y < 0.f ? 0.f : y;
+  }
+}
+
 }  // namespace
 
 const char* tile_gemm_isa() { return simd::kIsa; }
@@ -206,6 +234,16 @@ const char* tile_gemm_isa() { return simd::kIsa; }
 void tg_linear(int M, int N, int K, const float* X, int ldx, const float* W, int ldw,
                const float* b, bool relu, float* Y, int ldy, const float* prefetch) {
   if (M <= 0) return;
+  // one output column held contiguously (a value head): dot products along k fill the lanes,
+  // where a register tile would use one lane of each vector
+  if (N == 1 && ldw == 1) {
+    const float b0 = b ? b[0] : 0.f;
+    int i = 0;
+    for (; i + kMR <= M; i += kMR)
+      row_dots<kMR>(K, X + (long)i * ldx, ldx, W, b0, relu, Y + (long)i * ldy, ldy);
+    for (; i < M; ++i) row_dots<1>(K, X + (long)i * ldx, ldx, W, b0, relu, Y + (long)i * ldy, ldy);
+    return;
+  }
   const Rows<LinearEpi> one{M, X, LinearEpi{b, relu, Y, ldy}};
   run(1, &one, N, K, ldx, 1, W, ldw, prefetch);
 }
@@ -213,6 +251,11 @@ void tg_linear(int M, int N, int K, const float* X, int ldx, const float* W, int
 void tg_linear_pair(int M1, const float* X1, float* Y1, int M2, const float* X2, float* Y2, int N,
                     int K, int ldx, const float* W, int ldw, const float* b, bool relu, int ldy,
                     const float* prefetch) {
+  if (N == 1 && ldw == 1) {
+    tg_linear(M1, 1, K, X1, ldx, W, ldw, b, relu, Y1, ldy);
+    tg_linear(M2, 1, K, X2, ldx, W, ldw, b, relu, Y2, ldy);
+    return;
+  }
   const Rows<LinearEpi> seg[2] = {{M1, X1, LinearEpi{b, relu, Y1, ldy}},
                                   {M2, X2, LinearEpi{b, relu, Y2, ldy}}};
   run(2, seg, N, K, ldx, 1, W, ldw, prefetch);
@@ -225,6 +268,12 @@ void tg_input_grad(int M, int N, int K, const float* dY, int lddy, const float* 
 
 void tg_at_b(int M, int N, int K, const float* A, int lda, const float* B, int ldb, bool accumulate,
              float* C, int ldc) {
+  // one contiguous output column (a value head's weight): computed as the row Cᵀ (1, M) = Bᵀ A,
+  // vectors along M (the same sums in the same order; the N-wide tiles would use one lane each)
+  if (N == 1 && ldc == 1) {
+    run(1, M, K, B, 0, ldb, A, lda, AtBEpi{accumulate, C, 0});
+    return;
+  }
   run(M, N, K, A, 1, lda, B, ldb, AtBEpi{accumulate, C, ldc});
 }
 
@@ -418,24 +467,43 @@ void tg_at_b_mix(const AtBMix& a, int i0, int i1, int j0, int j1) {
     if (a.offset[t + 1] > a.offset[t]) task[na++] = t;
   const long E = (long)a.M * a.N;
   V buf[kMixTasks * kMR * kNV];
-  float* dwv = a.dwv;
   constexpr int NR = kNV * kLanes;
+  // one output tile of every task: the tasks a buffer at a time, their register tiles (tile_of(τ,
+  // first row, rows, slot)), then the mixing (later buffers add to dΦ)
+  auto tile_of_tasks = [&](const TileAt& at, auto&& tile_of) {
+    for (int c0 = 0; c0 < na || c0 == 0; c0 += kMixTasks) {
+      const int nc = std::min(kMixTasks, na - c0);
+      for (int q = 0; q < nc; ++q) {
+        const int r0 = a.offset[task[c0 + q]], rows = a.offset[task[c0 + q] + 1] - r0;
+        tile_of(r0, rows, buf + (long)q * at.mr * at.nv);
+      }
+      mix_tile(at, nc, task + c0, a.w, a.K, buf, a.accumulate || c0 > 0, a.phi, a.dphi, a.dwv);
+      if (na == 0) break;
+    }
+  };
+  // a one-column weight (a value head) runs transposed: dW_τ is the row dy_τᵀ X_τ over the inputs
+  // [i0, i1), tiles of one row × up to kNV vectors (the N-wide tiles would use one lane each)
+  if (a.N == 1) {
+    for (int i = i0; i < i1; i += NR) {
+      const int cols = std::min(NR, i1 - i), nv = (cols + kLanes - 1) / kLanes;
+      const TileAt at{0, i, 1, nv, cols - (nv - 1) * kLanes, E, a.M};
+      const TaskTileFn fn = pick_task_tile(1, nv, at.nlast != kLanes);
+      tile_of_tasks(at, [&](int r0, int rows, V* slot) {
+        fn(rows, a.dY + (long)r0 * a.lddy, a.lddy, a.X + (long)r0 * a.ldx + i, a.ldx, at.nlast,
+           slot);
+      });
+    }
+    return;
+  }
   for (int j = j0; j < j1; j += NR)
     for (int i = i0; i < i1; i += kMR) {
       const int cols = std::min(NR, j1 - j), nv = (cols + kLanes - 1) / kLanes;
-      TileAt at{i, j, std::min(kMR, i1 - i), nv, cols - (nv - 1) * kLanes, E, a.N};
+      const TileAt at{i, j, std::min(kMR, i1 - i), nv, cols - (nv - 1) * kLanes, E, a.N};
       const TaskTileFn fn = pick_task_tile(at.mr, nv, at.nlast != kLanes);
-      // the tasks a buffer at a time: their tiles, then the mixing (later chunks add to dΦ)
-      for (int c0 = 0; c0 < na || c0 == 0; c0 += kMixTasks) {
-        const int nc = std::min(kMixTasks, na - c0);
-        for (int q = 0; q < nc; ++q) {
-          const int r0 = a.offset[task[c0 + q]], rows = a.offset[task[c0 + q] + 1] - r0;
-          fn(rows, a.X + (long)r0 * a.ldx + i, a.ldx, a.dY + (long)r0 * a.lddy + j, a.lddy,
-             at.nlast, buf + (long)q * at.mr * nv);
-        }
-        mix_tile(at, nc, task + c0, a.w, a.K, buf, a.accumulate || c0 > 0, a.phi, a.dphi, dwv);
-        if (na == 0) break;
-      }
+      tile_of_tasks(at, [&](int r0, int rows, V* slot) {
+        fn(rows, a.X + (long)r0 * a.ldx + i, a.ldx, a.dY + (long)r0 * a.lddy + j, a.lddy, at.nlast,
+           slot);
+      });
     }
 }
 
