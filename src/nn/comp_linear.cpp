@@ -58,8 +58,8 @@ CompLinear::CompLinear(const CompLinearShape& shape, bool with_grads, int max_ro
     W_.assign((size_t)s_.T * E, 0.f);
     b_.assign((size_t)s_.T * s_.out, 0.f);
   }
-  // the input grad's workspace: a transposed copy of Φ made by backward (shared, per_task), or
-  // the transposes of dY and dX (compositional: its dX reads W_τ as composed)
+  // the input grad's workspace: a transposed copy of Φ made by backward (shared, per_task), of
+  // W_τ (narrow compositional layers), or the transposes of dY and dX (wide compositional ones)
   if (with_grads_ && s_.kind != LayerKind::compositional) {
     const int sets = s_.kind == LayerKind::shared ? 1 : s_.T;
     Wt_.assign((size_t)sets * s_.in * s_.out, 0.f);
