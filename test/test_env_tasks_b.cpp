@@ -574,6 +574,26 @@ TEST_CASE("the same task code runs on the genuine Meta-World scenes") {
   }
   // the experts succeed there too (3 vectors each)
   CHECK(expert_success("door-open", kAssets, 3, "doorjoint") >= 0.66);
+  // and on the far cabinets (y >= 0.85: MT10(seed=0) door vectors 6, 30, 31), where an expert
+  // that comes down before it is over the handle catches the handle's end with its fingers
+  {
+    auto vecs = mt10_task_vectors(0);
+    auto e = make_env("door-open", kAssets);
+    for (int i : {6, 30, 31}) {
+      const double* v = vecs.data() + (size_t)(mt10_index("door-open") * kGoalsPerTask + i) * 6;
+      double obs[39], act[4];
+      e->reset(v, obs);
+      bool ok = false;
+      for (int t = 0; t < 150 && !ok; ++t) {
+        e->task().expert(obs, act);
+        StepInfo info;
+        e->step(act, obs, &info);
+        ok = info.success;
+      }
+      CAPTURE(i);
+      CHECK(ok);
+    }
+  }
   double min_q = 0;
   CHECK(expert_success("drawer-open", kAssets, 3, "goal_slidey", &min_q) >= 0.66);
   // the spec measured q of about -0.203 there (soft-limit penetration)

@@ -75,8 +75,11 @@ class DoorOpenTask : public Task {
       // above the handle, between the grip bar and the door
       to[0] = aim[0] + 0.06, to[1] = aim[1] + 0.02, to[2] = aim[2] + 0.2;
     } else if (std::fabs(hand[2] - aim[2]) > 0.04) {
-      // down behind the bar
-      to[0] = aim[0] + 0.06, to[1] = aim[1] + 0.02, to[2] = aim[2];
+      // behind the bar: first over it, well above the handle (closed fingers reaching down
+      // early catch the handle's end), then down
+      to[0] = aim[0] + 0.06, to[1] = aim[1] + 0.02;
+      const bool over = std::hypot(hand[0] - to[0], hand[1] - to[1]) <= 0.02;
+      to[2] = over ? aim[2] : aim[2] + 0.12;
     } else {
       to[0] = aim[0], to[1] = aim[1], to[2] = aim[2];
     }
