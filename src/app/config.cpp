@@ -28,35 +28,35 @@ void ConfigTable::add(ConfigField f) {
 
 void ConfigTable::add_int(const std::string& key, int32_t* p, double lo, double hi,
                           const std::string& help) {
-  add({key, Type::Int32, p, lo, hi, {}, help});
+  add({key, Type::Int32, p, lo, hi, {}, help, false, {}, {}});
 }
 void ConfigTable::add_int(const std::string& key, int64_t* p, double lo, double hi,
                           const std::string& help) {
-  add({key, Type::Int64, p, lo, hi, {}, help});
+  add({key, Type::Int64, p, lo, hi, {}, help, false, {}, {}});
 }
 void ConfigTable::add_float(const std::string& key, float* p, double lo, double hi,
                             const std::string& help) {
-  add({key, Type::Float32, p, lo, hi, {}, help});
+  add({key, Type::Float32, p, lo, hi, {}, help, false, {}, {}});
 }
 void ConfigTable::add_float(const std::string& key, double* p, double lo, double hi,
                             const std::string& help) {
-  add({key, Type::Float64, p, lo, hi, {}, help});
+  add({key, Type::Float64, p, lo, hi, {}, help, false, {}, {}});
 }
 void ConfigTable::add_bool(const std::string& key, bool* p, const std::string& help) {
-  add({key, Type::Bool, p, 0, 0, {}, help});
+  add({key, Type::Bool, p, 0, 0, {}, help, false, {}, {}});
 }
 void ConfigTable::add_string(const std::string& key, std::string* p, const std::string& help) {
-  add({key, Type::String, p, 0, 0, {}, help});
+  add({key, Type::String, p, 0, 0, {}, help, false, {}, {}});
 }
 void ConfigTable::add_choice(const std::string& key, std::string* p,
                              std::vector<std::string> choices, const std::string& help) {
-  add({key, Type::Choice, p, 0, 0, std::move(choices), help});
+  add({key, Type::Choice, p, 0, 0, std::move(choices), help, false, {}, {}});
 }
 
 void ConfigTable::add_external(const std::string& key,
                                std::function<void(const std::string&)> set,
                                std::function<std::string()> get, const std::string& help) {
-  ConfigField f{key, Type::External, nullptr, 0, 0, {}, help};
+  ConfigField f{key, Type::External, nullptr, 0, 0, {}, help, false, {}, {}};
   f.set_fn = std::move(set);
   f.get_fn = std::move(get);
   add(std::move(f));
