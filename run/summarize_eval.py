@@ -6,7 +6,8 @@ Runs are grouped by preset (the name in the run's config.json); seeds of a prese
 (mean and standard deviation over seeds) at each evaluation step they share. Writes DIR/summary.md,
 DIR/summary.json and DIR/success.svg; for each run whose eval.jsonl carries the learned task
 vectors (PaCo), also DIR/w_<run>.svg: the cosine similarity of the tasks' w at the last evaluation,
-with the w table in summary.md. Standard library only.
+with the w table in summary.md; from the train.csv beside each eval.csv, a table of loss maskout
+and w-reset events, env faults and the largest per-task loss J. Standard library only.
 """
 import argparse
 import csv
@@ -29,6 +30,34 @@ def load_run(path):
     tasks = [k[len("success_"):] for k in (rows[0].keys() if rows else [])
              if k.startswith("success_") and k != "success_mean"]
     return {"path": path, "preset": preset, "seed": seed, "rows": rows, "tasks": tasks}
+
+
+def train_stability(eval_path):
+    """Maskout/reset totals, env faults and the largest per-task loss J (a log window's mean) from
+    the train.csv beside an eval.csv; None when there is no train.csv with rows."""
+    path = os.path.join(os.path.dirname(eval_path), "train.csv")
+    if not os.path.exists(path):
+        return None
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    if not rows:
+        return None
+    last = rows[-1]
+    worst = None  # (J, task, env steps)
+    for r in rows:
+        for k, v in r.items():
+            if not k.startswith("loss_") or v in ("", None):
+                continue
+            x = float(v)
+            if math.isfinite(x) and (worst is None or x > worst[0]):
+                worst = (x, k[len("loss_"):], int(float(r["env_steps"])))
+    get = lambda k: int(float(last[k])) if last.get(k) not in ("", None) else 0
+    return {"env_steps": int(float(last["env_steps"])),
+            "masked_task_updates": get("total_masked"), "resets": get("total_resets"),
+            "env_faults": get("env_faults"),
+            "max_window_J": worst[0] if worst else None,
+            "max_window_J_task": worst[1] if worst else None,
+            "max_window_J_env_steps": worst[2] if worst else None}
 
 
 def mean_std(xs):
@@ -169,6 +198,26 @@ def main():
             md.append("| %s | %.1f ± %.1f %% |" % (t, 100 * m, 100 * sd))
         summary.setdefault("presets", {})[preset] = {
             "env_steps": s, "seeds": len(rs), "success_mean": g["mean"][-1], "success_std": g["std"][-1]}
+    # training stability of each run: loss maskout and w-reset events, env faults, largest loss J
+    stab = [(r, train_stability(r["path"])) for r in runs]
+    stab = [(r, st) for r, st in stab if st]
+    if stab:
+        md.append("\n## training stability (from each run's train.csv)\n")
+        md.append("J = the maskout statistic of a task (its critic term plus its entropy term), here the"
+                  " largest mean over one log window; with loss maskout on (paco, paco-maskout) an update"
+                  " in which a task's J exceeds ε (3e3) leaves that task out (paco also resets its w)\n")
+        md.append("| run | env steps | masked task-updates | w-resets | env faults | largest window J |"
+                  "\n|---|---|---|---|---|---|")
+        for r, st in stab:
+            name = os.path.basename(os.path.dirname(os.path.abspath(r["path"])))
+            j = ("%.1f (%s, %d)" % (st["max_window_J"], st["max_window_J_task"],
+                                    st["max_window_J_env_steps"])
+                 if st["max_window_J"] is not None else "-")
+            md.append("| %s | %d | %d | %d | %d | %s |" % (name, st["env_steps"],
+                      st["masked_task_updates"], st["resets"], st["env_faults"], j))
+            for run in summary["runs"]:
+                if run["path"] == r["path"]:
+                    run["stability"] = st
     # the learned task vectors of each PaCo run at its last evaluation
     for r in runs:
         found = last_task_vectors(r["path"])
