@@ -56,10 +56,7 @@ void ConfigTable::add_choice(const std::string& key, std::string* p,
 void ConfigTable::add_external(const std::string& key,
                                std::function<void(const std::string&)> set,
                                std::function<std::string()> get, const std::string& help) {
-  ConfigField f{key, Type::External, nullptr, 0, 0, {}, help, false, {}, {}};
-  f.set_fn = std::move(set);
-  f.get_fn = std::move(get);
-  add(std::move(f));
+  add({key, Type::External, nullptr, 0, 0, {}, help, false, std::move(set), std::move(get)});
 }
 
 void ConfigTable::mark_run_control(const std::string& key) {
