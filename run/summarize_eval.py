@@ -21,7 +21,7 @@ def load_run(path):
     with open(path, newline="") as f:
         rows = list(csv.DictReader(f))
     cfg_path = os.path.join(os.path.dirname(path), "config.json")
-    preset, seed = "?", "?"
+    preset, seed, cfg = "?", "?", {}
     if os.path.exists(cfg_path):
         with open(cfg_path) as f:
             cfg = json.load(f)
@@ -29,7 +29,13 @@ def load_run(path):
         seed = cfg.get("seed", "?")
     tasks = [k[len("success_"):] for k in (rows[0].keys() if rows else [])
              if k.startswith("success_") and k != "success_mean"]
-    return {"path": path, "preset": preset, "seed": seed, "rows": rows, "tasks": tasks}
+    return {"path": path, "preset": preset, "seed": seed, "rows": rows, "tasks": tasks,
+            "maskout": cfg.get("sac.maskout"), "eps": cfg.get("sac.loss_threshold")}
+
+
+def run_name(path):
+    """the run folder's name of an eval.csv path"""
+    return os.path.basename(os.path.dirname(os.path.abspath(path)))
 
 
 def train_stability(eval_path):
@@ -163,11 +169,15 @@ def main():
     md.append("success = success at any step of the episode (deterministic actions)\n")
     for r in runs:
         last = r["rows"][-1]
-        summary["runs"].append({
+        r["stability"] = train_stability(r["path"])
+        entry = {
             "path": r["path"], "preset": r["preset"], "seed": r["seed"],
             "env_steps": int(float(last["env_steps"])),
             "success_mean": float(last["success_mean"]),
-            "tasks": {t: float(last["success_" + t]) for t in r["tasks"]}})
+            "tasks": {t: float(last["success_" + t]) for t in r["tasks"]}}
+        if r["stability"]:
+            entry["stability"] = r["stability"]
+        summary["runs"].append(entry)
     # per preset: mean/std over seeds at each step every seed reached
     by = {}
     for r in runs:
@@ -199,32 +209,29 @@ def main():
         summary.setdefault("presets", {})[preset] = {
             "env_steps": s, "seeds": len(rs), "success_mean": g["mean"][-1], "success_std": g["std"][-1]}
     # training stability of each run: loss maskout and w-reset events, env faults, largest loss J
-    stab = [(r, train_stability(r["path"])) for r in runs]
-    stab = [(r, st) for r, st in stab if st]
+    stab = [r for r in runs if r["stability"]]
     if stab:
         md.append("\n## training stability (from each run's train.csv)\n")
         md.append("J = the maskout statistic of a task (its critic term plus its entropy term), here the"
-                  " largest mean over one log window; with loss maskout on (paco, paco-maskout) an update"
-                  " in which a task's J exceeds ε (3e3) leaves that task out (paco also resets its w)\n")
-        md.append("| run | env steps | masked task-updates | w-resets | env faults | largest window J |"
-                  "\n|---|---|---|---|---|---|")
-        for r, st in stab:
-            name = os.path.basename(os.path.dirname(os.path.abspath(r["path"])))
+                  " largest mean over one log window; with loss maskout on, an update in which a task's"
+                  " J exceeds ε leaves that task out (with w-reset on, its w is also reset)\n")
+        md.append("| run | maskout, ε | env steps | masked task-updates | w-resets | env faults |"
+                  " largest window J |\n|---|---|---|---|---|---|---|")
+        for r in stab:
+            st = r["stability"]
             j = ("%.1f (%s, %d)" % (st["max_window_J"], st["max_window_J_task"],
                                     st["max_window_J_env_steps"])
                  if st["max_window_J"] is not None else "-")
-            md.append("| %s | %d | %d | %d | %d | %s |" % (name, st["env_steps"],
-                      st["masked_task_updates"], st["resets"], st["env_faults"], j))
-            for run in summary["runs"]:
-                if run["path"] == r["path"]:
-                    run["stability"] = st
+            mask = "?" if r["maskout"] is None else ("on, %g" % r["eps"] if r["maskout"] else "off")
+            md.append("| %s | %s | %d | %d | %d | %d | %s |" % (run_name(r["path"]), mask,
+                      st["env_steps"], st["masked_task_updates"], st["resets"], st["env_faults"], j))
     # the learned task vectors of each PaCo run at its last evaluation
     for r in runs:
         found = last_task_vectors(r["path"])
         if not found:
             continue
         step, tv = found
-        name = os.path.basename(os.path.dirname(os.path.abspath(r["path"])))
+        name = run_name(r["path"])
         md.append("\n## task vectors w of %s at %d env steps (K = %d)\n" % (name, step, tv["K"]))
         md.append("| task | w |\n|---|---|")
         for t in sorted(tv["w"]):
