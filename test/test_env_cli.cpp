@@ -55,3 +55,25 @@ TEST_CASE("scripted: bad flags and missing assets give one-line errors and exit 
   CHECK(run("scripted --align --episodes 1", &out) == 2);
   CHECK(run("scripted --max-steps 900", &out) == 2);
 }
+
+TEST_CASE("a --json path that cannot be written fails at once, before any measurement") {
+  std::string out;
+  // each command: exit 2, one line naming the path, and none of the command's own output
+  for (const char* cmd : {"scripted --episodes 1", "bench env --steps 10",
+                          "bench update --updates 1", "bench train --env-steps 10"}) {
+    CAPTURE(cmd);
+    CHECK(run(std::string(cmd) + " --json /nonexistent_dir_paco/x.json", &out) == 2);
+    CHECK(out.find("/nonexistent_dir_paco") != std::string::npos);
+    CHECK(out.find("does not exist") != std::string::npos);
+    CHECK(out.find('\n') == out.size() - 1);
+  }
+  // a folder given as the file
+  CHECK(run("bench env --steps 10 --json /tmp", &out) == 2);
+  CHECK(out.find("is a folder") != std::string::npos);
+  CHECK(out.find('\n') == out.size() - 1);
+  // stray arguments are refused too
+  CHECK(run("bench env stray", &out) == 2);
+  CHECK(out.find("stray") != std::string::npos);
+  CHECK(run("scripted stray", &out) == 2);
+  CHECK(out.find("stray") != std::string::npos);
+}

@@ -6,11 +6,11 @@
 #include <chrono>
 #include <cxxopts.hpp>
 #include <cstdio>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "app/checkpoint.h"
 #include "app/commands.h"
 #include "env/registry.h"
 #include "env/vec_env.h"
@@ -67,6 +67,10 @@ int bench_env(int argc, char** argv) {
     std::printf("%s\n", opts.help().c_str());
     return 0;
   }
+  if (!a.unmatched().empty())
+    util::fail("bench env: unexpected argument '%s'", a.unmatched()[0].c_str());
+  // a bad --json path fails now, not after the measurement
+  if (a.count("json")) check_output_path(a["json"].as<std::string>(), "bench env");
   int steps = a["steps"].as<int>();
   if (steps < 10) util::fail("bench env: --steps must be >= 10 (got %d)", steps);
 
@@ -98,10 +102,8 @@ int bench_env(int argc, char** argv) {
                               {"fraction_of_raw", env_sps / raw_sps}});
   }
   if (a.count("json")) {
-    std::string path = a["json"].as<std::string>();
-    std::ofstream f(path);
-    if (!f) util::fail("bench env: cannot write %s", path.c_str());
-    f << out.dump(2) << "\n";
+    const std::string path = a["json"].as<std::string>(), text = out.dump(2) + "\n";
+    write_file_atomic(path, text.data(), text.size());
   }
   return 0;
 }

@@ -56,6 +56,8 @@ int bench_train(int argc, char** argv) {
   }
   if (!a.unmatched().empty())
     util::fail("bench train: unexpected argument '%s'", a.unmatched()[0].c_str());
+  // a bad --json path fails now, not after the measurement
+  if (a.count("json")) check_output_path(a["json"].as<std::string>(), "bench train");
   int64_t measure = a["env-steps"].as<int64_t>();
   if (measure < 10) util::fail("--env-steps %lld: expected at least 10", (long long)measure);
 

@@ -11,12 +11,12 @@
 #include <cstdlib>
 #include <cstring>
 #include <cxxopts.hpp>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "app/checkpoint.h"
 #include "app/commands.h"
 #include "nn/bench.h"
 #include "nn/gemm.h"
@@ -194,6 +194,10 @@ int bench_update(int argc, char** argv) {
     std::printf("%s\n", opts.help().c_str());
     return 0;
   }
+  if (!a.unmatched().empty())
+    util::fail("bench update: unexpected argument '%s'", a.unmatched()[0].c_str());
+  // a bad --json path fails now, not after the measurement
+  if (a.count("json")) check_output_path(a["json"].as<std::string>(), "bench update");
   const int updates = a["updates"].as<int>(), warmup = a["warmup"].as<int>();
   if (updates < 1 || warmup < 0) util::fail("bench update: --updates must be >= 1, --warmup >= 0");
   std::vector<int> threads;
@@ -272,11 +276,8 @@ int bench_update(int argc, char** argv) {
       out["results"].push_back(j);
     }
   if (a.count("json")) {
-    const std::string path = a["json"].as<std::string>();
-    std::ofstream f(path);
-    if (!f) util::fail("bench update: cannot write %s", path.c_str());
-    f << out.dump(2) << "\n";
-    if (!f) util::fail("bench update: write to %s failed", path.c_str());
+    const std::string path = a["json"].as<std::string>(), text = out.dump(2) + "\n";
+    write_file_atomic(path, text.data(), text.size());
     std::printf("# wrote %s\n", path.c_str());
   }
   return 0;

@@ -93,6 +93,22 @@ void write_file_atomic(const std::string& path, const void* data, size_t n) {
   write_chunks_atomic(path, {{data, n}});
 }
 
+void check_output_path(const std::string& path, const char* what) {
+  if (path.empty()) util::fail("%s: empty output path", what);
+  struct stat st;
+  if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+    util::fail("%s: %s is a folder, not a file", what, path.c_str());
+  // the folder the file (and its .tmp) is written in
+  const size_t slash = path.find_last_of('/');
+  const std::string dir = slash == std::string::npos ? "."
+                          : slash == 0                ? "/"
+                                                      : path.substr(0, slash);
+  if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
+    util::fail("%s: cannot write %s (folder %s does not exist)", what, path.c_str(), dir.c_str());
+  if (::access(dir.c_str(), W_OK) != 0)
+    util::fail("%s: cannot write %s (folder %s is not writable)", what, path.c_str(), dir.c_str());
+}
+
 void CheckpointWriter::write(const std::string& path) {
   // header and per-section frames are small; section data is written from where it lies
   std::vector<std::vector<uint8_t>> frames;

@@ -142,4 +142,9 @@ void prune_checkpoints(const std::string& dir, int keep);
 // atomic whole-file write (tmp + fsync + rename + folder fsync)
 void write_file_atomic(const std::string& path, const void* data, size_t n);
 
+// fail (one line naming `what` and the path) unless a result file can be written at path: its
+// folder exists and is writable, and path is not a folder. Called before a long computation, so
+// that a typo in --json does not cost the run.
+void check_output_path(const std::string& path, const char* what);
+
 }  // namespace app

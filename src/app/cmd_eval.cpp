@@ -51,6 +51,8 @@ int cmd_eval(int argc, char** argv) {
     out = ckpt + ".eval.json";
   }
   if (a.count("json")) out = a["json"].as<std::string>();
+  // a bad output path fails now, not after the evaluation
+  check_output_path(out, "eval");
 
   // the checkpoint carries its run's resolved config
   CheckpointReader r(ckpt);

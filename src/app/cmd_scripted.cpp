@@ -7,10 +7,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <string>
 #include <vector>
 
+#include "app/checkpoint.h"
 #include "app/commands.h"
 #include "env/registry.h"
 #include "env/task_vectors.h"
@@ -130,6 +130,10 @@ int cmd_scripted(int argc, char** argv) {
     std::printf("%s\n", opts.help().c_str());
     return 0;
   }
+  if (!a.unmatched().empty())
+    util::fail("scripted: unexpected argument '%s'", a.unmatched()[0].c_str());
+  // a bad --json path fails now, not after the measurement
+  if (a.count("json")) check_output_path(a["json"].as<std::string>(), "scripted");
   int episodes = a["episodes"].as<int>();
   int max_steps = a["max-steps"].as<int>();
   std::string assets = a["assets"].as<std::string>();
@@ -180,10 +184,8 @@ int cmd_scripted(int argc, char** argv) {
   }
 
   if (a.count("json")) {
-    std::string path = a["json"].as<std::string>();
-    std::ofstream f(path);
-    if (!f) util::fail("scripted: cannot write %s", path.c_str());
-    f << out.dump(2) << "\n";
+    const std::string path = a["json"].as<std::string>(), text = out.dump(2) + "\n";
+    write_file_atomic(path, text.data(), text.size());
   }
   return 0;
 }
