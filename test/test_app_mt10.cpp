@@ -195,3 +195,38 @@ TEST_CASE("mt10 train: --assets runs the same task code on genuine scenes; a bad
   CHECK(cfg["variation"] == "fresh");
   CHECK(app::file_exists(base + "/genuine/eval.csv"));
 }
+
+TEST_CASE("mt10 train: a diverging learner stops with one line; the last checkpoint stays good") {
+  std::string base = "/tmp/paco_test_diverge_" + std::to_string(getpid());
+  REQUIRE(std::system(("rm -rf '" + base + "'").c_str()) == 0);
+  app::make_dirs(base);
+  struct Cleanup {
+    std::string d;
+    ~Cleanup() { (void)std::system(("rm -rf '" + d + "'").c_str()); }
+  } cleanup{base};
+  // MT-SAC (no loss maskout) with absurd learning rates: its first Adam steps send the weights
+  // to 1e8, the next forward overflows. Checkpoints at 100 and 200 env steps, updates from 210.
+  const std::string run = base + "/run";
+  int rc = run_wait({"train", "--profile", "tiny", "--preset", "mt-sac", "--env-steps", "3000",
+                     "--warmup-vec-steps", "20", "--ckpt-every", "100", "--eval-every", "0",
+                     "--threads", "1", "--set", "sac.critic_lr=1e8", "--set", "sac.actor_lr=1e8",
+                     "--run-dir", run},
+                    base, false, "");
+  CHECK(rc == 2);
+  std::string err = slurp(base + "/err.txt");
+  CHECK(err.find("learner diverged") != std::string::npos);
+  CHECK(err.find("non-finite") != std::string::npos);
+  CHECK(std::count(err.begin(), err.end(), '\n') == 1);
+  // no checkpoint of the diverged learner: the latest is the last one before the updates began,
+  // and it evaluates
+  const std::string latest = app::read_latest(run + "/ckpt");
+  CHECK(latest.find("ckpt-000000000200.bin") != std::string::npos);
+  CHECK(err.find("ckpt-000000000200.bin") != std::string::npos);
+  CHECK(run_wait({"eval", "--run", run, "--episodes", "1"}, base, false, "") == 0);
+  // with sane rates the same run trains past that point
+  rc = run_wait({"train", "--profile", "tiny", "--preset", "mt-sac", "--env-steps", "400",
+                 "--warmup-vec-steps", "20", "--eval-every", "0", "--threads", "1", "--run-dir",
+                 base + "/sane"},
+                base, false, "");
+  CHECK(rc == 0);
+}

@@ -60,6 +60,13 @@ class Learner {
                      int n) = 0;
   virtual bool can_update() const = 0;  // enough data in the replay for one batch
   virtual void update(UpdateStats& stats) = 0;
+  // the whole learner state (parameters, targets, optimiser moments, w, alpha) finite; if not,
+  // *where names the first non-finite part. A full scan: the trainer calls it only when an
+  // update's statistics are non-finite and before each checkpoint.
+  virtual bool state_finite(std::string* where) const {
+    (void)where;
+    return true;
+  }
   // everything a bit-identical continuation needs, as checkpoint sections
   virtual void save(CheckpointWriter& w, bool with_replay) const = 0;
   virtual void load(const CheckpointReader& r, bool with_replay) = 0;

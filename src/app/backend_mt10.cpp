@@ -154,6 +154,8 @@ class Mt10Learner : public Learner {
     s.extreme_tasks = u.num_extreme;
   }
 
+  bool state_finite(std::string* where) const override { return agent_.state_finite(where); }
+
   void save(CheckpointWriter& w, bool with_replay) const override {
     w.add("agent", to_bytes([&](std::ostream& o) { agent_.save(o); }));
     w.section("actor_noise").put(noise_);

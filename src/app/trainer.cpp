@@ -18,6 +18,14 @@ volatile std::sig_atomic_t g_stop_signal = 0;
 
 static void on_stop_signal(int sig) { g_stop_signal = sig; }
 
+// every loss, entropy, alpha and task loss of one update finite
+static bool update_stats_finite(const UpdateStats& u) {
+  bool ok = std::isfinite(u.critic_loss) && std::isfinite(u.actor_loss) && std::isfinite(u.entropy);
+  for (float a : u.alpha) ok = ok && std::isfinite(a);
+  for (float j : u.task_loss) ok = ok && std::isfinite(j);
+  return ok;
+}
+
 void install_stop_handlers() {
   struct sigaction sa = {};
   sa.sa_handler = on_stop_signal;
@@ -309,8 +317,20 @@ void Trainer::run_eval() {
   t_eval_ += now_seconds() - t0;
 }
 
+void Trainer::require_finite_learner(const char* when) const {
+  std::string where;
+  if (learner_->state_finite(&where)) return;
+  const std::string latest = read_latest(ckpt_dir_);
+  util::fail("learner diverged %s (update %lld, env step %lld): its %s became non-finite; no "
+             "checkpoint was written after that, the last one is %s",
+             when, (long long)st_.updates, (long long)st_.env_steps, where.c_str(),
+             latest.empty() ? "none (no checkpoint yet)" : latest.c_str());
+}
+
 void Trainer::write_checkpoint() {
   double t0 = now_seconds();
+  // never save a diverged learner over a good checkpoint
+  require_finite_learner("before a checkpoint");
   CheckpointWriter w;
   w.header.env_steps = (uint64_t)st_.env_steps;
   w.header.updates = (uint64_t)st_.updates;
@@ -379,6 +399,9 @@ int Trainer::run() {
         st_.win_alpha[t] += upd_.alpha[t];
       for (size_t t = 0; t < upd_.task_loss.size() && t < st_.win_task_loss.size(); ++t)
         st_.win_task_loss[t] += upd_.task_loss[t];
+      // a non-finite statistic: loss maskout may have handled it (a masked task), or the learner
+      // has diverged, which a scan of its state tells; a diverged run stops here
+      if (!update_stats_finite(upd_)) require_finite_learner("in an update");
     }
     // the status line's rates over the last >= 10 s (since the start until then), so it and its
     // ETA follow the current speed (wall-clock: not part of the learning state)

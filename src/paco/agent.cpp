@@ -318,6 +318,38 @@ void Agent::act(const float* obs, const int* offset, bool deterministic, util::R
   nn::tanh_gaussian_sample(head_cfg_, B, actor_.output(), eps_cur_.data(), actions, nullptr);
 }
 
+bool Agent::state_finite(std::string* where) const {
+  // (name, buffer, length) of each piece of the learner state, scanned in this order
+  struct Piece {
+    const char* name;
+    const float* p;
+    size_t n;
+  };
+  const Piece pieces[] = {
+      {"actor params", actor_.params(), actor_.num_params()},
+      {"critic 0 params", critic_[0].params(), critic_[0].num_params()},
+      {"critic 1 params", critic_[1].params(), critic_[1].num_params()},
+      {"target critic 0 params", target_[0].params(), target_[0].num_params()},
+      {"target critic 1 params", target_[1].params(), target_[1].num_params()},
+      {"actor Adam m", actor_opt_.m.data(), actor_opt_.m.size()},
+      {"actor Adam v", actor_opt_.v.data(), actor_opt_.v.size()},
+      {"critic 0 Adam m", critic_opt_[0].m.data(), critic_opt_[0].m.size()},
+      {"critic 0 Adam v", critic_opt_[0].v.data(), critic_opt_[0].v.size()},
+      {"critic 1 Adam m", critic_opt_[1].m.data(), critic_opt_[1].m.size()},
+      {"critic 1 Adam v", critic_opt_[1].v.data(), critic_opt_[1].v.size()},
+      {"w", w_actor_.data(), w_actor_.size()},
+      {"critic w", w_critic_.data(), w_critic_.size()},
+      {"target w", w_target_.data(), w_target_.size()},
+      {"log alpha", log_alpha_.data(), log_alpha_.size()},
+  };
+  for (const Piece& c : pieces)
+    if (!all_finite(c.p, c.n)) {
+      if (where) *where = c.name;
+      return false;
+    }
+  return true;
+}
+
 const UpdateStats& Agent::update(const sac::Batch& b, const float* eps_next, const float* eps_cur) {
   if (b.num_tasks != T_ || b.rows_per_task != Bt_ || b.obs_dim != obs_dim_ || b.act_dim != A_)
     util::fail(

@@ -115,6 +115,10 @@ class Agent {
   void save(std::ostream& out) const;
   // restore what save() wrote from an agent of the same config; mismatch/short -> util::Error
   void load(std::istream& in);
+  // every parameter, target, Adam moment, w and log alpha finite; otherwise false and *where
+  // (if given) names the first non-finite buffer, e.g. "critic 1 params". A scan of the whole
+  // learner state (≈ 0.3 ms at the paper's size): for rare checks, not every update.
+  bool state_finite(std::string* where = nullptr) const;
 
   // the nets and parameters (for tests, the trainer's logs and checkpoints)
   nn::Mlp& actor() { return actor_; }
