@@ -201,6 +201,11 @@ void Trainer::collect_step() {
     for (auto& a : actions_) a = (float)st_.rng.uniform(-1.0, 1.0);
   } else {
     learner_->act(envs_->obs(), envs_->task(), n, false, actions_.data());
+    // the actor gives a non-finite action only from a non-finite state (the observations are
+    // finite): stop here rather than store it in the replay
+    bool finite = true;
+    for (float a : actions_) finite = finite && std::isfinite(a);
+    if (!finite) require_finite_learner("when acting");
   }
   // the observation acted on is overwritten by step() (auto-reset): keep a copy
   std::copy(envs_->obs(), envs_->obs() + (size_t)n * O, obs_copy_.begin());
