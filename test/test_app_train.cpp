@@ -299,3 +299,31 @@ TEST_CASE("a running job's eval.csv and train.csv show each row as it is written
   CHECK(first_eval == 2);
   CHECK(first_train == 2);
 }
+
+TEST_CASE("a log write that fails (file size limit) stops the run with one line; resume goes on") {
+  std::string d = scratch("fsize");
+  const std::string run_dir = d + "/run";
+  // a shell whose file size limit is 3 MiB (6144 blocks of 512 bytes) with SIGXFSZ ignored:
+  // writes past it fail with EFBIG, as on a full disk. The toy checkpoints (2.6 MB) fit; the
+  // TensorBoard file, logging every 10 env steps, passes the limit after about 30k env steps.
+  auto limited = [&](const std::vector<std::string>& args) {
+    std::string cmd = "ulimit -f 6144; trap '' XFSZ; exec '" PACO_MAIN_BINARY "'";
+    for (auto& a : args) cmd += " '" + a + "'";
+    cmd += " >'" + d + "/out.txt' 2>'" + d + "/err.txt'";
+    int st = std::system(("sh -c \"" + cmd + "\"").c_str());
+    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  };
+  const std::vector<std::string> args =
+      with(kToy, {"--env-steps", "400000", "--ckpt-every", "2000", "--keep-checkpoints", "1",
+                  "--eval-every", "0", "--log-every", "10", "--run-dir", run_dir});
+  CHECK(limited(args) == 2);
+  std::string err = slurp(d + "/err.txt");
+  CHECK_MESSAGE(err.find("write failed") != std::string::npos, err);
+  CHECK(err.find(run_dir) != std::string::npos);
+  CHECK(std::count(err.begin(), err.end(), '\n') == 1);
+  // the last checkpoint is whole, and resume (no limit now) continues from it
+  REQUIRE(!app::read_latest(run_dir + "/ckpt").empty());
+  Result r = run({"train", "--resume", run_dir, "--stop-after", "60000"}, d);
+  CHECK_MESSAGE(r.code == 0, r.err);
+  CHECK(app::file_exists(run_dir + "/ckpt/ckpt-000000060000.bin"));
+}

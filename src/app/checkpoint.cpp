@@ -75,15 +75,20 @@ static void write_chunks_atomic(const std::string& path,
       if (w < 0) {
         if (errno == EINTR) continue;
         int e = errno;
+        // a partial file helps no one (the previous file at path is untouched)
         ::close(fd);
+        ::unlink(tmp.c_str());
         util::fail("%s: write failed (%s)", tmp.c_str(), std::strerror(e));
       }
       p += w;
       left -= (size_t)w;
     }
   }
-  if (::fsync(fd) != 0 || ::close(fd) != 0)
-    util::fail("%s: fsync/close failed (%s)", tmp.c_str(), std::strerror(errno));
+  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+    const int e = errno;
+    ::unlink(tmp.c_str());
+    util::fail("%s: fsync/close failed (%s)", tmp.c_str(), std::strerror(e));
+  }
   if (std::rename(tmp.c_str(), path.c_str()) != 0)
     util::fail("%s: rename to %s failed (%s)", tmp.c_str(), path.c_str(), std::strerror(errno));
   fsync_dir(path);

@@ -62,6 +62,14 @@ std::string default_run_dir(const std::string& preset, int64_t seed) {
   return dir;
 }
 
+void flush_or_fail(std::FILE* f, const std::string& path) {
+  if (!f) return;
+  if (std::fflush(f) != 0 || std::ferror(f))
+    util::fail("%s: write failed (%s); the run stops here and resumes from its last checkpoint "
+               "(--resume) once the file can be written",
+               path.c_str(), std::strerror(errno));
+}
+
 // ---- CSV ----
 
 CsvFile::~CsvFile() { close(); }
@@ -106,9 +114,7 @@ void CsvFile::row(const std::vector<double>& values) {
   std::fputc('\n', f_);
 }
 
-void CsvFile::flush() {
-  if (f_) std::fflush(f_);
-}
+void CsvFile::flush() { flush_or_fail(f_, path_); }
 void CsvFile::close() {
   if (f_) std::fclose(f_);
   f_ = nullptr;
@@ -170,7 +176,7 @@ void RunLogs::scalar(const std::string& tag, int64_t step, float value) {
 void RunLogs::flush() {
   train_.flush();
   eval_.flush();
-  if (jsonl_) std::fflush(jsonl_);
+  flush_or_fail(jsonl_, dir_ + "/eval.jsonl");
   tb_.flush();
 }
 

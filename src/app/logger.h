@@ -75,5 +75,8 @@ bool file_exists(const std::string& path);
 uint64_t file_size(const std::string& path);  // 0 if missing
 // cut a file to `size` bytes (it must be at least that long)
 void truncate_file(const std::string& path, uint64_t size);
+// fflush f (written as path); a failed write (a full disk, a file size limit) is one line that
+// names the file and says the run can be resumed from its last checkpoint
+void flush_or_fail(std::FILE* f, const std::string& path);
 
 }  // namespace app

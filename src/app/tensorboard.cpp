@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "app/logger.h"
 #include "util/error.h"
 
 #if defined(__SSE4_2__)
@@ -145,9 +146,7 @@ void TensorBoardWriter::scalar(const std::string& tag, int64_t step, float value
   write_record(ev);
 }
 
-void TensorBoardWriter::flush() {
-  if (f_) std::fflush(f_);
-}
+void TensorBoardWriter::flush() { flush_or_fail(f_, path_); }
 
 void TensorBoardWriter::close() {
   if (f_) std::fclose(f_);
