@@ -327,3 +327,28 @@ TEST_CASE("a log write that fails (file size limit) stops the run with one line;
   CHECK_MESSAGE(r.code == 0, r.err);
   CHECK(app::file_exists(run_dir + "/ckpt/ckpt-000000060000.bin"));
 }
+
+TEST_CASE("one trainer per run folder: a second one is refused; the lock dies with its holder") {
+  std::string d = scratch("lock");
+  const std::string run_dir = d + "/r";
+  pid_t pid = spawn(with(kToy, {"--env-steps", "2000000", "--ckpt-every", "20000", "--run-dir",
+                                run_dir}),
+                    d);
+  REQUIRE(wait_for_file(run_dir + "/ckpt/latest", pid));
+  // while it runs: --resume of the same folder, and a new run into it, are one-line errors
+  for (const auto& args : {std::vector<std::string>{"train", "--resume", run_dir},
+                           with(kToy, {"--run-dir", run_dir})}) {
+    Result r = run(args, d);
+    CHECK(r.code == 2);
+    CHECK_MESSAGE(r.err.find("in use by another paco_mt10 (pid " + std::to_string(pid) + ")") !=
+                      std::string::npos,
+                  r.err);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  }
+  // killed without any cleanup, its lock goes with it: the folder resumes
+  kill(pid, SIGKILL);
+  int st = 0;
+  waitpid(pid, &st, 0);
+  Result r = run({"train", "--resume", run_dir, "--stop-after", "40000"}, d);
+  CHECK_MESSAGE(r.code == 0, r.err);
+}

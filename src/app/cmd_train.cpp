@@ -8,6 +8,7 @@
 
 #include "app/commands.h"
 #include "app/logger.h"
+#include "app/run_lock.h"
 #include "app/trainer.h"
 #include "util/error.h"
 
@@ -114,12 +115,12 @@ int cmd_train(int argc, char** argv) {
     std::printf("%s\n", resolved.dump(2).c_str());
     return 0;
   }
-  if (!resume) {
-    if (file_exists(c.run_dir + "/config.json"))
-      util::fail("%s: already a run folder (continue it with --resume %s)", c.run_dir.c_str(),
-                 c.run_dir.c_str());
-    make_dirs(c.run_dir);
-  }
+  if (!resume) make_dirs(c.run_dir);
+  // one trainer per run folder, from here until the process ends
+  RunLock lock(c.run_dir);
+  if (!resume && file_exists(c.run_dir + "/config.json"))
+    util::fail("%s: already a run folder (continue it with --resume %s)", c.run_dir.c_str(),
+               c.run_dir.c_str());
   // the resolved config goes to the run folder before anything else happens
   std::string text = resolved.dump(2) + "\n";
   write_file_atomic(c.run_dir + (resume ? "/config.resume.json" : "/config.json"), text.data(),
