@@ -230,3 +230,67 @@ TEST_CASE("mt10 train: a diverging learner stops with one line; the last checkpo
                 base, false, "");
   CHECK(rc == 0);
 }
+
+TEST_CASE("mt10 train: loss-maskout / w-reset events in events.jsonl, cut back on resume") {
+  std::string base = "/tmp/paco_test_events_" + std::to_string(getpid());
+  REQUIRE(std::system(("rm -rf '" + base + "'").c_str()) == 0);
+  app::make_dirs(base);
+  struct Cleanup {
+    std::string d;
+    ~Cleanup() { (void)std::system(("rm -rf '" + d + "'").c_str()); }
+  } cleanup{base};
+  // PaCo with eps = 5: the tiny nets' task losses cross it now and then, so some updates mask
+  // and reset a few tasks
+  const std::vector<std::string> common = {
+      "train", "--profile", "tiny", "--env-steps", "1200", "--warmup-vec-steps", "20",
+      "--ckpt-every", "300", "--eval-every", "0", "--log-every", "100", "--threads", "2",
+      "--set", "sac.loss_threshold=5"};
+  auto with = [&](std::vector<std::string> more) {
+    std::vector<std::string> a = common;
+    a.insert(a.end(), more.begin(), more.end());
+    return a;
+  };
+  REQUIRE(run_wait(with({"--run-dir", base + "/a"}), base, false, "") == 0);
+  // each line: a task above eps in one update, what was done, the task's w after it
+  std::istringstream in(slurp(base + "/a/events.jsonl"));
+  std::string line;
+  int lines = 0, resets = 0;
+  while (std::getline(in, line)) {
+    const auto e = nlohmann::json::parse(line);
+    ++lines;
+    CHECK(e["J"].get<double>() > 5.0);
+    CHECK(e["masked"].get<bool>());
+    CHECK(e["env_steps"].get<int64_t>() > 200);
+    CHECK(e["update"].get<int64_t>() >= 1);
+    CHECK(e["task"].is_string());
+    CHECK(e["w"].size() == 5);
+    resets += e["reset"].get<bool>();
+  }
+  CHECK(lines > 0);
+  CHECK(resets > 0);
+  // as many lines as masked task-updates in train.csv (its total_masked column, last row)
+  {
+    std::istringstream csv(slurp(base + "/a/train.csv"));
+    std::string row, last;
+    while (std::getline(csv, row)) last = row;
+    std::vector<std::string> cells;
+    std::stringstream ls(last);
+    for (std::string c; std::getline(ls, c, ',');) cells.push_back(c);
+    REQUIRE(cells.size() > 10);
+    CHECK(std::stoll(cells[9]) == lines);  // total_masked
+  }
+  // killed after a checkpoint and resumed: the same events, none lost or repeated
+  int killed = run_wait(with({"--run-dir", base + "/b"}), base, true, base + "/b/ckpt/latest");
+  REQUIRE(killed == -9);
+  REQUIRE(run_wait({"train", "--resume", base + "/b"}, base, false, "") == 0);
+  CHECK(slurp(base + "/a/events.jsonl") == slurp(base + "/b/events.jsonl"));
+  // stopped at 900, then resumed from the checkpoint at 300: the lines written after 300 are cut
+  // and written again, once
+  REQUIRE(run_wait(with({"--run-dir", base + "/c", "--stop-after", "900", "--keep-checkpoints",
+                         "5"}),
+                   base, false, "") == 0);
+  REQUIRE(run_wait({"train", "--resume", base + "/c", "--from-ckpt",
+                    base + "/c/ckpt/ckpt-000000000300.bin"},
+                   base, false, "") == 0);
+  CHECK(slurp(base + "/a/events.jsonl") == slurp(base + "/c/events.jsonl"));
+}

@@ -44,6 +44,8 @@ struct UpdateStats {
   int32_t masked_tasks = 0;      // tasks left out of this update (loss maskout / stop detector)
   int32_t reset_tasks = 0;       // tasks whose w was re-initialised
   int32_t extreme_tasks = 0;     // tasks whose loss exceeded the threshold
+  // (T) per task, when the learner has them: J above the threshold, left out, w re-drawn
+  std::vector<uint8_t> task_extreme, task_masked, task_reset;
 };
 
 class Learner {

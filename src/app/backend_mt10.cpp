@@ -149,6 +149,14 @@ class Mt10Learner : public Learner {
       s.alpha[t] = ts.alpha;
       s.task_loss[t] = ts.J;
     }
+    s.task_extreme.resize(T_);
+    s.task_masked.resize(T_);
+    s.task_reset.resize(T_);
+    for (int t = 0; t < T_; ++t) {
+      s.task_extreme[t] = u.task[t].extreme;
+      s.task_masked[t] = u.task[t].masked;
+      s.task_reset[t] = u.task[t].reset;
+    }
     s.masked_tasks = u.num_masked;
     s.reset_tasks = u.num_reset;
     s.extreme_tasks = u.num_extreme;

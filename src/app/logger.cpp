@@ -148,12 +148,15 @@ void RunLogs::open(const std::string& run_dir, const std::vector<std::string>& t
     truncate_file(dir_ + "/train.csv", at.train_csv);
     truncate_file(dir_ + "/eval.csv", at.eval_csv);
     truncate_file(dir_ + "/eval.jsonl", at.eval_jsonl);
+    truncate_file(dir_ + "/events.jsonl", at.events_jsonl);
     if (!at.tb_name.empty()) truncate_file(dir_ + "/tb/" + at.tb_name, at.tb);
   }
   train_.open(dir_ + "/train.csv", train_columns, resume);
   eval_.open(dir_ + "/eval.csv", eval_columns, resume);
   jsonl_ = std::fopen((dir_ + "/eval.jsonl").c_str(), resume ? "a" : "w");
   if (!jsonl_) util::fail("%s/eval.jsonl: cannot open for writing", dir_.c_str());
+  events_ = std::fopen((dir_ + "/events.jsonl").c_str(), resume ? "a" : "w");
+  if (!events_) util::fail("%s/events.jsonl: cannot open for writing", dir_.c_str());
   if (tensorboard) {
     make_dirs(dir_ + "/tb");
     tb_name_ = (resume && !at.tb_name.empty()) ? at.tb_name : tensorboard_file_name();
@@ -164,6 +167,11 @@ void RunLogs::open(const std::string& run_dir, const std::vector<std::string>& t
 void RunLogs::eval_json(const nlohmann::json& j) {
   std::string s = j.dump();
   std::fprintf(jsonl_, "%s\n", s.c_str());
+}
+
+void RunLogs::event_json(const nlohmann::json& j) {
+  std::string s = j.dump();
+  std::fprintf(events_, "%s\n", s.c_str());
 }
 
 void RunLogs::scalar(const std::string& tag, int64_t step, float value) {
@@ -177,6 +185,7 @@ void RunLogs::flush() {
   train_.flush();
   eval_.flush();
   flush_or_fail(jsonl_, dir_ + "/eval.jsonl");
+  flush_or_fail(events_, dir_ + "/events.jsonl");
   tb_.flush();
 }
 
@@ -186,6 +195,7 @@ LogPositions RunLogs::positions() {
   p.train_csv = file_size(dir_ + "/train.csv");
   p.eval_csv = file_size(dir_ + "/eval.csv");
   p.eval_jsonl = file_size(dir_ + "/eval.jsonl");
+  p.events_jsonl = file_size(dir_ + "/events.jsonl");
   p.tb_name = tb_.is_open() ? tb_name_ : "";
   p.tb = p.tb_name.empty() ? 0 : file_size(dir_ + "/tb/" + tb_name_);
   return p;
@@ -197,6 +207,8 @@ void RunLogs::close() {
   eval_.close();
   if (jsonl_) std::fclose(jsonl_);
   jsonl_ = nullptr;
+  if (events_) std::fclose(events_);
+  events_ = nullptr;
   tb_.close();
 }
 

@@ -37,6 +37,9 @@ class CsvFile {
 struct LogPositions {
   uint64_t train_csv = 0, eval_csv = 0, eval_jsonl = 0, tb = 0;
   std::string tb_name;  // the event file's name inside RUN/tb ("" if none)
+  // events.jsonl: not in save/load (checkpoints before it existed lack it), but in the
+  // checkpoint's own "events" section
+  uint64_t events_jsonl = 0;
   void save(ByteWriter& w) const;
   void load(ByteReader& r);
 };
@@ -51,6 +54,9 @@ class RunLogs {
   void train_row(const std::vector<double>& v) { train_.row(v); }
   void eval_row(const std::vector<double>& v) { eval_.row(v); }
   void eval_json(const nlohmann::json& j);
+  // one loss-maskout / w-reset event (a task whose J passed the threshold) as a line of
+  // events.jsonl
+  void event_json(const nlohmann::json& j);
   void scalar(const std::string& tag, int64_t step, float value);
   // push written rows to the files (so a running job can be watched; resume still truncates to
   // the checkpoint's positions)
@@ -63,6 +69,7 @@ class RunLogs {
   std::string dir_;
   CsvFile train_, eval_;
   std::FILE* jsonl_ = nullptr;
+  std::FILE* events_ = nullptr;  // events.jsonl
   TensorBoardWriter tb_;
   std::string tb_name_;
 };

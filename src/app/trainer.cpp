@@ -145,6 +145,13 @@ Trainer::Trainer(Setup& s, bool resume, const std::string& from_ckpt)
       st_.load(tr);
       at.load(tr);
       tr.expect_done();
+      // events.jsonl's length (checkpoints older than that log have no section: any line there
+      // was written after them)
+      if (r.has("events")) {
+        ByteReader ev = r.section("events");
+        at.events_jsonl = ev.get<uint64_t>();
+        ev.expect_done();
+      }
       ByteReader er = r.section("envs");
       envs_->load(er);
       er.expect_done();
@@ -322,6 +329,25 @@ void Trainer::run_eval() {
   t_eval_ += now_seconds() - t0;
 }
 
+void Trainer::log_events() {
+  // a line per task whose J passed the threshold in this update: what maskout and w-reset did,
+  // and (after a reset) the task's new w
+  std::vector<float> w;
+  int K = 0;
+  for (size_t t = 0; t < upd_.task_extreme.size(); ++t) {
+    if (!upd_.task_extreme[t]) continue;
+    if (w.empty()) w = learner_->task_vectors(&K);
+    nlohmann::json e = {{"env_steps", st_.env_steps},
+                        {"update", st_.updates},
+                        {"task", task_names_[t]},
+                        {"J", t < upd_.task_loss.size() ? upd_.task_loss[t] : NAN},
+                        {"masked", (bool)upd_.task_masked[t]},
+                        {"reset", (bool)upd_.task_reset[t]}};
+    if (K > 0) e["w"] = std::vector<float>(w.begin() + t * K, w.begin() + (t + 1) * K);
+    logs_.event_json(e);
+  }
+}
+
 void Trainer::require_finite_learner(const char* when) const {
   std::string where;
   if (learner_->state_finite(&where)) return;
@@ -344,6 +370,7 @@ void Trainer::write_checkpoint() {
   ByteWriter& tr = w.section("trainer");
   st_.save(tr);
   at.save(tr);
+  w.section("events").put(at.events_jsonl);
   envs_->save(w.section("envs"));
   learner_->save(w, true);
   w.section("config").put_string(s_.resolved().dump());
@@ -404,6 +431,7 @@ int Trainer::run() {
         st_.win_alpha[t] += upd_.alpha[t];
       for (size_t t = 0; t < upd_.task_loss.size() && t < st_.win_task_loss.size(); ++t)
         st_.win_task_loss[t] += upd_.task_loss[t];
+      log_events();
       // a non-finite statistic: loss maskout may have handled it (a masked task), or the learner
       // has diverged, which a scan of its state tells; a diverged run stops here
       if (!update_stats_finite(upd_)) require_finite_learner("in an update");
@@ -426,6 +454,12 @@ int Trainer::run() {
     }
     if (st_.env_steps >= st_.next_log) {
       double dt = std::max(1e-9, now - t_win);
+      // maskout / w-reset activity is rare and worth a line of its own (details: events.jsonl)
+      if (st_.win_masked > 0 || st_.win_resets > 0)
+        progress.message(util::fmt("%lld env steps: %lld masked task-updates, %lld w-resets since "
+                                   "the last log line (events.jsonl)",
+                                   (long long)st_.env_steps, (long long)st_.win_masked,
+                                   (long long)st_.win_resets));
       log_row((st_.env_steps - steps_win) / dt, (st_.updates - upd_win) / dt);
       t_win = now;
       steps_win = st_.env_steps;

@@ -69,6 +69,8 @@ class Trainer {
   void log_row(double env_rate, double upd_rate);
   void run_eval();
   void write_checkpoint();
+  // events.jsonl lines for the last update's tasks above the maskout threshold
+  void log_events();
   // fail (one line) if the learner state has a non-finite value; `when` says where it was found
   void require_finite_learner(const char* when) const;
   void load_checkpoint(const std::string& path);
