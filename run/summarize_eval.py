@@ -58,7 +58,23 @@ def train_stability(eval_path):
             if math.isfinite(x) and (worst is None or x > worst[0]):
                 worst = (x, k[len("loss_"):], int(float(r["env_steps"])))
     get = lambda k: int(float(last[k])) if last.get(k) not in ("", None) else 0
+    # the events.jsonl beside it (runs from before that log have none): J > eps per task
+    events = None
+    ev_path = os.path.join(os.path.dirname(eval_path), "events.jsonl")
+    if os.path.exists(ev_path):
+        events = {}
+        with open(ev_path) as f:
+            for line in f:
+                if not line.strip():
+                    continue
+                e = json.loads(line)
+                c = events.setdefault(e["task"], {"events": 0, "masked": 0, "reset": 0,
+                                                  "first_env_steps": e["env_steps"]})
+                c["events"] += 1
+                c["masked"] += bool(e.get("masked"))
+                c["reset"] += bool(e.get("reset"))
     return {"env_steps": int(float(last["env_steps"])),
+            "events_by_task": events,
             "masked_task_updates": get("total_masked"), "resets": get("total_resets"),
             "env_faults": get("env_faults"),
             "max_window_J": worst[0] if worst else None,
@@ -216,15 +232,22 @@ def main():
                   " largest mean over one log window; with loss maskout on, an update in which a task's"
                   " J exceeds ε leaves that task out (with w-reset on, its w is also reset)\n")
         md.append("| run | maskout, ε | env steps | masked task-updates | w-resets | env faults |"
-                  " largest window J |\n|---|---|---|---|---|---|---|")
+                  " largest window J | tasks above ε (events.jsonl: updates, first at) |"
+                  "\n|---|---|---|---|---|---|---|---|")
         for r in stab:
             st = r["stability"]
             j = ("%.1f (%s, %d)" % (st["max_window_J"], st["max_window_J_task"],
                                     st["max_window_J_env_steps"])
                  if st["max_window_J"] is not None else "-")
             mask = "?" if r["maskout"] is None else ("on, %g" % r["eps"] if r["maskout"] else "off")
-            md.append("| %s | %s | %d | %d | %d | %d | %s |" % (run_name(r["path"]), mask,
-                      st["env_steps"], st["masked_task_updates"], st["resets"], st["env_faults"], j))
+            ev = st.get("events_by_task")
+            evs = ("(no events.jsonl)" if ev is None else
+                   ", ".join("%s %d (%d)" % (t, c["events"], c["first_env_steps"])
+                             for t, c in sorted(ev.items(), key=lambda x: x[1]["first_env_steps"]))
+                   or "none")
+            md.append("| %s | %s | %d | %d | %d | %d | %s | %s |" % (run_name(r["path"]), mask,
+                      st["env_steps"], st["masked_task_updates"], st["resets"], st["env_faults"], j,
+                      evs))
     # the learned task vectors of each PaCo run at its last evaluation
     for r in runs:
         found = last_task_vectors(r["path"])
