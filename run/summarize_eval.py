@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Turn runs' eval.csv files into per-task and mean success tables and an SVG plot.
 
-Usage: /usr/bin/python3 run/summarize_eval.py runs/*/eval.csv [--out DIR]
+Usage: /usr/bin/python3 run/summarize_eval.py runs/*/eval.csv [--out DIR] [--until ENV_STEPS]
 Runs are grouped by preset (the name in the run's config.json); seeds of a preset are averaged
 (mean and standard deviation over seeds) at each evaluation step they share. Writes DIR/summary.md,
 DIR/summary.json and DIR/success.svg; for each run whose eval.jsonl carries the learned task
@@ -17,9 +17,17 @@ import os
 import sys
 
 
+# --until: rows, records and events after this env step are ignored (None: all)
+UNTIL = None
+
+
+def within(env_steps):
+    return UNTIL is None or int(float(env_steps)) <= UNTIL
+
+
 def load_run(path):
     with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
+        rows = [r for r in csv.DictReader(f) if within(r["env_steps"])]
     cfg_path = os.path.join(os.path.dirname(path), "config.json")
     preset, seed, cfg = "?", "?", {}
     if os.path.exists(cfg_path):
@@ -45,7 +53,7 @@ def train_stability(eval_path):
     if not os.path.exists(path):
         return None
     with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
+        rows = [r for r in csv.DictReader(f) if within(r["env_steps"])]
     if not rows:
         return None
     last = rows[-1]
@@ -68,6 +76,8 @@ def train_stability(eval_path):
                 if not line.strip():
                     continue
                 e = json.loads(line)
+                if not within(e["env_steps"]):
+                    continue
                 c = events.setdefault(e["task"], {"events": 0, "masked": 0, "reset": 0,
                                                   "first_env_steps": e["env_steps"]})
                 c["events"] += 1
@@ -137,7 +147,7 @@ def last_task_vectors(csv_path):
                     j = json.loads(line)
                 except ValueError:
                     continue  # a torn last line of a running job
-                if "task_vectors" in j:
+                if "task_vectors" in j and within(j["env_steps"]):
                     found = (j["env_steps"], j["task_vectors"])
     return found
 
@@ -174,7 +184,12 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("csv", nargs="+")
     ap.add_argument("--out", default="runs/summary")
+    ap.add_argument("--until", type=int, default=None,
+                    help="ignore everything logged after this many env steps (compare runs of "
+                         "different lengths at a common step)")
     a = ap.parse_args()
+    global UNTIL
+    UNTIL = a.until
     runs = [load_run(p) for p in a.csv if os.path.exists(p)]
     runs = [r for r in runs if r["rows"]]
     if not runs:
