@@ -45,6 +45,16 @@ int run_wait(const std::vector<std::string>& args, const std::string& dir, bool 
   return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
 }
 
+// a fresh folder /tmp/<prefix><pid>, removed however the test case ends
+struct ScratchFolder {
+  std::string path;
+  explicit ScratchFolder(const std::string& prefix) : path(prefix + std::to_string(getpid())) {
+    REQUIRE(std::system(("rm -rf '" + path + "'").c_str()) == 0);
+    app::make_dirs(path);
+  }
+  ~ScratchFolder() { (void)std::system(("rm -rf '" + path + "'").c_str()); }
+};
+
 }  // namespace
 
 TEST_CASE("mt10 tiny: kill -9 after a checkpoint, resume: bit-identical learner state") {
@@ -168,13 +178,8 @@ TEST_CASE("bench train (tiny): JSON has the agreed shape") {
 }
 
 TEST_CASE("mt10 train: --assets runs the same task code on genuine scenes; a bad dir is one line") {
-  std::string base = "/tmp/paco_test_assets_" + std::to_string(getpid());
-  app::make_dirs(base);
-  // removed however the case ends
-  struct Cleanup {
-    std::string d;
-    ~Cleanup() { (void)std::system(("rm -rf '" + d + "'").c_str()); }
-  } cleanup{base};
+  const ScratchFolder scratch("/tmp/paco_test_assets_");
+  const std::string& base = scratch.path;
   // a folder without the scene files: exit code 2 and one stderr line naming the missing file
   int rc = run_wait({"train", "--profile", "tiny", "--assets", base + "/none", "--run-dir",
                      base + "/bad"},
@@ -197,13 +202,8 @@ TEST_CASE("mt10 train: --assets runs the same task code on genuine scenes; a bad
 }
 
 TEST_CASE("mt10 train: a diverging learner stops with one line; the last checkpoint stays good") {
-  std::string base = "/tmp/paco_test_diverge_" + std::to_string(getpid());
-  REQUIRE(std::system(("rm -rf '" + base + "'").c_str()) == 0);
-  app::make_dirs(base);
-  struct Cleanup {
-    std::string d;
-    ~Cleanup() { (void)std::system(("rm -rf '" + d + "'").c_str()); }
-  } cleanup{base};
+  const ScratchFolder scratch("/tmp/paco_test_diverge_");
+  const std::string& base = scratch.path;
   // MT-SAC (no loss maskout) with absurd learning rates: its first Adam steps send the weights
   // to 1e8, the next forward overflows. Checkpoints at 100 and 200 env steps, updates from 210.
   const std::string run = base + "/run";
@@ -232,13 +232,8 @@ TEST_CASE("mt10 train: a diverging learner stops with one line; the last checkpo
 }
 
 TEST_CASE("mt10 train: loss-maskout / w-reset events in events.jsonl, cut back on resume") {
-  std::string base = "/tmp/paco_test_events_" + std::to_string(getpid());
-  REQUIRE(std::system(("rm -rf '" + base + "'").c_str()) == 0);
-  app::make_dirs(base);
-  struct Cleanup {
-    std::string d;
-    ~Cleanup() { (void)std::system(("rm -rf '" + d + "'").c_str()); }
-  } cleanup{base};
+  const ScratchFolder scratch("/tmp/paco_test_events_");
+  const std::string& base = scratch.path;
   // PaCo with eps = 5: the tiny nets' task losses cross it now and then, so some updates mask
   // and reset a few tasks
   const std::vector<std::string> common = {
