@@ -164,15 +164,14 @@ void RunLogs::open(const std::string& run_dir, const std::vector<std::string>& t
   }
 }
 
-void RunLogs::eval_json(const nlohmann::json& j) {
-  std::string s = j.dump();
-  std::fprintf(jsonl_, "%s\n", s.c_str());
+// one JSON record as a line (eval.jsonl, events.jsonl)
+static void json_line(std::FILE* f, const nlohmann::json& j) {
+  const std::string s = j.dump();
+  std::fprintf(f, "%s\n", s.c_str());
 }
 
-void RunLogs::event_json(const nlohmann::json& j) {
-  std::string s = j.dump();
-  std::fprintf(events_, "%s\n", s.c_str());
-}
+void RunLogs::eval_json(const nlohmann::json& j) { json_line(jsonl_, j); }
+void RunLogs::event_json(const nlohmann::json& j) { json_line(events_, j); }
 
 void RunLogs::scalar(const std::string& tag, int64_t step, float value) {
   if (!tb_.is_open()) return;
