@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <chrono>
+#include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -199,6 +200,26 @@ TEST_CASE("mt10 train: --assets runs the same task code on genuine scenes; a bad
   CHECK(cfg["assets"] == genuine);
   CHECK(cfg["variation"] == "fresh");
   CHECK(app::file_exists(base + "/genuine/eval.csv"));
+  // eval on other scenes than the run's: its own file stays, the other goes beside it
+  const std::string g = base + "/genuine";
+  CHECK(run_wait({"eval", "--run", g, "--episodes", "2"}, base, false, "") == 0);
+  CHECK(run_wait({"eval", "--run", g, "--episodes", "2", "--assets", "ours"}, base, false, "") ==
+        0);
+  auto own = nlohmann::json::parse(slurp(g + "/eval_final.json"));
+  auto ours = nlohmann::json::parse(slurp(g + "/eval_final_ours.json"));
+  CHECK(own["assets"] == genuine);
+  CHECK(ours["assets"] == "ours");
+  CHECK(ours["trained_on_assets"] == genuine);
+  // the same checkpoint, actions and goals on other physics: other returns
+  CHECK(own["return_mean"].get<double>() != ours["return_mean"].get<double>());
+  // a folder without scenes, or an empty value: one line, exit 2 (err.txt collects every call)
+  std::remove((base + "/err.txt").c_str());
+  CHECK(run_wait({"eval", "--run", g, "--assets", base + "/none"}, base, false, "") == 2);
+  err = slurp(base + "/err.txt");
+  CHECK(err.find("sawyer_reach_v2.xml") != std::string::npos);
+  CHECK(std::count(err.begin(), err.end(), '\n') == 1);
+  CHECK(run_wait({"eval", "--run", g, "--assets", ""}, base, false, "") == 2);
+  CHECK(slurp(base + "/err.txt").find("--assets needs a folder") != std::string::npos);
 }
 
 TEST_CASE("mt10 train: a diverging learner stops with one line; the last checkpoint stays good") {

@@ -24,8 +24,11 @@ int cmd_eval(int argc, char** argv) {
       ("threads", "OpenMP threads", cxxopts::value<int>())
       ("index", "evaluation stream index (different index: different goals/starts)",
        cxxopts::value<uint64_t>()->default_value("1000000"))
-      ("json", "output JSON (default: RUN/eval_final.json, or beside the checkpoint)",
+      ("json", "output JSON (default: RUN/eval_final.json, or beside the checkpoint; with "
+       "--assets, eval_final_genuine.json / eval_final_ours.json)",
        cxxopts::value<std::string>())
+      ("assets", "evaluate on other scenes than the run's: a Meta-World V2 assets dir (the "
+       "genuine scenes), or 'ours' for our scenes", cxxopts::value<std::string>())
       ("h,help", "show the flags");
   cxxopts::ParseResult a;
   try {
@@ -50,6 +53,17 @@ int cmd_eval(int argc, char** argv) {
     ckpt = a["ckpt"].as<std::string>();
     out = ckpt + ".eval.json";
   }
+  // other scenes than the run's: the run's own results are not overwritten by default
+  std::string assets_override;
+  const bool other_scenes = a.count("assets") > 0;
+  if (other_scenes) {
+    assets_override = a["assets"].as<std::string>();
+    if (assets_override.empty()) util::fail("eval: --assets needs a folder, or 'ours'");
+    if (assets_override == "ours") assets_override.clear();
+    const std::string tag = assets_override.empty() ? "ours" : "genuine";
+    out = a.count("run") ? a["run"].as<std::string>() + "/eval_final_" + tag + ".json"
+                         : ckpt + ".eval_" + tag + ".json";
+  }
   if (a.count("json")) out = a["json"].as<std::string>();
   // a bad output path fails now, not after the evaluation
   check_output_path(out, "eval");
@@ -67,6 +81,8 @@ int cmd_eval(int argc, char** argv) {
   s->table.apply_json(cj, ckpt + " [config]");
   if (a.count("episodes")) s->table.set_text("eval_episodes", std::to_string(a["episodes"].as<int>()), "--episodes");
   if (a.count("threads")) s->table.set_text("threads", std::to_string(a["threads"].as<int>()), "--threads");
+  const std::string trained_on = s->train.assets;
+  if (other_scenes) s->table.set_text("assets", assets_override, "--assets");
   omp_set_num_threads(s->train.threads);
   auto learner = s->backend->make_learner(s->train);
   learner->load(r, false);
@@ -80,6 +96,9 @@ int cmd_eval(int argc, char** argv) {
   j["success_definition"] = "success at any step within episode_length steps";
   j["episode_length"] = s->train.episode_length;
   j["deterministic"] = true;
+  // the scenes evaluated on and those trained on ("ours" or the assets folder)
+  j["assets"] = s->train.assets.empty() ? "ours" : s->train.assets;
+  j["trained_on_assets"] = trained_on.empty() ? "ours" : trained_on;
   std::string text = j.dump(2) + "\n";
   write_file_atomic(out, text.data(), text.size());
   std::printf("%s", text.c_str());
