@@ -337,7 +337,7 @@ TEST_CASE("eval: deterministic, separate stream, leaves the learner's state unto
   s->train.eval_episodes = 3;
   auto learner = s->backend->make_learner(s->train);
   // give the learner some data and updates so its policy is not trivial
-  auto envs = s->backend->make_envs(s->train, "train", 0, 1);
+  auto envs = s->backend->make_envs(s->train, "train", 0, app::Backend::Copies{});
   std::vector<float> act(envs->size() * envs->act_dim()), obs(envs->size() * envs->obs_dim());
   app::UpdateStats st;
   for (int k = 0; k < 100; ++k) {
@@ -361,4 +361,10 @@ TEST_CASE("eval: deterministic, separate stream, leaves the learner's state unto
   for (double v : a.success) CHECK((v >= 0 && v <= 1));
   // any-step success: episode returns are sums of 50 per-step rewards (tiny: 50-step episodes)
   for (double r : a.ret) CHECK(r <= 50.0);
+  // the episodes in waves of 1 or 2 per task (less memory): the same episodes, the same sums
+  for (int wave : {1, 2}) {
+    app::EvalResult w = app::evaluate(*s->backend, *learner, s->train, 0, wave);
+    CHECK(w.ret == a.ret);
+    CHECK(w.success == a.success);
+  }
 }

@@ -111,6 +111,7 @@ TEST_CASE("mt10 tiny: kill -9 after a checkpoint, resume: bit-identical learner 
   std::system(("rm -rf '" + d + "'").c_str());
 }
 
+#include "app/eval.h"
 #include "app/trainer.h"
 #include "util/error.h"
 
@@ -157,6 +158,19 @@ TEST_CASE("mt10 setup: no-argument defaults are the paper's PaCo settings; prese
   CHECK(a->table.learning_hash() == b->table.learning_hash());
   b->table.apply_assignment("sac.gamma=0.98");
   CHECK(a->table.learning_hash() != b->table.learning_hash());
+}
+
+TEST_CASE("mt10 eval: episodes in waves give the same episodes as all side by side") {
+  auto s = app::make_setup("mt10", "paco", "tiny");
+  s->train.eval_episodes = 3;
+  auto learner = s->backend->make_learner(s->train);
+  // all 30 instances at once, then waves of 2 + 1 and of 1 episode per task
+  const app::EvalResult all = app::evaluate(*s->backend, *learner, s->train, 7, 3);
+  for (int wave : {2, 1}) {
+    const app::EvalResult w = app::evaluate(*s->backend, *learner, s->train, 7, wave);
+    CHECK(w.ret == all.ret);
+    CHECK(w.success == all.success);
+  }
 }
 
 TEST_CASE("bench train (tiny): JSON has the agreed shape") {

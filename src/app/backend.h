@@ -95,10 +95,14 @@ class Backend {
   // check the learner/env keys together (after every override), one-line util::Error
   virtual void validate() {}
   virtual std::vector<std::string> task_names() const = 0;
-  // envs for training ("train") or evaluation ("eval", index = evaluation number), with
-  // `copies` instances per task, each with its own stream derived from (seed, stream, index)
+  // envs for training ("train") or evaluation ("eval", index = evaluation number): copies
+  // [c.first, c.first + c.count) of `c.total` per task, task-major; copy k of task t has its own
+  // stream derived from (seed, stream, index, t·total + k), so parts draw what the whole would
+  struct Copies {
+    int first = 0, count = 1, total = 1;
+  };
   virtual std::unique_ptr<TaskEnvs> make_envs(const TrainConfig& c, const std::string& stream,
-                                              uint64_t index, int copies) = 0;
+                                              uint64_t index, Copies copies) = 0;
   virtual std::unique_ptr<Learner> make_learner(const TrainConfig& c) = 0;
 };
 

@@ -31,12 +31,14 @@ std::vector<std::string> available_names() {
 
 class Mt10Envs : public TaskEnvs {
  public:
-  Mt10Envs(const TrainConfig& c, const std::string& stream, uint64_t index, int copies) {
+  Mt10Envs(const TrainConfig& c, const std::string& stream, uint64_t index,
+           Backend::Copies copies) {
     env::VecEnvConfig vc;
     auto names = available_names();
     for (size_t t = 0; t < names.size(); ++t)
-      for (int k = 0; k < copies; ++k) {
+      for (int k = copies.first; k < copies.first + copies.count; ++k) {
         vc.tasks.push_back(names[t]);
+        vc.stream_ids.push_back((uint64_t)t * copies.total + k);
         task_.push_back((int32_t)t);
       }
     // the env's instance streams hang off a seed derived from (run seed, stream, index)
@@ -250,7 +252,7 @@ class Mt10Backend : public Backend {
   std::vector<std::string> task_names() const override { return available_names(); }
 
   std::unique_ptr<TaskEnvs> make_envs(const TrainConfig& c, const std::string& stream,
-                                      uint64_t index, int copies) override {
+                                      uint64_t index, Copies copies) override {
     return std::make_unique<Mt10Envs>(c, stream, index, copies);
   }
   std::unique_ptr<Learner> make_learner(const TrainConfig& c) override {

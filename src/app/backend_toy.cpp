@@ -17,9 +17,9 @@ constexpr int kTasks = 10, kObs = 8, kAct = 4;
 // the toy task t: move a point in 3-d from a random start to the task's goal
 class ToyEnvs : public TaskEnvs {
  public:
-  ToyEnvs(uint64_t seed, const std::string& stream, uint64_t index, int copies, int episode_len,
-          bool rand_goals)
-      : n_(kTasks * copies), len_(episode_len), rand_(rand_goals) {
+  ToyEnvs(uint64_t seed, const std::string& stream, uint64_t index, Backend::Copies copies,
+          int episode_len, bool rand_goals)
+      : n_(kTasks * copies.count), len_(episode_len), rand_(rand_goals) {
     task_.resize(n_);
     rng_.resize(n_);
     pos_.assign(n_ * 3, 0);
@@ -32,8 +32,9 @@ class ToyEnvs : public TaskEnvs {
     term_.assign(n_, 0);
     trunc_.assign(n_, 0);
     for (int i = 0; i < n_; ++i) {
-      task_[i] = i / copies;
-      rng_[i] = util::Rng::stream(seed, (stream + "/toy_env").c_str(), index * 100000 + i);
+      task_[i] = i / copies.count;
+      const uint64_t id = (uint64_t)task_[i] * copies.total + copies.first + i % copies.count;
+      rng_[i] = util::Rng::stream(seed, (stream + "/toy_env").c_str(), index * 100000 + id);
       reset(i);
       write_obs(i, obs_.data() + i * kObs);
     }
@@ -269,7 +270,7 @@ class ToyBackend : public Backend {
     return n;
   }
   std::unique_ptr<TaskEnvs> make_envs(const TrainConfig& c, const std::string& stream,
-                                      uint64_t index, int copies) override {
+                                      uint64_t index, Copies copies) override {
     return std::make_unique<ToyEnvs>((uint64_t)c.seed, stream, index, copies, c.episode_length,
                                      c.variation == "rand");
   }

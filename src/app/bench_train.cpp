@@ -69,7 +69,7 @@ int bench_train(int argc, char** argv) {
   TrainConfig& c = s->train;
   omp_set_num_threads(c.threads);
 
-  auto envs = s->backend->make_envs(c, "train", 0, 1);
+  auto envs = s->backend->make_envs(c, "train", 0, Backend::Copies{});
   auto learner = s->backend->make_learner(c);
   int n = envs->size(), O = envs->obs_dim(), A = envs->act_dim();
   std::vector<float> act((size_t)n * A), obs((size_t)n * O);  // (N, A), (N, O)

@@ -1,6 +1,7 @@
 // Evaluation episodes with deterministic actions.
 #include "app/eval.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -8,33 +9,43 @@
 
 namespace app {
 
-EvalResult evaluate(Backend& backend, Learner& learner, const TrainConfig& c, uint64_t index) {
+EvalResult evaluate(Backend& backend, Learner& learner, const TrainConfig& c, uint64_t index,
+                    int wave_episodes) {
   double t0 = now_seconds();
-  int copies = c.eval_episodes;
-  auto envs = backend.make_envs(c, "eval", index, copies);
-  int n = envs->size(), T = learner.num_tasks();
-  std::vector<float> actions((size_t)n * envs->act_dim());  // (N, A)
-  std::vector<uint8_t> any_success(n, 0);                   // (N)
-  std::vector<double> ret(n, 0.0);                          // (N)
-  // one episode per instance: exactly episode_length steps (the env truncates and resets after)
-  for (int t = 0; t < c.episode_length; ++t) {
-    learner.act(envs->obs(), envs->task(), n, true, actions.data());
-    envs->step(actions.data());
-    for (int i = 0; i < n; ++i) {
-      ret[i] += envs->reward()[i];
-      any_success[i] |= envs->success()[i];
+  const int copies = c.eval_episodes, T = learner.num_tasks();
+  std::vector<uint8_t> any_success((size_t)T * copies, 0);  // (T, copies)
+  std::vector<double> ret((size_t)T * copies, 0.0);          // (T, copies)
+  // the episodes in waves of at most wave_episodes per task, so memory does not grow with the
+  // episode count (an instance of the genuine scenes holds ≈ 14 MB); each episode's stream is
+  // that of its copy in the whole, so any wave size gives the same episodes
+  const int wave = std::max(1, wave_episodes);
+  std::vector<float> actions;
+  for (int first = 0; first < copies; first += wave) {
+    const int count = std::min(wave, copies - first);
+    auto envs = backend.make_envs(c, "eval", index, Backend::Copies{first, count, copies});
+    const int n = envs->size();
+    actions.assign((size_t)n * envs->act_dim(), 0.f);  // (n, A)
+    // one episode per instance: exactly episode_length steps (the env truncates and resets after)
+    for (int t = 0; t < c.episode_length; ++t) {
+      learner.act(envs->obs(), envs->task(), n, true, actions.data());
+      envs->step(actions.data());
+      for (int i = 0; i < n; ++i) {
+        const size_t e = (size_t)envs->task()[i] * copies + first + i % count;
+        ret[e] += envs->reward()[i];
+        any_success[e] |= envs->success()[i];
+      }
     }
   }
   EvalResult r;
   r.episodes_per_task = copies;
   r.success.assign(T, 0.0);
   r.ret.assign(T, 0.0);
-  // per-task means, summed in instance order (deterministic)
-  for (int i = 0; i < n; ++i) {
-    int task = envs->task()[i];
-    r.success[task] += any_success[i] / (double)copies;
-    r.ret[task] += ret[i] / copies;
-  }
+  // per-task means, summed task by task, copy by copy (deterministic)
+  for (int task = 0; task < T; ++task)
+    for (int k = 0; k < copies; ++k) {
+      r.success[task] += any_success[(size_t)task * copies + k] / (double)copies;
+      r.ret[task] += ret[(size_t)task * copies + k] / copies;
+    }
   for (int k = 0; k < T; ++k) {
     r.success_mean += r.success[k] / T;
     r.return_mean += r.ret[k] / T;

@@ -20,8 +20,13 @@ struct EvalResult {
   double seconds = 0;
 };
 
-// run eval_episodes episodes per task (all in parallel: eval_episodes instances per task)
-EvalResult evaluate(Backend& backend, Learner& learner, const TrainConfig& c, uint64_t index);
+// episodes per task run side by side (instances alive at once) at most
+constexpr int kEvalWaveEpisodes = 10;
+
+// run eval_episodes episodes per task, side by side in waves of wave_episodes per task (the
+// result does not depend on the wave size)
+EvalResult evaluate(Backend& backend, Learner& learner, const TrainConfig& c, uint64_t index,
+                    int wave_episodes = kEvalWaveEpisodes);
 
 // {"env_steps":..., "success_mean":..., "tasks": {"reach": {"success":..., "return":...}, ...}}
 // the learned w of a learner as JSON: {"K", "w": {task: [K values]}, "cosine": {task: {task: c}}}

@@ -114,7 +114,7 @@ Trainer::Trainer(Setup& s, bool resume, const std::string& from_ckpt)
     : s_(s), c_(s.train), run_dir_(s.train.run_dir), ckpt_dir_(s.train.run_dir + "/ckpt") {
   omp_set_num_threads(c_.threads);
   task_names_ = s_.backend->task_names();
-  envs_ = s_.backend->make_envs(c_, "train", 0, 1);
+  envs_ = s_.backend->make_envs(c_, "train", 0, Backend::Copies{});
   learner_ = s_.backend->make_learner(c_);
   int n = envs_->size(), T = learner_->num_tasks();
   PACO_CHECK((int)task_names_.size() == T, "backend task names and learner tasks differ");

@@ -42,7 +42,11 @@ VecEnv::VecEnv(const VecEnvConfig& cfg) : cfg_(cfg) {
 
   // instance streams; the mt10_fixed choice is the first draw of each stream
   mt10_vectors_ = mt10_task_vectors(0);
-  for (int i = 0; i < n_; ++i) rng_.push_back(util::Rng::stream(cfg_.seed, "env", (uint64_t)i));
+  if (!cfg_.stream_ids.empty() && (int)cfg_.stream_ids.size() != n_)
+    util::fail("vec env: %zu stream ids for %d instances", cfg_.stream_ids.size(), n_);
+  for (int i = 0; i < n_; ++i)
+    rng_.push_back(util::Rng::stream(cfg_.seed, "env",
+                                     cfg_.stream_ids.empty() ? (uint64_t)i : cfg_.stream_ids[i]));
   fixed_index_.assign(n_, 0);
   if (cfg_.variation == Variation::mt10_fixed)
     for (int i = 0; i < n_; ++i) fixed_index_[i] = (int32_t)rng_[i].below(kGoalsPerTask);

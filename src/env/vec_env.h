@@ -32,6 +32,9 @@ struct VecEnvConfig {
   std::vector<std::string> tasks;  // task per instance; empty = the available MT10 tasks in order
   std::string assets;              // "" = our scenes; else a Meta-World V2 assets dir
   uint64_t seed = 0;
+  // instance i's RNG stream id under seed (empty: i); lets a run of instances be split into parts
+  // that draw exactly what the whole would
+  std::vector<uint64_t> stream_ids;
   int max_steps = 150;             // time limit (1..500)
   Variation variation = Variation::mt10_rand;
   int threads = 1;                 // OpenMP threads for step()/reset_all()
