@@ -1,6 +1,8 @@
 // Evaluation episodes with deterministic actions.
 #include "app/eval.h"
 
+#include <malloc.h>
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -35,6 +37,9 @@ EvalResult evaluate(Backend& backend, Learner& learner, const TrainConfig& c, ui
         any_success[e] |= envs->success()[i];
       }
     }
+    // the wave's simulation memory back to the system before the next wave allocates its own
+    envs.reset();
+    malloc_trim(0);
   }
   EvalResult r;
   r.episodes_per_task = copies;
