@@ -4,7 +4,8 @@
 Usage: /usr/bin/python3 run/summarize_eval.py runs/*/eval.csv [--out DIR] [--until ENV_STEPS]
 Runs are grouped by preset (the name in the run's config.json); seeds of a preset are averaged
 (mean and standard deviation over seeds) at each evaluation step they share. Writes DIR/summary.md,
-DIR/summary.json and DIR/success.svg; for each run whose eval.jsonl carries the learned task
+DIR/summary.json, DIR/success.svg (mean success) and DIR/success_tasks.svg (a panel per task);
+for each run whose eval.jsonl carries the learned task
 vectors (PaCo), also DIR/w_<run>.svg: the cosine similarity of the tasks' w at the last evaluation,
 with the w table in summary.md; from the train.csv beside each eval.csv, a table of loss maskout
 and w-reset events, env faults and the largest per-task loss J. Standard library only.
@@ -34,6 +35,9 @@ def load_run(path):
         with open(cfg_path) as f:
             cfg = json.load(f)
         preset = "%s/%s" % (cfg.get("preset", "?"), cfg.get("profile", "?"))
+        # runs on the genuine Meta-World scenes form their own group
+        if cfg.get("assets"):
+            preset += "/genuine"
         seed = cfg.get("seed", "?")
     tasks = [k[len("success_"):] for k in (rows[0].keys() if rows else [])
              if k.startswith("success_") and k != "success_mean"]
@@ -100,40 +104,85 @@ def mean_std(xs):
     return m, math.sqrt(v)
 
 
-def svg_plot(groups, path):
-    """mean success vs env steps, one line per preset (band = +- std over seeds)"""
-    w, h, ml, mb, mt, mr = 640, 400, 60, 40, 20, 160
-    colors = ["#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b"]
-    xmax = max([s for g in groups.values() for s in g["steps"]] + [1])
-    X = lambda s: ml + (w - ml - mr) * s / xmax
-    Y = lambda v: mt + (h - mt - mb) * (1 - v)
-    out = ['<svg xmlns="http://www.w3.org/2000/svg" width="%d" height="%d" '
-           'font-family="sans-serif" font-size="12">' % (w, h),
-           '<rect width="100%" height="100%" fill="white"/>']
+COLORS = ["#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b"]
+
+
+def svg_panel(out, groups, series, x0, y0, w, h, title, xmax, font=12):
+    """one plot of success vs env steps into out at (x0, y0), size w x h (axes inside): a line per
+    preset from groups[preset][series] (mean, std lists), band = +- std over seeds"""
+    ml, mb, mt, mr = 4 * font, 3 * font, 2 * font if title else font, font
+    X = lambda st: x0 + ml + (w - ml - mr) * st / xmax
+    Y = lambda v: y0 + mt + (h - mt - mb) * (1 - v)
+    if title:
+        out.append('<text x="%.1f" y="%.1f" text-anchor="middle" font-weight="bold">%s</text>' %
+                   (x0 + (ml + w - mr) / 2, y0 + font * 1.2, title))
     for i in range(6):
         v = i / 5
-        out.append('<line x1="%d" y1="%.1f" x2="%d" y2="%.1f" stroke="#ddd"/>' % (ml, Y(v), w - mr, Y(v)))
-        out.append('<text x="%d" y="%.1f" text-anchor="end">%d%%</text>' % (ml - 5, Y(v) + 4, 100 * v))
+        out.append('<line x1="%.1f" y1="%.1f" x2="%.1f" y2="%.1f" stroke="#ddd"/>' %
+                   (X(0), Y(v), X(xmax), Y(v)))
+        out.append('<text x="%.1f" y="%.1f" text-anchor="end">%d%%</text>' %
+                   (X(0) - 4, Y(v) + font / 3, 100 * v))
     for i in range(5):
-        s = xmax * i / 4
-        out.append('<text x="%.1f" y="%d" text-anchor="middle">%.2gM</text>' % (X(s), h - mb + 16, s / 1e6))
-    out.append('<text x="%d" y="%d" text-anchor="middle">env steps</text>' % ((ml + w - mr) // 2, h - 5))
+        st = xmax * i / 4
+        out.append('<text x="%.1f" y="%.1f" text-anchor="middle">%.2gM</text>' %
+                   (X(st), Y(0) + font * 1.3, st / 1e6))
     for ci, (name, g) in enumerate(sorted(groups.items())):
-        c = colors[ci % len(colors)]
-        pts = list(zip(g["steps"], g["mean"], g["std"]))
+        c = COLORS[ci % len(COLORS)]
+        mean, std = g[series]
+        pts = list(zip(g["steps"], mean, std))
         if not pts:
             continue
-        band = [(X(s), Y(min(1, m + sd))) for s, m, sd in pts] + \
-               [(X(s), Y(max(0, m - sd))) for s, m, sd in reversed(pts)]
+        band = [(X(st), Y(min(1, m + sd))) for st, m, sd in pts] + \
+               [(X(st), Y(max(0, m - sd))) for st, m, sd in reversed(pts)]
         out.append('<polygon points="%s" fill="%s" fill-opacity="0.15"/>' %
-                   (" ".join("%.1f,%.1f" % p for p in band), c))
+                   (" ".join("%.1f,%.1f" % q for q in band), c))
         out.append('<polyline points="%s" fill="none" stroke="%s" stroke-width="2"/>' %
-                   (" ".join("%.1f,%.1f" % (X(s), Y(m)) for s, m, _ in pts), c))
+                   (" ".join("%.1f,%.1f" % (X(st), Y(m)) for st, m, _ in pts), c))
+
+
+def svg_legend(out, groups, x, y, font=12):
+    for ci, (name, g) in enumerate(sorted(groups.items())):
         out.append('<text x="%d" y="%d" fill="%s">%s (%d seeds)</text>' %
-                   (w - mr + 8, mt + 16 * (ci + 1), c, name, g["seeds"]))
-    out.append("</svg>")
+                   (x, y + int(1.4 * font) * ci, COLORS[ci % len(COLORS)], name, g["seeds"]))
+
+
+def svg_write(out, w, h, path, font=12):
+    head = ['<svg xmlns="http://www.w3.org/2000/svg" width="%d" height="%d" '
+            'font-family="sans-serif" font-size="%d">' % (w, h, font),
+            '<rect width="100%" height="100%" fill="white"/>']
     with open(path, "w") as f:
-        f.write("\n".join(out) + "\n")
+        f.write("\n".join(head + out + ["</svg>"]) + "\n")
+
+
+def svg_plot(groups, path):
+    """mean success vs env steps, one line per preset (band = +- std over seeds)"""
+    w, h, legend = 640, 400, 200
+    xmax = max([st for g in groups.values() for st in g["steps"]] + [1])
+    out = []
+    svg_panel(out, groups, "mean_std", 0, 0, w - legend, h - 15, "", xmax)
+    out.append('<text x="%d" y="%d" text-anchor="middle">env steps</text>' %
+               ((w - legend) // 2 + 24, h - 5))
+    svg_legend(out, groups, w - legend + 8, 36)
+    svg_write(out, w, h, path)
+
+
+def svg_tasks(groups, tasks, path):
+    """per-task success vs env steps: one panel per task (5 per row), a line per preset"""
+    cols, pw, ph, legend = 5, 260, 200, 40
+    rows = (len(tasks) + cols - 1) // cols
+    xmax = max([st for g in groups.values() for st in g["steps"]] + [1])
+    out = []
+    for i, t in enumerate(tasks):
+        svg_panel(out, groups, "task:" + t, (i % cols) * pw, (i // cols) * ph, pw, ph, t, xmax,
+                  font=11)
+    # the legend in one line below the panels
+    x = 10
+    for ci, (name, g) in enumerate(sorted(groups.items())):
+        label = "%s (%d seeds)" % (name, g["seeds"])
+        out.append('<text x="%d" y="%d" fill="%s">%s</text>' %
+                   (x, rows * ph + 24, COLORS[ci % len(COLORS)], label))
+        x += 8 * len(label) + 24
+    svg_write(out, cols * pw, rows * ph + legend, path, font=11)
 
 
 def last_task_vectors(csv_path):
@@ -225,6 +274,12 @@ def main():
             m, sd = mean_std(vals)
             g["mean"].append(m)
             g["std"].append(sd)
+        g["mean_std"] = (g["mean"], g["std"])
+        # per task: (mean, std) over seeds at each common step
+        for t in rs[0]["tasks"]:
+            ms = [mean_std([float(x["success_" + t]) for r in rs for x in r["rows"]
+                            if int(float(x["env_steps"])) == s]) for s in steps]
+            g["task:" + t] = ([m for m, _ in ms], [sd for _, sd in ms])
         groups[preset] = g
         if not steps:
             continue
@@ -282,8 +337,12 @@ def main():
     with open(os.path.join(a.out, "summary.json"), "w") as f:
         json.dump(summary, f, indent=2)
     svg_plot(groups, os.path.join(a.out, "success.svg"))
+    # per-task curves, for the tasks every run has (in the first run's order)
+    tasks = [t for t in runs[0]["tasks"] if all(t in r["tasks"] for r in runs)]
+    if tasks:
+        svg_tasks(groups, tasks, os.path.join(a.out, "success_tasks.svg"))
     print("\n".join(md))
-    print("wrote %s/summary.md, summary.json, success.svg" % a.out)
+    print("wrote %s/summary.md, summary.json, success.svg, success_tasks.svg" % a.out)
 
 
 if __name__ == "__main__":
