@@ -86,6 +86,12 @@ foreach(t ${test_srcs})
   add_test(NAME ${tname} COMMAND ${tname} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endforeach()
 
+#---- the result scripts (run/*.py, Debian's /usr/bin/python3) on tiny run folders ----
+add_test(NAME run_scripts
+         COMMAND bash ${CMAKE_SOURCE_DIR}/test/run_scripts_test.sh
+                 ${CMAKE_BINARY_DIR}/paco_mt10 ${CMAKE_SOURCE_DIR}
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+
 #---- the tile kernels' fallbacks (AVX2, plain), compiled and tested on any x86 machine ----
 foreach(isa avx2 generic)
   add_executable(tile_gemm_${isa} test/tile_gemm_isa.cpp src/nn/tile_gemm.cpp

@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# The result scripts on real run folders: tiny runs of PaCo and MT-SAC (two seeds each) through
+# run/summarize_eval.py and a checkpoint's eval JSON through run/eval_table.py. Checks the files
+# they write and that the numbers they print are the runs' own (ctest: run_scripts).
+# Usage: run_scripts_test.sh PACO_MT10_BINARY REPO_ROOT
+set -euo pipefail
+bin=$1
+root=$2
+py=/usr/bin/python3
+tmp=$(mktemp -d /tmp/paco_test_scripts_XXXXXX)
+trap 'rm -rf "$tmp"' EXIT
+
+# two presets x two seeds, tiny profile: evaluations at 300 and 600 env steps
+for preset in paco mt-sac; do
+  for seed in 1 2; do
+    "$bin" train --profile tiny --preset "$preset" --seed "$seed" --env-steps 600 \
+      --eval-every 300 --warmup-vec-steps 5 --threads 1 --run-dir "$tmp/$preset-s$seed" \
+      > "$tmp/train.log" 2>&1 || { cat "$tmp/train.log"; exit 1; }
+  done
+done
+
+# summarize_eval.py: every file, and the means over seeds equal the eval.csv rows
+"$py" "$root/run/summarize_eval.py" "$tmp"/*/eval.csv --out "$tmp/sum" > "$tmp/sum.log"
+for f in summary.md summary.json success.svg success_tasks.svg w_paco-s1.svg w_paco-s2.svg; do
+  [ -s "$tmp/sum/$f" ] || { echo "summarize_eval.py wrote no $f"; exit 1; }
+done
+"$py" - "$tmp" <<'EOF'
+import csv, json, sys
+tmp = sys.argv[1]
+s = json.load(open(f"{tmp}/sum/summary.json"))
+assert set(s["presets"]) == {"paco/tiny", "mt-sac/tiny"}, s["presets"].keys()
+for preset, name in (("paco/tiny", "paco"), ("mt-sac/tiny", "mt-sac")):
+    p = s["presets"][preset]
+    last = [list(csv.DictReader(open(f"{tmp}/{name}-s{k}/eval.csv")))[-1] for k in (1, 2)]
+    assert p["seeds"] == 2 and p["env_steps"] == 600, p
+    want = sum(float(r["success_mean"]) for r in last) / 2
+    assert abs(p["success_mean"] - want) < 1e-12, (p["success_mean"], want)
+svg = open(f"{tmp}/sum/success_tasks.svg").read()
+for task in ("reach", "push", "pick-place", "door-open", "drawer-open", "drawer-close",
+             "button-press-topdown", "peg-insert-side", "window-open", "window-close"):
+    assert f">{task}</text>" in svg, task
+print("summarize_eval.py: ok")
+EOF
+
+# eval_table.py: one row per file with the file's own mean success
+"$bin" eval --run "$tmp/paco-s1" --episodes 2 > /dev/null
+"$py" "$root/run/eval_table.py" "run1=$tmp/paco-s1/eval_final.json" --out "$tmp/table.md" \
+  > /dev/null
+want=$("$py" -c "import json,sys; print('%.3f' % json.load(open(sys.argv[1]))['success_mean'])" \
+  "$tmp/paco-s1/eval_final.json")
+grep -q "^| run1 | ours | ours | 2 | $want |" "$tmp/table.md" ||
+  { echo "eval_table.py: no row 'run1 ... $want' in"; cat "$tmp/table.md"; exit 1; }
+# a file that is not an eval JSON: one line, non-zero exit
+if "$py" "$root/run/eval_table.py" "$tmp/sum/summary.json" > "$tmp/bad.log" 2>&1; then
+  echo "eval_table.py accepted a summary.json"
+  exit 1
+fi
+grep -q "not a paco_mt10 eval JSON" "$tmp/bad.log"
+echo "eval_table.py: ok"
