@@ -214,6 +214,18 @@ TEST_CASE("mt10 train: --assets runs the same task code on genuine scenes; a bad
   CHECK(cfg["assets"] == genuine);
   CHECK(cfg["variation"] == "fresh");
   CHECK(app::file_exists(base + "/genuine/eval.csv"));
+  // a relative folder (from the tests' working directory, the source tree under ctest) is
+  // stored absolute
+  if (!app::file_exists("../shared/metaworld_v2_assets/sawyer_xyz/sawyer_reach_v2.xml")) return;
+  rc = run_wait({"train", "--profile", "tiny", "--assets", "../shared/metaworld_v2_assets",
+                 "--env-steps", "100", "--eval-every", "0", "--run-dir", base + "/relative"},
+                base, false, "");
+  CHECK(rc == 0);
+  const std::string stored =
+      nlohmann::json::parse(slurp(base + "/relative/config.json"))["assets"].get<std::string>();
+  CHECK(stored.front() == '/');
+  CHECK(stored.find("..") == std::string::npos);
+  CHECK(app::file_exists(stored + "/sawyer_xyz/sawyer_reach_v2.xml"));
   // eval on other scenes than the run's: its own file stays, the other goes beside it
   const std::string g = base + "/genuine";
   CHECK(run_wait({"eval", "--run", g, "--episodes", "2"}, base, false, "") == 0);

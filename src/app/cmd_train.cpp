@@ -1,6 +1,7 @@
 // train: resolve the configuration (preset -> --config file -> flags -> --set), write
 // RUN/config.json, print it, and run the training loop; --resume DIR continues a run.
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -107,6 +108,11 @@ int cmd_train(int argc, char** argv) {
   }
   s->backend->validate();
   if (a.count("from-ckpt") && !resume) util::fail("--from-ckpt needs --resume DIR");
+  // a new run records its scene folder as an absolute path: a resume from any folder finds it
+  if (!resume && !s->train.assets.empty() && std::filesystem::path(s->train.assets).is_relative())
+    s->table.set_text("assets",
+                      std::filesystem::absolute(s->train.assets).lexically_normal().string(),
+                      "assets");
 
   TrainConfig& c = s->train;
   if (c.run_dir.empty()) c.run_dir = default_run_dir(c.preset, c.seed);
