@@ -84,9 +84,15 @@ def train_stability(eval_path):
                     continue
                 c = events.setdefault(e["task"], {"events": 0, "masked": 0, "reset": 0,
                                                   "first_env_steps": e["env_steps"]})
-                c["events"] += 1
-                c["masked"] += bool(e.get("masked"))
-                c["reset"] += bool(e.get("reset"))
+                if "summed_updates" in e:
+                    # a log window's events past events_per_window, summed into one line
+                    c["events"] += e["summed_updates"]
+                    c["masked"] += e.get("masked_updates", 0)
+                    c["reset"] += e.get("reset_updates", 0)
+                else:
+                    c["events"] += 1
+                    c["masked"] += bool(e.get("masked"))
+                    c["reset"] += bool(e.get("reset"))
     return {"env_steps": int(float(last["env_steps"])),
             "events_by_task": events,
             "masked_task_updates": get("total_masked"), "resets": get("total_resets"),

@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <set>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -335,4 +336,40 @@ TEST_CASE("mt10 train: loss-maskout / w-reset events in events.jsonl, cut back o
                     base + "/c/ckpt/ckpt-000000000300.bin"},
                    base, false, "") == 0);
   CHECK(slurp(base + "/a/events.jsonl") == slurp(base + "/c/events.jsonl"));
+
+  // one line per task per log window (100 env steps here), the rest summed into a line at the
+  // window's end: the same learning, so a's first line of each (task, window) and the sums
+  const std::string a_text = slurp(base + "/a/events.jsonl");
+  const std::vector<std::string> capped = {"--set", "events_per_window=1", "--ckpt-every", "250"};
+  std::vector<std::string> d_args = with({"--run-dir", base + "/d"});
+  d_args.insert(d_args.end(), capped.begin(), capped.end());
+  REQUIRE(run_wait(d_args, base, false, "") == 0);
+  std::istringstream din(slurp(base + "/d/events.jsonl"));
+  int d_lines = 0, d_summed_lines = 0;
+  int64_t summed = 0;
+  std::set<std::pair<std::string, int64_t>> seen;  // (task, window) with a line
+  while (std::getline(din, line)) {
+    const auto e = nlohmann::json::parse(line);
+    if (e.contains("summed_updates")) {
+      ++d_summed_lines;
+      summed += e["summed_updates"].get<int64_t>();
+      CHECK(e["env_steps"].get<int64_t>() % 100 == 0);  // at a window's end
+      CHECK(e["J_max"].get<double>() > 5.0);
+      CHECK(e["masked_updates"] == e["summed_updates"]);
+      continue;
+    }
+    ++d_lines;
+    CHECK(a_text.find(line + "\n") != std::string::npos);  // a's line, unchanged
+    const int64_t window = (e["env_steps"].get<int64_t>() + 99) / 100;
+    CHECK(seen.insert({e["task"].get<std::string>(), window}).second);
+  }
+  CHECK(d_summed_lines > 0);
+  CHECK(d_lines + summed == lines);  // every event counted once
+  // killed after the checkpoint at 250, inside the window (200, 300], and resumed: the window's
+  // counts came back with it
+  std::vector<std::string> e_args = with({"--run-dir", base + "/e"});
+  e_args.insert(e_args.end(), capped.begin(), capped.end());
+  REQUIRE(run_wait(e_args, base, true, base + "/e/ckpt/latest") == -9);
+  REQUIRE(run_wait({"train", "--resume", base + "/e"}, base, false, "") == 0);
+  CHECK(slurp(base + "/d/events.jsonl") == slurp(base + "/e/events.jsonl"));
 }

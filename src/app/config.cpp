@@ -356,13 +356,15 @@ void add_train_fields(ConfigTable& t, TrainConfig& c) {
   t.add_string("assets", &c.assets, "genuine Meta-World V2 assets dir (empty: our scenes)");
   t.add_int("episode_length", &c.episode_length, 1, 100000, "env steps per episode");
   t.add_int("log_every", &c.log_every, 1, 1e12, "env steps between train.csv rows");
+  t.add_int("events_per_window", &c.events_per_window, 0, 1e9,
+            "events.jsonl lines per task per log window; further events: one summed line");
   t.add_bool("tensorboard", &c.tensorboard, "write a TensorBoard event file");
   t.add_int("stop_after", &c.stop_after, 0, 1e12, "stop with a checkpoint at this env step");
   t.add_string("dump_params", &c.dump_params, "write the learner parameters here at exit");
   t.add_string("note", &c.note, "free text");
   for (const char* k : {"env_steps", "eval_every", "eval_episodes", "ckpt_every",
                         "keep_checkpoints", "run_dir", "log_every", "tensorboard", "stop_after",
-                        "dump_params", "note", "threads"})
+                        "dump_params", "note", "threads", "events_per_window"})
     t.mark_run_control(k);
 }
 

@@ -88,6 +88,8 @@ struct TrainConfig {
   std::string assets;                      // "" = our scenes; else a Meta-World V2 assets dir
   int32_t episode_length = 150;            // env steps per episode (time limit)
   int64_t log_every = 10000;               // env steps between train.csv rows
+  int32_t events_per_window = 10;          // events.jsonl lines per task per log window (the
+                                           // rest: one summed line at the window's end)
   bool tensorboard = true;                 // write RUN/tb/events.out.tfevents.*
   int64_t stop_after = 0;                  // testing: stop (with a checkpoint) at this env step
   std::string dump_params;                 // testing: write the learner's parameters here at exit

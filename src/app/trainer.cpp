@@ -127,6 +127,9 @@ Trainer::Trainer(Setup& s, bool resume, const std::string& from_ckpt)
                   &st_.win_task_loss})
     v->assign(T, 0);
   st_.next_log = c_.log_every;
+  for (auto* v : {&evw_.lines, &evw_.extra, &evw_.extra_masked, &evw_.extra_reset})
+    v->assign(T, 0);
+  evw_.extra_J_max.assign(T, 0.f);
   st_.next_eval = c_.eval_every > 0 ? c_.eval_every : INT64_MAX;
   st_.next_ckpt = c_.ckpt_every > 0 ? c_.ckpt_every : INT64_MAX;
   make_dirs(ckpt_dir_);
@@ -151,6 +154,14 @@ Trainer::Trainer(Setup& s, bool resume, const std::string& from_ckpt)
         ByteReader ev = r.section("events");
         at.events_jsonl = ev.get<uint64_t>();
         ev.expect_done();
+      }
+      // the event window's counters (older checkpoints: none, the window starts empty)
+      if (r.has("event_window")) {
+        ByteReader ew = r.section("event_window");
+        for (auto* v : {&evw_.lines, &evw_.extra, &evw_.extra_masked, &evw_.extra_reset})
+          ew.get_array(v->data(), v->size());
+        ew.get_array(evw_.extra_J_max.data(), evw_.extra_J_max.size());
+        ew.expect_done();
       }
       ByteReader er = r.section("envs");
       envs_->load(er);
@@ -334,18 +345,52 @@ void Trainer::log_events() {
   // and (after a reset) the task's new w
   std::vector<float> w;
   int K = 0;
-  for (size_t t = 0; t < upd_.task_extreme.size(); ++t) {
+  for (size_t t = 0; t < upd_.task_extreme.size() && t < evw_.lines.size(); ++t) {
     if (!upd_.task_extreme[t]) continue;
+    const float J = t < upd_.task_loss.size() ? upd_.task_loss[t] : NAN;
+    // past this window's lines for the task: counted, and summed into one line at its end
+    if (evw_.lines[t] >= c_.events_per_window) {
+      evw_.extra[t]++;
+      evw_.extra_masked[t] += upd_.task_masked[t] ? 1 : 0;
+      evw_.extra_reset[t] += upd_.task_reset[t] ? 1 : 0;
+      // the largest J (a NaN stays: it is the one to see)
+      if (evw_.extra[t] == 1 || std::isnan(J) || J > evw_.extra_J_max[t]) evw_.extra_J_max[t] = J;
+      continue;
+    }
+    evw_.lines[t]++;
     if (w.empty()) w = learner_->task_vectors(&K);
     nlohmann::json e = {{"env_steps", st_.env_steps},
                         {"update", st_.updates},
                         {"task", task_names_[t]},
-                        {"J", t < upd_.task_loss.size() ? upd_.task_loss[t] : NAN},
+                        {"J", J},
                         {"masked", (bool)upd_.task_masked[t]},
                         {"reset", (bool)upd_.task_reset[t]}};
     if (K > 0) e["w"] = std::vector<float>(w.begin() + t * K, w.begin() + (t + 1) * K);
     logs_.event_json(e);
   }
+}
+
+void Trainer::close_event_window() {
+  // one line per task with events past events_per_window in this window: how many updates,
+  // how many masked / reset, the largest J, the task's w now
+  std::vector<float> w;
+  int K = 0;
+  for (size_t t = 0; t < evw_.extra.size(); ++t) {
+    if (evw_.extra[t] == 0) continue;
+    if (w.empty()) w = learner_->task_vectors(&K);
+    nlohmann::json e = {{"env_steps", st_.env_steps},
+                        {"update", st_.updates},
+                        {"task", task_names_[t]},
+                        {"summed_updates", evw_.extra[t]},
+                        {"J_max", evw_.extra_J_max[t]},
+                        {"masked_updates", evw_.extra_masked[t]},
+                        {"reset_updates", evw_.extra_reset[t]}};
+    if (K > 0) e["w"] = std::vector<float>(w.begin() + t * K, w.begin() + (t + 1) * K);
+    logs_.event_json(e);
+  }
+  for (auto* v : {&evw_.lines, &evw_.extra, &evw_.extra_masked, &evw_.extra_reset})
+    std::fill(v->begin(), v->end(), 0);
+  std::fill(evw_.extra_J_max.begin(), evw_.extra_J_max.end(), 0.f);
 }
 
 void Trainer::require_finite_learner(const char* when) const {
@@ -371,6 +416,10 @@ void Trainer::write_checkpoint() {
   st_.save(tr);
   at.save(tr);
   w.section("events").put(at.events_jsonl);
+  ByteWriter& ew = w.section("event_window");
+  for (auto* v : {&evw_.lines, &evw_.extra, &evw_.extra_masked, &evw_.extra_reset})
+    ew.put_vector(*v);
+  ew.put_vector(evw_.extra_J_max);
   envs_->save(w.section("envs"));
   learner_->save(w, true);
   w.section("config").put_string(s_.resolved().dump());
@@ -461,6 +510,7 @@ int Trainer::run() {
                                    (long long)st_.env_steps, (long long)st_.win_masked,
                                    (long long)st_.win_resets));
       log_row((st_.env_steps - steps_win) / dt, (st_.updates - upd_win) / dt);
+      close_event_window();
       t_win = now;
       steps_win = st_.env_steps;
       upd_win = st_.updates;
@@ -489,6 +539,8 @@ int Trainer::run() {
       progress.message(util::fmt("final eval at %lld env steps: mean success %.3f",
                                  (long long)st_.env_steps, st_.last_eval_success));
     }
+    // the events of the last (partial) log window
+    close_event_window();
     write_checkpoint();
   }
   progress.update(ps, true);

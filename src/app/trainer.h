@@ -71,6 +71,8 @@ class Trainer {
   void write_checkpoint();
   // events.jsonl lines for the last update's tasks above the maskout threshold
   void log_events();
+  // the summed lines of the events beyond events_per_window in this log window; then a new window
+  void close_event_window();
   // fail (one line) if the learner state has a non-finite value; `when` says where it was found
   void require_finite_learner(const char* when) const;
   void load_checkpoint(const std::string& path);
@@ -88,6 +90,12 @@ class Trainer {
   std::vector<float> actions_;  // (N, A)
   std::vector<float> obs_copy_;  // (N, O) the observations acted on (step() overwrites obs())
   UpdateStats upd_;
+  // events.jsonl in the current log window, per task (T): lines written, and the events past
+  // events_per_window (summed into one line at the window's end); checkpointed
+  struct EventWindow {
+    std::vector<int64_t> lines, extra, extra_masked, extra_reset;  // (T)
+    std::vector<float> extra_J_max;                                 // (T)
+  } evw_;
   // phase timers (seconds, this process only)
   double t_act_ = 0, t_env_ = 0, t_store_ = 0, t_update_ = 0, t_eval_ = 0, t_ckpt_ = 0;
 };
