@@ -29,9 +29,12 @@
         <inertial pos="0 -0.183 0" mass="0.01" diaginertia="0.001 0.001 0.001"/>
         <!-- slides along world z; the spring (springref above the range) holds it at the top
              limit. A press beyond -0.06 (success needs -0.073) goes through MuJoCo's default
-             soft limit; what stops it is the cap meeting the box top (q about -0.082): the box
-             is static, so MuJoCo does not filter button-box contacts as parent-child ones (the
-             genuine scene behaves the same way in MuJoCo 2.2.2, whatever spec s2.7 says) -->
+             soft limit; what should stop it is the cap meeting the box top (q about -0.082):
+             the box is static, so MuJoCo does not filter button-box contacts as parent-child
+             ones (the genuine scene behaves the same way in MuJoCo 2.2.2, whatever spec s2.7
+             says). Known gap (measured 2026-12-12, not fixed): under the scripted expert's
+             closed fingers this light button's contacts give way, the cap sinks 1.7-1.9 cm
+             into the walls and q reaches -0.164, where the genuine button stops at -0.091 -->
         <joint name="btnbox_joint" type="slide" axis="0 -1 0" limited="true" range="-0.06 0"
                stiffness="0.5" springref="0.5" damping="1" armature="0.001"/>
         <!-- rod, collar and cap: vertical cylinders given by their world-z spans above the origin -->
