@@ -127,9 +127,7 @@ Trainer::Trainer(Setup& s, bool resume, const std::string& from_ckpt)
                   &st_.win_task_loss})
     v->assign(T, 0);
   st_.next_log = c_.log_every;
-  for (auto* v : {&evw_.lines, &evw_.extra, &evw_.extra_masked, &evw_.extra_reset})
-    v->assign(T, 0);
-  evw_.extra_J_max.assign(T, 0.f);
+  evw_.clear(T);
   st_.next_eval = c_.eval_every > 0 ? c_.eval_every : INT64_MAX;
   st_.next_ckpt = c_.ckpt_every > 0 ? c_.ckpt_every : INT64_MAX;
   make_dirs(ckpt_dir_);
@@ -358,14 +356,10 @@ void Trainer::log_events() {
       continue;
     }
     evw_.lines[t]++;
-    if (w.empty()) w = learner_->task_vectors(&K);
-    nlohmann::json e = {{"env_steps", st_.env_steps},
-                        {"update", st_.updates},
-                        {"task", task_names_[t]},
-                        {"J", J},
-                        {"masked", (bool)upd_.task_masked[t]},
-                        {"reset", (bool)upd_.task_reset[t]}};
-    if (K > 0) e["w"] = std::vector<float>(w.begin() + t * K, w.begin() + (t + 1) * K);
+    nlohmann::json e = event_line(t, w, K);
+    e["J"] = J;
+    e["masked"] = (bool)upd_.task_masked[t];
+    e["reset"] = (bool)upd_.task_reset[t];
     logs_.event_json(e);
   }
 }
@@ -377,20 +371,22 @@ void Trainer::close_event_window() {
   int K = 0;
   for (size_t t = 0; t < evw_.extra.size(); ++t) {
     if (evw_.extra[t] == 0) continue;
-    if (w.empty()) w = learner_->task_vectors(&K);
-    nlohmann::json e = {{"env_steps", st_.env_steps},
-                        {"update", st_.updates},
-                        {"task", task_names_[t]},
-                        {"summed_updates", evw_.extra[t]},
-                        {"J_max", evw_.extra_J_max[t]},
-                        {"masked_updates", evw_.extra_masked[t]},
-                        {"reset_updates", evw_.extra_reset[t]}};
-    if (K > 0) e["w"] = std::vector<float>(w.begin() + t * K, w.begin() + (t + 1) * K);
+    nlohmann::json e = event_line(t, w, K);
+    e["summed_updates"] = evw_.extra[t];
+    e["J_max"] = evw_.extra_J_max[t];
+    e["masked_updates"] = evw_.extra_masked[t];
+    e["reset_updates"] = evw_.extra_reset[t];
     logs_.event_json(e);
   }
-  for (auto* v : {&evw_.lines, &evw_.extra, &evw_.extra_masked, &evw_.extra_reset})
-    std::fill(v->begin(), v->end(), 0);
-  std::fill(evw_.extra_J_max.begin(), evw_.extra_J_max.end(), 0.f);
+  evw_.clear(evw_.extra.size());
+}
+
+nlohmann::json Trainer::event_line(size_t t, std::vector<float>& w, int& K) const {
+  if (w.empty()) w = learner_->task_vectors(&K);
+  nlohmann::json e = {{"env_steps", st_.env_steps}, {"update", st_.updates},
+                      {"task", task_names_[t]}};
+  if (K > 0) e["w"] = std::vector<float>(w.begin() + t * K, w.begin() + (t + 1) * K);
+  return e;
 }
 
 void Trainer::require_finite_learner(const char* when) const {

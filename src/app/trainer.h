@@ -95,7 +95,15 @@ class Trainer {
   struct EventWindow {
     std::vector<int64_t> lines, extra, extra_masked, extra_reset;  // (T)
     std::vector<float> extra_J_max;                                 // (T)
+    // an empty window for T tasks
+    void clear(size_t T) {
+      for (auto* v : {&lines, &extra, &extra_masked, &extra_reset}) v->assign(T, 0);
+      extra_J_max.assign(T, 0.f);
+    }
   } evw_;
+  // an events.jsonl line for task t: env steps, update, task, and the task's w now (fetched
+  // into w / K on first use within one update)
+  nlohmann::json event_line(size_t t, std::vector<float>& w, int& K) const;
   // phase timers (seconds, this process only)
   double t_act_ = 0, t_env_ = 0, t_store_ = 0, t_update_ = 0, t_eval_ = 0, t_ckpt_ = 0;
 };
