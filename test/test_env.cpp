@@ -239,6 +239,28 @@ TEST_CASE("gripper: closing and opening reach the spec's openness values") {
   CHECK(obs[3] == doctest::Approx(1.0));
 }
 
+TEST_CASE("hand: rest sag, full-speed lag and settling as spec section 3 measures them") {
+  auto e = make_env("reach");
+  double obs[39];
+  e->reset(&env::mt10_task_vectors(0)[0], obs);
+  const double* mp = e->sim().d->mocap_pos + 3 * e->sim().ids.mocap;
+  // at rest after the reset hold the hand sags 0.4-0.6 cm below the mocap (the arm's weight)
+  double sag = mp[2] - obs[2];
+  CHECK(sag > 0.0035);
+  CHECK(sag < 0.006);
+  // after 15 steps at full speed along +x the hand lags by about 3.4 cm
+  double fast[4] = {1, 0, 0, -1}, idle[4] = {0, 0, 0, -1};
+  env::StepInfo info;
+  for (int i = 0; i < 15; ++i) e->step(fast, obs, &info);
+  double lag = mp[0] - obs[0];
+  CHECK(lag > 0.029);
+  CHECK(lag < 0.040);
+  // 30 idle steps later it is within 1 mm of the mocap in x and y
+  for (int i = 0; i < 30; ++i) e->step(idle, obs, &info);
+  CHECK(std::fabs(mp[0] - obs[0]) < 0.001);
+  CHECK(std::fabs(mp[1] - obs[1]) < 0.001);
+}
+
 TEST_CASE("mocap moves by clipped action x 0.01 and stays inside the workspace") {
   auto e = make_env("reach");
   double obs[39];

@@ -463,6 +463,39 @@ TEST_CASE("tasks c: the button is pressed beyond its 6 cm joint range by the exp
     lowest = std::min(lowest, s.joint_qpos(btn));
   }
   CHECK(lowest < -0.073);
+  // and the cap stops near the genuine scene's depth under the same expert (q -0.091), not
+  // 10 cm down (q -0.164 with the earlier 1 kg hand, whose weld pressed 4x harder)
+  CHECK(lowest > -0.11);
+}
+
+TEST_CASE("tasks c: our hand's weld force scale and rest sag match the genuine arm's") {
+  if (!genuine_present()) {
+    MESSAGE("skipped: " << kGenuine << " is absent");
+    return;
+  }
+  // MuJoCo scales a soft constraint's force by its approximate inverse inertia: with the same
+  // value the same weld stretch gives the same force on what the hand touches
+  auto weld_mass = [](SawyerEnv& e) {
+    const mjData* d = e.sim().d;
+    for (int i = 0; i < d->nefc; ++i)
+      if (d->efc_type[i] == mjCNSTR_EQUALITY) return 1.0 / d->efc_diagApprox[i];
+    return 0.0;
+  };
+  auto ours = make_env(kButton);
+  auto genuine = make_env(kButton, kGenuine);
+  std::vector<double> v = mt10_vector(kButton, 0);
+  double a[39], b[39];
+  ours->reset(v.data(), a);
+  genuine->reset(v.data(), b);
+  double mo = weld_mass(*ours), mg = weld_mass(*genuine);
+  CAPTURE(mo);
+  CAPTURE(mg);
+  CHECK(mg > 0);
+  CHECK(mo == doctest::Approx(mg).epsilon(0.03));
+  // the hand hangs below the mocap by the same 4-6 mm after the reset hold
+  const double* po = ours->sim().d->mocap_pos;
+  const double* pg = genuine->sim().d->mocap_pos;
+  CHECK(std::fabs((po[2] - a[2]) - (pg[2] - b[2])) < 0.0015);
 }
 
 TEST_CASE("tasks c: the same task code runs on the genuine Meta-World scenes") {

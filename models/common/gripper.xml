@@ -8,12 +8,20 @@
   </body>
 
   <body name="hand" pos="0 0.6 0.2" quat="0.70710678 0 0.70710678 0">
-    <freejoint name="hand_free"/>
-    <!-- a light hand: the weld (solref 0.02 1), not the mass, sets the lag behind the mocap -->
-    <inertial pos="-0.03 0 0" mass="1.0" diaginertia="0.002 0.002 0.002"/>
+    <!-- calibrated against the genuine arm (measured 2026-12-12, MuJoCo 2.2.2):
+         - mass: MuJoCo scales the weld's force by the hand subtree's inverse weight; 0.132 kg
+           plus the two claws gives the genuine weld's 0.164 kg, so a stretched weld presses on
+           buttons, doors and drawers as hard as the genuine arm (a 1 kg hand pressed 4x harder)
+         - damping 40 stands in for the arm's joint damping: 3.2 cm lag at full speed (genuine
+           3.4-3.6, a frictionless hand 2.8)
+         - the arm's weight is the constant actuator `arm_weight` (gripper_control.xml) -->
+    <joint name="hand_free" type="free" damping="40"/>
+    <inertial pos="-0.03 0 0" mass="0.132" diaginertia="0.00025 0.00025 0.00025"/>
     <!-- gripper base: a 6 x 8 x 11 cm block (world x, y, z) centred 6.6 cm above the hand -->
     <geom name="gripper_base" type="box" size="0.055 0.04 0.03" pos="-0.066 0 0" group="4"
           contype="1" conaffinity="1" material="paco_metal"/>
+    <!-- where the arm's weight acts (hand-local +x is world down) -->
+    <site name="armWeight" pos="-0.03 0 0" size="0.002" group="5"/>
     <site name="endEffector" pos="0.045 0 0" size="0.005" rgba="1 1 0 0.3" group="3"/>
 
     <!-- right finger: starts at hand y - 0.05, closes toward +y -->

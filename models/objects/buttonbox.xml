@@ -32,9 +32,8 @@
              soft limit; what should stop it is the cap meeting the box top (q about -0.082):
              the box is static, so MuJoCo does not filter button-box contacts as parent-child
              ones (the genuine scene behaves the same way in MuJoCo 2.2.2, whatever spec s2.7
-             says). Known gap (measured 2026-12-12, not fixed): under the scripted expert's
-             closed fingers this light button's contacts give way, the cap sinks 1.7-1.9 cm
-             into the walls and q reaches -0.164, where the genuine button stops at -0.091 -->
+             says). Under the scripted expert's press q reaches -0.099 (genuine -0.091); it reached
+             -0.164 while the hand weighed 1 kg, whose weld pressed 4x harder (common/gripper.xml) -->
         <joint name="btnbox_joint" type="slide" axis="0 -1 0" limited="true" range="-0.06 0"
                stiffness="0.5" springref="0.5" damping="1" armature="0.001"/>
         <!-- rod, collar and cap: vertical cylinders given by their world-z spans above the origin -->

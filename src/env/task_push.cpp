@@ -73,9 +73,11 @@ class PushTask : public Task {
     double aim[3] = {obs[4] - 0.005, obs[5], obs[6]};
     double xy = std::hypot(hand[0] - aim[0], hand[1] - aim[1]);
     double dz = std::fabs(hand[2] - aim[2]);
-    // above the puck, then down beside it, then carry it to the goal at table height
+    // above the puck, then down beside it, then carry it to the goal at table height; once
+    // down at the puck, a puck that slips up to 4 cm in the grasp is still carried
+    double xy_tol = dz < 0.04 ? 0.04 : 0.02;
     double to[3];
-    if (xy > 0.02) {
+    if (xy > xy_tol) {
       to[0] = aim[0], to[1] = aim[1], to[2] = aim[2] + 0.2;
     } else if (dz > 0.04) {
       to[0] = aim[0], to[1] = aim[1], to[2] = aim[2] + 0.03;
@@ -83,7 +85,7 @@ class PushTask : public Task {
       to[0] = obs[36], to[1] = obs[37], to[2] = obs[38];
     }
     for (int k = 0; k < 3; ++k) act[k] = 10 * (to[k] - hand[k]);
-    act[3] = (xy > 0.02 || std::fabs(hand[2] - obs[6]) > 0.10) ? 0.0 : 0.6;
+    act[3] = (xy > xy_tol || std::fabs(hand[2] - obs[6]) > 0.10) ? 0.0 : 0.6;
   }
 
   EpisodeState episode_state() override { return {ep_.obj_init, 3}; }
