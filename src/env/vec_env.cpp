@@ -289,7 +289,8 @@ void VecEnv::load_state(const std::vector<uint8_t>& bytes) {
     r.bytes(dims, sizeof(dims));
     int32_t want[8] = {task_index_[i], m->nq, m->nv, m->na, m->nu, m->nmocap, m->nbody, m->nsite};
     if (std::memcmp(dims, want, sizeof(dims)) != 0)
-      util::fail("env state: instance %d has another task or scene layout", i);
+      util::fail("env state: instance %d has another task or scene layout (scene files changed "
+                 "since the checkpoint was written?)", i);
     d->time = r.pod<double>();
     r.doubles(d->qpos, m->nq);
     r.doubles(d->qvel, m->nv);
