@@ -261,6 +261,30 @@ TEST_CASE("hand: rest sag, full-speed lag and settling as spec section 3 measure
   CHECK(std::fabs(mp[1] - obs[1]) < 0.001);
 }
 
+TEST_CASE("hand: the arm's reach stops it short of a mocap at the far edge of the workspace") {
+  auto e = make_env("reach");
+  double obs[39];
+  e->reset(&env::mt10_task_vectors(0)[0], obs);
+  const double* mp = e->sim().d->mocap_pos + 3 * e->sim().ids.mocap;
+  // full speed toward +y: the mocap reaches the workspace edge y = 1 at step 40
+  double out[4] = {0, 1, 0, -1}, idle[4] = {0, 0, 0, -1};
+  env::StepInfo info;
+  double y20 = 0;
+  for (int i = 0; i < 40; ++i) {
+    e->step(out, obs, &info);
+    if (i == 19) y20 = obs[1];
+  }
+  CHECK(mp[1] == 1.0);
+  // nearing the edge it slows: at mocap y = 0.8 (step 20) it lags more than the 3.2 cm of open
+  // space (genuine arm: 5.7 cm)
+  CHECK(0.8 - y20 > 0.04);
+  CHECK(0.8 - y20 < 0.08);
+  // at the edge it stays 6-9 cm short after 60 idle steps (genuine arm: 8.8 cm after 60)
+  for (int i = 0; i < 60; ++i) e->step(idle, obs, &info);
+  CHECK(mp[1] - obs[1] > 0.06);
+  CHECK(mp[1] - obs[1] < 0.09);
+}
+
 TEST_CASE("mocap moves by clipped action x 0.01 and stays inside the workspace") {
   auto e = make_env("reach");
   double obs[39];

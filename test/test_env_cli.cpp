@@ -77,3 +77,28 @@ TEST_CASE("a --json path that cannot be written fails at once, before any measur
   CHECK(run("scripted stray", &out) == 2);
   CHECK(out.find("stray") != std::string::npos);
 }
+
+TEST_CASE("scripted --align: the calibrated hand follows the genuine arm on the tasks it models") {
+  std::string assets = std::string(PACO_SOURCE_DIR) + "/../shared/metaworld_v2_assets";
+  std::ifstream probe(assets + "/sawyer_xyz/sawyer_reach_v2.xml");
+  if (!probe.good()) {
+    MESSAGE("skipped: " << assets << " is absent");
+    return;
+  }
+  std::string json = "/tmp/paco_test_align.json", out;
+  std::remove(json.c_str());
+  REQUIRE(run("scripted --align --episodes 5 --assets " + assets + " --json " + json, &out) == 0);
+  std::ifstream f(json);
+  REQUIRE(f.good());
+  nlohmann::json j = nlohmann::json::parse(f);
+  // worst step of 5 episodes; before the calibration (free 1 kg hand, no reach limit) these were
+  // reach 5.1, push 7.4, pick-place 6.8, door 12, drawer-open 6.3, drawer-close 8.5, button 8.5 cm
+  for (const char* t : {"reach", "push", "pick-place", "door-open", "drawer-open", "drawer-close",
+                        "button-press-topdown", "peg-insert-side"}) {
+    CAPTURE(t);
+    double dev = j["align"][t]["max_hand_dev_m"].get<double>();
+    CHECK(dev > 0.0);
+    CHECK(dev < 0.045);
+  }
+  std::remove(json.c_str());
+}

@@ -7,6 +7,10 @@
           conaffinity="0" rgba="0 0.5 1 0.3"/>
   </body>
 
+  <!-- the centre of the arm's reach (tendons arm_reach*, gripper_control.xml): fitted so the
+       hand stops short near the far edge of the workspace where the genuine arm's does -->
+  <site name="armShoulder" pos="0 0 0.33" size="0.01" group="5"/>
+
   <body name="hand" pos="0 0.6 0.2" quat="0.70710678 0 0.70710678 0">
     <!-- calibrated against the genuine arm (measured 2026-12-12, MuJoCo 2.2.2):
          - mass: MuJoCo scales the weld's force by the hand subtree's inverse weight; 0.132 kg
@@ -14,14 +18,19 @@
            buttons, doors and drawers as hard as the genuine arm (a 1 kg hand pressed 4x harder)
          - damping 40 stands in for the arm's joint damping: 3.2 cm lag at full speed (genuine
            3.4-3.6, a frictionless hand 2.8)
-         - the arm's weight is the constant actuator `arm_weight` (gripper_control.xml) -->
+         - the arm's weight is the constant actuator `arm_weight` (gripper_control.xml), its
+           reach the tendons `arm_reach*` there
+         - rotational inertia 0.005: the arm keeps the hand upright against the sideways
+           pushes of drawers and doors (0.00025 let a pushed drawer tilt it 5 cm off course) -->
     <joint name="hand_free" type="free" damping="40"/>
-    <inertial pos="-0.03 0 0" mass="0.132" diaginertia="0.00025 0.00025 0.00025"/>
+    <inertial pos="-0.03 0 0" mass="0.132" diaginertia="0.005 0.005 0.005"/>
     <!-- gripper base: a 6 x 8 x 11 cm block (world x, y, z) centred 6.6 cm above the hand -->
     <geom name="gripper_base" type="box" size="0.055 0.04 0.03" pos="-0.066 0 0" group="4"
           contype="1" conaffinity="1" material="paco_metal"/>
     <!-- where the arm's weight acts (hand-local +x is world down) -->
     <site name="armWeight" pos="-0.03 0 0" size="0.002" group="5"/>
+    <!-- the hand's end of the reach tendons -->
+    <site name="armReach" pos="0 0 0" size="0.002" group="5"/>
     <site name="endEffector" pos="0.045 0 0" size="0.005" rgba="1 1 0 0.3" group="3"/>
 
     <!-- right finger: starts at hand y - 0.05, closes toward +y -->
