@@ -249,6 +249,40 @@ TEST_CASE("mt10 train: --assets runs the same task code on genuine scenes; a bad
   CHECK(slurp(base + "/err.txt").find("--assets needs a folder") != std::string::npos);
 }
 
+TEST_CASE("mt10 train: a checkpoint resumes only on the scene files it was written on") {
+  std::string genuine = std::string(PACO_SOURCE_DIR) + "/../shared/metaworld_v2_assets";
+  if (!app::file_exists(genuine + "/sawyer_xyz/sawyer_reach_v2.xml")) {
+    MESSAGE("skipped: " << genuine << " is absent");
+    return;
+  }
+  const ScratchFolder scratch("/tmp/paco_test_scenes_");
+  const std::string& base = scratch.path;
+  // a private copy of the scene files, trained on for 200 env steps
+  REQUIRE(std::system(("cp -r '" + genuine + "' '" + base + "/assets'").c_str()) == 0);
+  std::vector<std::string> train = {"train", "--profile", "tiny", "--assets", base + "/assets",
+                                    "--env-steps", "200", "--eval-every", "0", "--run-dir",
+                                    base + "/run"};
+  REQUIRE(run_wait(train, base, false, "") == 0);
+  // unchanged scenes: the resume goes on
+  std::remove((base + "/err.txt").c_str());
+  REQUIRE(run_wait({"train", "--resume", base + "/run", "--env-steps", "300"}, base, false, "") ==
+          0);
+  // one joint's damping edited in the arm's file: refused with one line naming the checkpoint
+  const std::string arm = base + "/assets/objects/assets/xyz_base.xml";
+  std::string xml = slurp(arm);
+  size_t at = xml.find("damping=\"10\"");
+  REQUIRE(at != std::string::npos);
+  xml.replace(at, 12, "damping=\"11\"");
+  std::ofstream(arm) << xml;
+  std::remove((base + "/err.txt").c_str());
+  CHECK(run_wait({"train", "--resume", base + "/run", "--env-steps", "400"}, base, false, "") ==
+        2);
+  std::string err = slurp(base + "/err.txt");
+  CHECK(err.find("other scene files") != std::string::npos);
+  CHECK(err.find("ckpt-000000000300.bin") != std::string::npos);
+  CHECK(std::count(err.begin(), err.end(), '\n') == 1);
+}
+
 TEST_CASE("mt10 train: a diverging learner stops with one line; the last checkpoint stays good") {
   const ScratchFolder scratch("/tmp/paco_test_diverge_");
   const std::string& base = scratch.path;

@@ -645,3 +645,28 @@ TEST_CASE("VecEnv: any mix of tasks with copies; copies draw their own vectors")
   cfg.tasks = {"reach", "not-a-task"};
   CHECK_THROWS_AS(env::VecEnv bad(cfg), util::Error);
 }
+
+TEST_CASE("VecEnv scene hash: equal for the same scenes, different for other tasks or scene files") {
+  env::VecEnvConfig cfg;
+  cfg.seed = 3;
+  env::VecEnv a(cfg), b(cfg);
+  CHECK(a.scene_hash() != 0);
+  CHECK(a.scene_hash() == b.scene_hash());
+  // stepping and resets edit the model (body positions): the hash is of the scene as loaded
+  std::vector<float> act((size_t)a.size() * 4, 0.5f);
+  for (int s = 0; s < 3; ++s) a.step(act.data());
+  CHECK(a.scene_hash() == b.scene_hash());
+  // another task mix is another scene list
+  env::VecEnvConfig other = cfg;
+  other.tasks = {"reach", "push"};
+  env::VecEnv c(other);
+  CHECK(c.scene_hash() != a.scene_hash());
+  // the genuine scene files of the same tasks
+  std::string genuine = std::string(PACO_SOURCE_DIR) + "/../shared/metaworld_v2_assets";
+  if (std::ifstream(genuine + "/sawyer_xyz/sawyer_reach_v2.xml").good()) {
+    env::VecEnvConfig g = cfg;
+    g.assets = genuine;
+    env::VecEnv d(g);
+    CHECK(d.scene_hash() != a.scene_hash());
+  }
+}

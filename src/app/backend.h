@@ -34,6 +34,8 @@ class TaskEnvs {
   virtual void save(ByteWriter& w) const = 0;       // every instance's state and RNG
   virtual void load(ByteReader& r) = 0;
   virtual int64_t fault_count() const { return 0; } // recovered NaN actions / diverged sims
+  // fingerprint of the simulated scenes (0: none to check); a checkpoint resumes only on equal
+  virtual uint64_t scene_hash() const { return 0; }
 };
 
 // statistics of one update (per task where the learner has them)

@@ -69,6 +69,7 @@ class Mt10Envs : public TaskEnvs {
     r.get_vector(b);
     env_->load_state(b);
   }
+  uint64_t scene_hash() const override { return env_->scene_hash(); }
   int64_t fault_count() const override {
     int64_t n = 0;
     for (int i = 0; i < env_->size(); ++i)

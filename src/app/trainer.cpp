@@ -135,6 +135,7 @@ Trainer::Trainer(Setup& s, bool resume, const std::string& from_ckpt)
   LogPositions at;
   if (resume) {
     std::string path = from_ckpt.empty() ? read_latest(ckpt_dir_) : from_ckpt;
+    bool other_scenes = false;  // an older checkpoint of the same run would not help then
     if (path.empty()) util::fail("%s: no checkpoint to resume from (no %s/latest)",
                                  run_dir_.c_str(), ckpt_dir_.c_str());
     try {
@@ -161,6 +162,17 @@ Trainer::Trainer(Setup& s, bool resume, const std::string& from_ckpt)
         ew.get_array(evw_.extra_J_max.data(), evw_.extra_J_max.size());
         ew.expect_done();
       }
+      // the scenes the checkpoint was written on (older checkpoints: not recorded, unchecked)
+      if (r.has("scenes")) {
+        ByteReader sc = r.section("scenes");
+        uint64_t h = sc.get<uint64_t>();
+        sc.expect_done();
+        other_scenes = h != envs_->scene_hash();
+        if (other_scenes)
+          util::fail("%s: written on other scene files than the current ones (models/ or the "
+                     "assets folder changed since); its policy can still be evaluated with eval",
+                     path.c_str());
+      }
       ByteReader er = r.section("envs");
       envs_->load(er);
       er.expect_done();
@@ -170,7 +182,7 @@ Trainer::Trainer(Setup& s, bool resume, const std::string& from_ckpt)
       std::string older;
       for (auto& p : list_checkpoints(ckpt_dir_))
         if (p < path) older = p;
-      if (!from_ckpt.empty() || older.empty()) throw;
+      if (!from_ckpt.empty() || older.empty() || other_scenes) throw;
       util::fail("%s (an older checkpoint is %s: resume from it with --from-ckpt %s)", e.what(),
                  older.c_str(), older.c_str());
     }
@@ -416,6 +428,7 @@ void Trainer::write_checkpoint() {
   for (auto* v : {&evw_.lines, &evw_.extra, &evw_.extra_masked, &evw_.extra_reset})
     ew.put_vector(*v);
   ew.put_vector(evw_.extra_J_max);
+  w.section("scenes").put(envs_->scene_hash());
   envs_->save(w.section("envs"));
   learner_->save(w, true);
   w.section("config").put_string(s_.resolved().dump());

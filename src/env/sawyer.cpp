@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <vector>
 
 #include "env/task.h"
 #include "util/error.h"
+#include "util/rng.h"
 
 namespace env {
 
@@ -101,6 +103,10 @@ bool Sim::touching(int geom_a, int geom_b) const {
 
 SawyerEnv::SawyerEnv(std::unique_ptr<Task> task, mjModel* model, const std::string& scene)
     : task_(std::move(task)) {
+  // hash the compiled scene before anything edits the model
+  std::vector<uint8_t> mjb((size_t)mj_sizeModel(model));
+  mj_saveModel(model, nullptr, mjb.data(), (int)mjb.size());
+  model_hash_ = util::fnv1a64(mjb.data(), mjb.size());
   sim_.m = model;
   sim_.scene = scene;
   for (int k = 0; k < 3; ++k) sim_.hand_init[k] = task_->spec().hand_init[k];

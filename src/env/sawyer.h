@@ -117,6 +117,8 @@ class SawyerEnv {
   double* prev_frame() { return prev_frame_; }
   int path_length() const { return path_length_; }
   void set_path_length(int n) { path_length_ = n; }
+  // FNV-1a hash of the model as loaded (its MJB bytes): equal only for the same compiled scene
+  uint64_t model_hash() const { return model_hash_; }
 
  private:
   // set the weld data the way Meta-World's base does (spec §1.3): anchor 0, relpos 0, identity
@@ -128,6 +130,7 @@ class SawyerEnv {
   std::unique_ptr<Task> task_;
   double prev_frame_[18];  // (18,) obs[0:18] of the previous step
   int path_length_ = 0;
+  uint64_t model_hash_ = 0;
   bool cache_hold_ = true;
   mjData* hold_ = nullptr;       // the state right after the hand hold (when cached)
   double hold_tcp_[3] = {0, 0, 0};  // init_tcp of that state

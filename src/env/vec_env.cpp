@@ -7,6 +7,7 @@
 #include "env/registry.h"
 #include "env/task_vectors.h"
 #include "util/error.h"
+#include "util/rng.h"
 
 namespace env {
 
@@ -228,6 +229,15 @@ struct Reader {
 };
 
 }  // namespace
+
+uint64_t VecEnv::scene_hash() const {
+  uint64_t h = util::fnv1a64(nullptr, 0);
+  for (int i = 0; i < n_; ++i) {
+    uint64_t m = envs_[i]->model_hash();
+    h = util::fnv1a64(&m, sizeof(m), h);
+  }
+  return h;
+}
 
 std::vector<uint8_t> VecEnv::save_state() const {
   std::vector<uint8_t> out;

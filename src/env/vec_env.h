@@ -56,6 +56,8 @@ class VecEnv {
   ~VecEnv();
 
   int size() const { return n_; }
+  // fingerprint of every instance's compiled scene, in order (checkpoints compare it on resume)
+  uint64_t scene_hash() const;
   int max_steps() const { return cfg_.max_steps; }
   void set_threads(int t) { cfg_.threads = t < 1 ? 1 : t; }
 

@@ -23,6 +23,13 @@ inline uint64_t hash_name(const char* s) {
   return h;
 }
 
+// FNV-1a 64 of a byte range; `h` chains calls (fingerprints, e.g. of a compiled scene)
+inline uint64_t fnv1a64(const void* data, size_t n, uint64_t h = 0xcbf29ce484222325ull) {
+  const unsigned char* p = static_cast<const unsigned char*>(data);
+  for (size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 0x100000001b3ull;
+  return h;
+}
+
 // xoshiro256** generator with helpers for uniform and normal draws
 struct Rng {
   uint64_t s[4];  // the whole state (checkpointed as-is)
