@@ -43,6 +43,21 @@ std::vector<double> mt10_vector(int task_index, int i) {
   return std::vector<double>(v, v + 6);
 }
 
+// our scene and the genuine one of a task, both reset with the same MT10 vector
+struct ScenePair {
+  std::unique_ptr<SawyerEnv> ours, genuine;
+  double a[39], b[39];  // (39,) first observation of each
+};
+ScenePair reset_pair(int task_index, int vector_index) {
+  ScenePair p;
+  p.ours = make_env(task_index);
+  p.genuine = make_env(task_index, kGenuine);
+  std::vector<double> v = mt10_vector(task_index, vector_index);
+  p.ours->reset(v.data(), p.a);
+  p.genuine->reset(v.data(), p.b);
+  return p;
+}
+
 //---- the reward formulas of spec §1.9, written out again for the checks ----
 
 double ref_tol(double x, double lo, double hi, double margin, bool gaussian) {
@@ -481,20 +496,19 @@ TEST_CASE("tasks c: our hand's weld force scale and rest sag match the genuine a
       if (d->efc_type[i] == mjCNSTR_EQUALITY) return 1.0 / d->efc_diagApprox[i];
     return 0.0;
   };
-  auto ours = make_env(kButton);
-  auto genuine = make_env(kButton, kGenuine);
-  std::vector<double> v = mt10_vector(kButton, 0);
-  double a[39], b[39];
-  ours->reset(v.data(), a);
-  genuine->reset(v.data(), b);
-  double mo = weld_mass(*ours), mg = weld_mass(*genuine);
+  ScenePair p = reset_pair(kButton, 0);
+  SawyerEnv& ours = *p.ours;
+  SawyerEnv& genuine = *p.genuine;
+  const double* a = p.a;
+  const double* b = p.b;
+  double mo = weld_mass(ours), mg = weld_mass(genuine);
   CAPTURE(mo);
   CAPTURE(mg);
   CHECK(mg > 0);
   CHECK(mo == doctest::Approx(mg).epsilon(0.03));
   // the hand hangs below the mocap by the same 4-6 mm after the reset hold
-  const double* po = ours->sim().d->mocap_pos;
-  const double* pg = genuine->sim().d->mocap_pos;
+  const double* po = ours.sim().d->mocap_pos;
+  const double* pg = genuine.sim().d->mocap_pos;
   CHECK(std::fabs((po[2] - a[2]) - (pg[2] - b[2])) < 0.0015);
 }
 
@@ -505,14 +519,12 @@ TEST_CASE("tasks c: the same task code runs on the genuine Meta-World scenes") {
   }
   for (int index : {kButton, kPeg, kWindowOpen, kWindowClose}) {
     CAPTURE(kMT10Names[index]);
-    auto ours = make_env(index);
-    auto genuine = make_env(index, kGenuine);
     // the reset layout agrees: goal and object point (the button point to 2 mm, it rests on its
     // soft limit), quaternion convention
-    std::vector<double> v = mt10_vector(index, 1);
-    double a[39], b[39];
-    ours->reset(v.data(), a);
-    genuine->reset(v.data(), b);
+    ScenePair p = reset_pair(index, 1);
+    auto& genuine = p.genuine;
+    const double* a = p.a;
+    const double* b = p.b;
     for (int k = 36; k < 39; ++k) CHECK(a[k] == doctest::Approx(b[k]).epsilon(1e-3));
     for (int k = 4; k < 7; ++k) CHECK(std::fabs(a[k] - b[k]) < 0.002);
     for (int k = 7; k < 11; ++k) CHECK(std::fabs(a[k] - b[k]) < 1e-3);
