@@ -45,6 +45,29 @@ TEST_CASE("scripted --episodes N --json FILE writes the per-task success JSON") 
   std::remove(json.c_str());
 }
 
+TEST_CASE("bench env --json FILE writes both thread counts, their rounds and the raw bound") {
+  std::string json = "/tmp/paco_test_bench_env.json", out;
+  std::remove(json.c_str());
+  REQUIRE(run("bench env --steps 10 --rounds 3 --json " + json, &out) == 0);
+  std::ifstream f(json);
+  REQUIRE(f.good());
+  nlohmann::json j = nlohmann::json::parse(f);
+  CHECK(j["rounds"] == 3);
+  REQUIRE(j["results"].size() == 2);
+  for (int i = 0; i < 2; ++i) {
+    const nlohmann::json& r = j["results"][i];
+    CHECK(r["threads"] == i + 1);
+    CHECK(r["env_steps_per_s"].get<double>() > 0.0);
+    CHECK(r["raw_bound_env_steps_per_s"].get<double>() > 0.0);
+    CHECK(r["env_steps_per_s_rounds"].size() == 3);
+    CHECK(r["raw_bound_env_steps_per_s_rounds"].size() == 3);
+  }
+  CHECK(j["speedup_2_threads"].get<double>() > 0.0);
+  std::remove(json.c_str());
+  CHECK(run("bench env --rounds 0", &out) == 2);
+  CHECK(out.find("--rounds") != std::string::npos);
+}
+
 TEST_CASE("scripted: bad flags and missing assets give one-line errors and exit 2") {
   std::string out;
   CHECK(run("scripted --episodes 0", &out) == 2);

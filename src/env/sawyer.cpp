@@ -189,7 +189,7 @@ void SawyerEnv::reset(const double* vec, double obs[39]) {
   std::memcpy(prev_frame_, obs, sizeof(prev_frame_));
 }
 
-void SawyerEnv::step(const double act[4], double obs[39], StepInfo* info) {
+void SawyerEnv::apply_action(const double act[4]) {
   mjData* d = sim_.d;
   double* mp = d->mocap_pos + 3 * sim_.ids.mocap;
   double* mq = d->mocap_quat + 4 * sim_.ids.mocap;
@@ -202,7 +202,11 @@ void SawyerEnv::step(const double act[4], double obs[39], StepInfo* info) {
   // gripper: r_close <- a3, l_close <- -a3 (the ctrlrange clamps)
   d->ctrl[0] = act[3];
   d->ctrl[1] = -act[3];
-  for (int s = 0; s < kFrameSkip; ++s) mj_step(sim_.m, d);
+}
+
+void SawyerEnv::step(const double act[4], double obs[39], StepInfo* info) {
+  apply_action(act);
+  for (int s = 0; s < kFrameSkip; ++s) mj_step(sim_.m, sim_.d);
   ++path_length_;
 
   // observation with the previous frame, then reward and success

@@ -105,6 +105,9 @@ class SawyerEnv {
   void set_cache_hold(bool on) { cache_hold_ = on; }
   // one env step (5 mj_steps); writes the next observation and the task's reward/success
   void step(const double act[4], double obs[39], StepInfo* info);
+  // the control half of step: mocap moved by the clipped action inside the workspace, the
+  // gripper's two targets; no physics (bench env's raw bound runs this and the 5 mj_steps only)
+  void apply_action(const double act[4]);
 
   // the 39-d observation of the current state (uses and does not update the previous frame)
   void observe(double obs[39]) const;
