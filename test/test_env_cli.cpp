@@ -101,7 +101,7 @@ TEST_CASE("a --json path that cannot be written fails at once, before any measur
   CHECK(out.find("stray") != std::string::npos);
 }
 
-TEST_CASE("scripted --align: the calibrated hand follows the genuine arm on the tasks it models") {
+TEST_CASE("scripted --align: the calibrated hand follows the genuine arm on every task") {
   std::string assets = std::string(PACO_SOURCE_DIR) + "/../shared/metaworld_v2_assets";
   std::ifstream probe(assets + "/sawyer_xyz/sawyer_reach_v2.xml");
   if (!probe.good()) {
@@ -114,14 +114,19 @@ TEST_CASE("scripted --align: the calibrated hand follows the genuine arm on the 
   std::ifstream f(json);
   REQUIRE(f.good());
   nlohmann::json j = nlohmann::json::parse(f);
-  // worst step of 5 episodes; before the calibration (free 1 kg hand, no reach limit) these were
-  // reach 5.1, push 7.4, pick-place 6.8, door 12, drawer-open 6.3, drawer-close 8.5, button 8.5 cm
-  for (const char* t : {"reach", "push", "pick-place", "door-open", "drawer-open", "drawer-close",
-                        "button-press-topdown", "peg-insert-side"}) {
-    CAPTURE(t);
-    double dev = j["align"][t]["max_hand_dev_m"].get<double>();
+  // worst step and mean over 5 episodes; before the calibration (free 1 kg hand, no reach
+  // limit) the worst were reach 5.1, push 7.4, pick-place 6.8, door 12, drawer-open 6.3,
+  // drawer-close 8.5, button 8.5 cm; with the 11 cm tall gripper base the means were door-open
+  // 1.9 and drawer-open 1.6 cm; before the window experts stopped at the goal the windows
+  // were 10-11 cm worst
+  for (int t : env::available_tasks()) {
+    const std::string name = env::kMT10Names[t];
+    CAPTURE(name);
+    double dev = j["align"][name]["max_hand_dev_m"].get<double>();
+    double mean = j["align"][name]["mean_hand_dev_m"].get<double>();
     CHECK(dev > 0.0);
     CHECK(dev < 0.045);
+    CHECK(mean < 0.012);
   }
   std::remove(json.c_str());
 }

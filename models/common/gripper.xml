@@ -24,8 +24,13 @@
            pushes of drawers and doors (0.00025 let a pushed drawer tilt it 5 cm off course) -->
     <joint name="hand_free" type="free" damping="40"/>
     <inertial pos="-0.03 0 0" mass="0.132" diaginertia="0.005 0.005 0.005"/>
-    <!-- gripper base: a 6 x 8 x 11 cm block (world x, y, z) centred 6.6 cm above the hand -->
-    <geom name="gripper_base" type="box" size="0.055 0.04 0.03" pos="-0.066 0 0" group="4"
+    <!-- gripper base: a block of the genuine gripper base's extents relative to the hand
+         (measured on its collision hull, 2026-12-16): world x -0.038..0.024, y +-0.053,
+         z 0.039..0.093 (5.4 cm tall, 10.6 wide). The spec's "6 x 8 x 11 cm" are the sizes
+         MuJoCo reports for that mesh, its equivalent-inertia box, not its extents; the block
+         we had from them (11 cm tall, 8 wide) met door, drawer and window handles where the
+         genuine base does not -->
+    <geom name="gripper_base" type="box" size="0.027 0.053 0.031" pos="-0.066 0 -0.007" group="4"
           contype="1" conaffinity="1" material="paco_metal"/>
     <!-- where the arm's weight acts (hand-local +x is world down) -->
     <site name="armWeight" pos="-0.03 0 0" size="0.002" group="5"/>

@@ -76,12 +76,14 @@ class WindowCloseTask : public Task {
   void expert(const double obs[39], double act[4]) const override {
     const double* hand = obs;
     const double* handle = obs + 4;
-    // aim below, in front of and right of the bar; come from above, then push -x
+    const double* goal = obs + 36;
+    // aim below, in front of and right of the bar; come from above, then push -x until the
+    // handle is 4 cm from the goal (success is 5 cm), then hold there (as window-open)
     double aim[3] = {handle[0] + 0.03, handle[1] - 0.03, handle[2] - 0.08};
     double to[3] = {aim[0], aim[1], aim[2]};
     if (std::hypot(hand[0] - aim[0], hand[1] - aim[1]) > 0.04) {
       to[2] += 0.25;
-    } else if (std::fabs(hand[2] - aim[2]) <= 0.02) {
+    } else if (std::fabs(hand[2] - aim[2]) <= 0.02 && handle[0] > goal[0] + 0.04) {
       to[0] -= 0.1;
     }
     for (int k = 0; k < 3; ++k) act[k] = 25 * (to[k] - hand[k]);
