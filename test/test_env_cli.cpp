@@ -24,15 +24,23 @@ int run(const std::string& args, std::string* out) {
   return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
 }
 
+// run the main binary with arguments that end in "--json PATH" and read the JSON it wrote (the
+// file is removed before and after)
+nlohmann::json run_json(const std::string& args, const std::string& path) {
+  std::string out;
+  std::remove(path.c_str());
+  REQUIRE(run(args + " --json " + path, &out) == 0);
+  std::ifstream f(path);
+  REQUIRE(f.good());
+  nlohmann::json j = nlohmann::json::parse(f);
+  std::remove(path.c_str());
+  return j;
+}
+
 }  // namespace
 
 TEST_CASE("scripted --episodes N --json FILE writes the per-task success JSON") {
-  std::string json = "/tmp/paco_test_scripted.json", out;
-  std::remove(json.c_str());
-  REQUIRE(run("scripted --episodes 2 --max-steps 120 --json " + json, &out) == 0);
-  std::ifstream f(json);
-  REQUIRE(f.good());
-  nlohmann::json j = nlohmann::json::parse(f);
+  nlohmann::json j = run_json("scripted --episodes 2 --max-steps 120", "/tmp/paco_test_scripted.json");
   CHECK(j["episodes"] == 2);
   CHECK(j["assets"] == "ours");
   for (int t : env::available_tasks()) {
@@ -42,16 +50,10 @@ TEST_CASE("scripted --episodes N --json FILE writes the per-task success JSON") 
     CHECK(r["success"].get<double>() <= 1.0);
     CHECK(r.contains("mean_first_success_step"));
   }
-  std::remove(json.c_str());
 }
 
 TEST_CASE("bench env --json FILE writes both thread counts, their rounds and the raw bound") {
-  std::string json = "/tmp/paco_test_bench_env.json", out;
-  std::remove(json.c_str());
-  REQUIRE(run("bench env --steps 10 --rounds 3 --json " + json, &out) == 0);
-  std::ifstream f(json);
-  REQUIRE(f.good());
-  nlohmann::json j = nlohmann::json::parse(f);
+  nlohmann::json j = run_json("bench env --steps 10 --rounds 3", "/tmp/paco_test_bench_env.json");
   CHECK(j["rounds"] == 3);
   REQUIRE(j["results"].size() == 2);
   for (int i = 0; i < 2; ++i) {
@@ -63,7 +65,7 @@ TEST_CASE("bench env --json FILE writes both thread counts, their rounds and the
     CHECK(r["raw_bound_env_steps_per_s_rounds"].size() == 3);
   }
   CHECK(j["speedup_2_threads"].get<double>() > 0.0);
-  std::remove(json.c_str());
+  std::string out;
   CHECK(run("bench env --rounds 0", &out) == 2);
   CHECK(out.find("--rounds") != std::string::npos);
 }
@@ -108,12 +110,8 @@ TEST_CASE("scripted --align: the calibrated hand follows the genuine arm on ever
     MESSAGE("skipped: " << assets << " is absent");
     return;
   }
-  std::string json = "/tmp/paco_test_align.json", out;
-  std::remove(json.c_str());
-  REQUIRE(run("scripted --align --episodes 5 --assets " + assets + " --json " + json, &out) == 0);
-  std::ifstream f(json);
-  REQUIRE(f.good());
-  nlohmann::json j = nlohmann::json::parse(f);
+  nlohmann::json j =
+      run_json("scripted --align --episodes 5 --assets " + assets, "/tmp/paco_test_align.json");
   // worst step and mean over 5 episodes; before the calibration (free 1 kg hand, no reach
   // limit) the worst were reach 5.1, push 7.4, pick-place 6.8, door 12, drawer-open 6.3,
   // drawer-close 8.5, button 8.5 cm; with the 11 cm tall gripper base the means were door-open
@@ -128,5 +126,4 @@ TEST_CASE("scripted --align: the calibrated hand follows the genuine arm on ever
     CHECK(dev < 0.045);
     CHECK(mean < 0.012);
   }
-  std::remove(json.c_str());
 }
