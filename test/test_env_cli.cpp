@@ -55,6 +55,7 @@ TEST_CASE("scripted --episodes N --json FILE writes the per-task success JSON") 
 TEST_CASE("bench env --json FILE writes both thread counts, their rounds and the raw bound") {
   nlohmann::json j = run_json("bench env --steps 10 --rounds 3", "/tmp/paco_test_bench_env.json");
   CHECK(j["rounds"] == 3);
+  CHECK(j["assets"] == "ours");
   REQUIRE(j["results"].size() == 2);
   for (int i = 0; i < 2; ++i) {
     const nlohmann::json& r = j["results"][i];

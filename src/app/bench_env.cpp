@@ -1,7 +1,8 @@
 // ./paco_mt10 bench env: env-steps/s of the VecEnv (one instance per available task) at 1 and 2
 // threads, and the raw mj_step-only bound of the same instances (5 mj_steps per env step),
-// measured in the same run (the same kind of random actions, no observation, reward or reset). The four measurements are interleaved over several rounds and the
-// medians reported, so a drift of the shared machine's speed hits all four alike.
+// measured in the same run (the same kind of random actions, no observation, reward or reset).
+// The four measurements are interleaved over several rounds and the medians reported, so a drift
+// of the shared machine's speed hits all four alike.
 #include <omp.h>
 
 #include <algorithm>
@@ -101,6 +102,7 @@ int bench_env(int argc, char** argv) {
   out["instances"] = venv.size();
   out["steps_per_measurement"] = steps;
   out["rounds"] = rounds;
+  out["assets"] = cfg.assets.empty() ? "ours" : cfg.assets;
   std::printf("bench env: %d instances (%s), %d rounds of %d vector steps per measurement\n",
               venv.size(), cfg.assets.empty() ? "our scenes" : cfg.assets.c_str(), rounds, steps);
 
