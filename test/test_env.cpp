@@ -27,6 +27,13 @@ bool file_exists(const std::string& p) {
   return f.good();
 }
 
+// one of MT10(seed=0)'s vectors (task in MT10 order, goal 0..49); the table lives for the whole
+// run, so the pointer stays valid (a pointer into mt10_task_vectors(0)'s temporary would dangle)
+const double* seed0_vector(int task, int goal) {
+  static const std::vector<double> all = env::mt10_task_vectors(0);
+  return &all[((size_t)task * env::kGoalsPerTask + goal) * 6];
+}
+
 // one instance of a task on our scene
 std::unique_ptr<env::SawyerEnv> make_env(const std::string& name, const std::string& assets = "") {
   std::unique_ptr<env::Task> t = env::make_task(name);
@@ -88,7 +95,7 @@ TEST_CASE("hamacher product and rect_prism_tol") {
 
 TEST_CASE("base caging reward matches the spec formula at a hand-placed state") {
   auto e = make_env("push");
-  const double* v = &env::mt10_task_vectors(0)[(1 * 50 + 0) * 6];
+  const double* v = seed0_vector(1, 0);
   double obs[39];
   e->reset(v, obs);
   // hand 5 cm above and 1 cm beside the puck, fingers half closed
@@ -199,7 +206,7 @@ TEST_CASE("registry: MT10 order and name lookup") {
 
 TEST_CASE("observation layout at reset and after a step") {
   auto e = make_env("reach");
-  const double* v = &env::mt10_task_vectors(0)[0];
+  const double* v = seed0_vector(0, 0);
   double obs[39];
   e->reset(v, obs);
   const env::Sim& s = e->sim();
@@ -230,7 +237,7 @@ TEST_CASE("observation layout at reset and after a step") {
 TEST_CASE("gripper: closing and opening reach the spec's openness values") {
   auto e = make_env("reach");
   double obs[39];
-  e->reset(&env::mt10_task_vectors(0)[0], obs);
+  e->reset(seed0_vector(0, 0), obs);
   double close[4] = {0, 0, 0, 1}, open[4] = {0, 0, 0, -1};
   env::StepInfo info;
   for (int i = 0; i < 25; ++i) e->step(close, obs, &info);
@@ -242,7 +249,7 @@ TEST_CASE("gripper: closing and opening reach the spec's openness values") {
 TEST_CASE("hand: rest sag, full-speed lag and settling as spec section 3 measures them") {
   auto e = make_env("reach");
   double obs[39];
-  e->reset(&env::mt10_task_vectors(0)[0], obs);
+  e->reset(seed0_vector(0, 0), obs);
   const double* mp = e->sim().d->mocap_pos + 3 * e->sim().ids.mocap;
   // at rest after the reset hold the hand sags 0.4-0.6 cm below the mocap (the arm's weight)
   double sag = mp[2] - obs[2];
@@ -264,7 +271,7 @@ TEST_CASE("hand: rest sag, full-speed lag and settling as spec section 3 measure
 TEST_CASE("hand: the arm's reach stops it short of a mocap at the far edge of the workspace") {
   auto e = make_env("reach");
   double obs[39];
-  e->reset(&env::mt10_task_vectors(0)[0], obs);
+  e->reset(seed0_vector(0, 0), obs);
   const double* mp = e->sim().d->mocap_pos + 3 * e->sim().ids.mocap;
   // full speed toward +y: the mocap reaches the workspace edge y = 1 at step 40
   double out[4] = {0, 1, 0, -1}, idle[4] = {0, 0, 0, -1};
@@ -288,7 +295,7 @@ TEST_CASE("hand: the arm's reach stops it short of a mocap at the far edge of th
 TEST_CASE("mocap moves by clipped action x 0.01 and stays inside the workspace") {
   auto e = make_env("reach");
   double obs[39];
-  e->reset(&env::mt10_task_vectors(0)[0], obs);
+  e->reset(seed0_vector(0, 0), obs);
   const double* mp = e->sim().d->mocap_pos + 3 * e->sim().ids.mocap;
   double start[3] = {mp[0], mp[1], mp[2]};
   double act[4] = {5, -0.5, 0, 0};
@@ -305,7 +312,7 @@ TEST_CASE("mocap moves by clipped action x 0.01 and stays inside the workspace")
 
 TEST_CASE("reach: reward and success at placed tcp positions") {
   auto e = make_env("reach");
-  const double* v = &env::mt10_task_vectors(0)[0];
+  const double* v = seed0_vector(0, 0);
   double obs[39];
   e->reset(v, obs);
   const double* g = e->task().target();
@@ -329,7 +336,7 @@ TEST_CASE("reach: reward and success at placed tcp positions") {
 
 TEST_CASE("push: success within 5 cm, reward 10 there, 2 x caging far from the puck") {
   auto e = make_env("push");
-  const double* v = &env::mt10_task_vectors(0)[(1 * 50 + 3) * 6];
+  const double* v = seed0_vector(1, 3);
   double obs[39];
   e->reset(v, obs);
   const double* g = e->task().target();
@@ -360,7 +367,7 @@ TEST_CASE("push: success within 5 cm, reward 10 there, 2 x caging far from the p
 
 TEST_CASE("pick-place: success at 7 cm, reward saturates at 5 cm") {
   auto e = make_env("pick-place");
-  const double* v = &env::mt10_task_vectors(0)[(2 * 50 + 5) * 6];
+  const double* v = seed0_vector(2, 5);
   double obs[39];
   e->reset(v, obs);
   const double* g = e->task().target();
@@ -593,7 +600,7 @@ TEST_CASE("genuine Meta-World V2 scenes load and run with the same task code") {
   for (int t : env::available_tasks()) {
     auto e = make_env(env::kMT10Names[t], kAssets);
     double obs[39];
-    e->reset(&env::mt10_task_vectors(0)[(size_t)t * 50 * 6], obs);
+    e->reset(seed0_vector(t, 0), obs);
     // spec §1.5 (measured on the original): hand (0.0062, 0.6003, 0.1944) after the hold
     CHECK(obs[0] == doctest::Approx(0.0062).epsilon(0.3));
     CHECK(obs[2] == doctest::Approx(0.1944).epsilon(0.01));

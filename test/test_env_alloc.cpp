@@ -10,11 +10,13 @@
 #include "env/vec_env.h"
 
 // count heap allocations from any library (operator new included) while g_count is set
+static std::atomic<bool> g_count{false};
+static std::atomic<long> g_allocs{0};
+// AddressSanitizer owns malloc: under it (a debugging build, never CI) nothing is counted
+#ifndef __SANITIZE_ADDRESS__
 extern "C" void* __libc_malloc(size_t);
 extern "C" void* __libc_calloc(size_t, size_t);
 extern "C" void* __libc_realloc(void*, size_t);
-static std::atomic<bool> g_count{false};
-static std::atomic<long> g_allocs{0};
 extern "C" void* malloc(size_t n) {
   if (g_count.load(std::memory_order_relaxed)) ++g_allocs;
   return __libc_malloc(n);
@@ -27,6 +29,7 @@ extern "C" void* realloc(void* p, size_t n) {
   if (g_count.load(std::memory_order_relaxed)) ++g_allocs;
   return __libc_realloc(p, n);
 }
+#endif
 
 TEST_CASE("VecEnv::step allocates nothing, across auto-resets and NaN actions, 1 and 2 threads") {
   for (int threads : {1, 2}) {
