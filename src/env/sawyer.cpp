@@ -103,11 +103,23 @@ bool Sim::touching(int geom_a, int geom_b) const {
 
 SawyerEnv::SawyerEnv(std::unique_ptr<Task> task, mjModel* model, const std::string& scene)
     : task_(std::move(task)) {
+  // the model is ours from here: a bad scene frees it (and the data) before the error goes on,
+  // since a throwing constructor runs no destructor
+  sim_.m = model;
+  try {
+    init(scene);
+  } catch (...) {
+    release();
+    throw;
+  }
+}
+
+void SawyerEnv::init(const std::string& scene) {
+  mjModel* model = sim_.m;
   // hash the compiled scene before anything edits the model
   std::vector<uint8_t> mjb((size_t)mj_sizeModel(model));
   mj_saveModel(model, nullptr, mjb.data(), (int)mjb.size());
   model_hash_ = util::fnv1a64(mjb.data(), mjb.size());
-  sim_.m = model;
   sim_.scene = scene;
   for (int k = 0; k < 3; ++k) sim_.hand_init[k] = task_->spec().hand_init[k];
 
@@ -139,10 +151,15 @@ SawyerEnv::SawyerEnv(std::unique_ptr<Task> task, mjModel* model, const std::stri
   std::memset(prev_frame_, 0, sizeof(prev_frame_));
 }
 
-SawyerEnv::~SawyerEnv() {
+SawyerEnv::~SawyerEnv() { release(); }
+
+void SawyerEnv::release() {
   if (hold_) mj_deleteData(hold_);
   if (sim_.d) mj_deleteData(sim_.d);
   if (sim_.m) mj_deleteModel(sim_.m);
+  hold_ = nullptr;
+  sim_.d = nullptr;
+  sim_.m = nullptr;
 }
 
 void SawyerEnv::reset_weld() {

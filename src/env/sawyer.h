@@ -124,6 +124,10 @@ class SawyerEnv {
   uint64_t model_hash() const { return model_hash_; }
 
  private:
+  // the constructor's checks and set-up on sim_.m (throws util::Error on a bad scene)
+  void init(const std::string& scene);
+  // free the data and the model (safe to call twice)
+  void release();
   // set the weld data the way Meta-World's base does (spec §1.3): anchor 0, relpos 0, identity
   void reset_weld();
   // 50 x (mocap to hand_init, open gripper, 5 steps), then init_tcp

@@ -216,6 +216,7 @@ struct Reader {
   size_t at = 0;
   void bytes(void* p, size_t n) {
     if (at + n > in.size()) util::fail("env state: truncated (%zu bytes)", in.size());
+    if (n == 0) return;  // p may be null (an empty array): memcpy must not see it
     std::memcpy(p, in.data() + at, n);
     at += n;
   }
