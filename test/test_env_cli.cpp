@@ -82,6 +82,28 @@ TEST_CASE("scripted: bad flags and missing assets give one-line errors and exit 
   CHECK(run("scripted --max-steps 900", &out) == 2);
 }
 
+TEST_CASE("bench update --json FILE: the issue's shape, plus the FMA peak of the same run") {
+  nlohmann::json j = run_json("bench update --updates 1 --warmup 0 --presets mt-sac --threads 1",
+                              "/tmp/paco_test_bench_update.json");
+  REQUIRE(j["results"].size() == 1);
+  const nlohmann::json& r = j["results"][0];
+  CHECK(r["preset"] == "mt-sac");
+  CHECK(r["threads"] == 1);
+  for (const char* key : {"updates_per_s", "gemm_gflop_per_update", "achieved_gflops",
+                          "sgemm_probe_gflops", "peak_rss_mb", "fma_peak_gflops"}) {
+    CAPTURE(key);
+    CHECK(r[key].get<double>() > 0);
+  }
+  for (const char* phase : {"compose", "critic", "actor", "alpha", "target", "reset"})
+    CHECK(r["phases_ms"].contains(phase));
+  // the derived figures are what they say
+  const double peak = r["fma_peak_gflops"].get<double>();
+  CHECK(r["fraction_of_fma_peak"].get<double>() ==
+        doctest::Approx(r["achieved_gflops"].get<double>() / peak));
+  CHECK(r["updates_per_s_bound_at_fma_peak"].get<double>() ==
+        doctest::Approx(peak / r["gemm_gflop_per_update"].get<double>()));
+}
+
 TEST_CASE("a --json path that cannot be written fails at once, before any measurement") {
   std::string out;
   // each command: exit 2, one line naming the path, and none of the command's own output

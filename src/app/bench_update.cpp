@@ -50,6 +50,7 @@ struct Result {
   std::string preset;
   int threads = 1;
   double updates_per_s = 0, ms_per_update = 0, gemm_gflop = 0, achieved = 0, probe = 0, rss = 0;
+  double fma_peak = 0;  // GFLOP/s, the FMA-peak probe on the same threads
   double ms_min = 0, ms_max = 0;
   paco::PhaseTimes phases;  // mean per update
   double sample_ms = 0;     // replay sampling (not part of update())
@@ -134,6 +135,7 @@ Result run_one(const std::string& preset, int threads, int updates, int warmup, 
   sh.critic_in = agent.critic(0).layer_shape(0).in;
   sh.critic_out = 1;
   res.probe = nn::sgemm_probe_gflops(sh, 10);
+  res.fma_peak = nn::fma_peak_gflops();
   res.rss = peak_rss_mb();
   return res;
 }
@@ -221,8 +223,8 @@ int bench_update(int argc, char** argv) {
       "# bench update: %d timed updates (+%d warm-up) per configuration; batch 10 x 128, "
       "3 x 400 hidden; numbers are noisy on a shared machine\n",
       updates, warmup);
-  std::printf("%-16s %3s %9s %8s %8s %9s %9s %8s | %7s %7s %7s %6s %6s %6s %6s\n", "preset", "thr",
-              "upd/s", "ms/upd", "GFLOP/u", "GFLOP/s", "probe", "rss_MB", "compose", "critic",
+  std::printf("%-16s %3s %9s %8s %8s %9s %9s %7s %8s | %7s %7s %7s %6s %6s %6s %6s\n", "preset",
+              "thr", "upd/s", "ms/upd", "GFLOP/u", "GFLOP/s", "probe", "FMApeak", "rss_MB", "compose", "critic",
               "actor", "alpha", "target", "reset", "sample");
   nlohmann::json out;
   out["git_commit"] = PACO_GIT_COMMIT;
@@ -235,10 +237,10 @@ int bench_update(int argc, char** argv) {
     for (int t : threads) {
       const Result r = run_one(p, t, updates, warmup, a["seed"].as<uint64_t>());
       std::printf(
-          "%-16s %3d %9.2f %8.2f %8.3f %9.1f %9.1f %8.0f | %7.2f %7.2f %7.2f %6.3f %6.2f "
+          "%-16s %3d %9.2f %8.2f %8.3f %9.1f %9.1f %7.0f %8.0f | %7.2f %7.2f %7.2f %6.3f %6.2f "
           "%6.3f %6.2f\n",
           r.preset.c_str(), r.threads, r.updates_per_s, r.ms_per_update, r.gemm_gflop, r.achieved,
-          r.probe, r.rss, r.phases.compose, r.phases.critic, r.phases.actor, r.phases.alpha,
+          r.probe, r.fma_peak, r.rss, r.phases.compose, r.phases.critic, r.phases.actor, r.phases.alpha,
           r.phases.target, r.phases.reset, r.sample_ms);
       std::fflush(stdout);
       nlohmann::json j;
@@ -251,6 +253,10 @@ int bench_update(int argc, char** argv) {
       j["gemm_gflop_per_update"] = r.gemm_gflop;
       j["achieved_gflops"] = r.achieved;
       j["sgemm_probe_gflops"] = r.probe;
+      // the machine's FMA peak on these threads, measured in this run: the bound on GEMM work
+      j["fma_peak_gflops"] = r.fma_peak;
+      j["fraction_of_fma_peak"] = r.achieved / r.fma_peak;
+      j["updates_per_s_bound_at_fma_peak"] = r.fma_peak / r.gemm_gflop;
       j["peak_rss_mb"] = r.rss;
       j["phases_ms"] = {{"compose", r.phases.compose}, {"critic", r.phases.critic},
                         {"actor", r.phases.actor},     {"alpha", r.phases.alpha},

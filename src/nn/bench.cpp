@@ -11,6 +11,7 @@
 #include "nn/adam.h"
 #include "nn/gemm.h"
 #include "nn/mlp.h"
+#include "nn/simd.h"
 #include "util/rng.h"
 
 namespace nn {
@@ -195,6 +196,38 @@ std::vector<KernelResult> bench_kernels(const BenchShapes& s, int reps) {
     out.push_back(result("paco update kernels (no losses)", flop, time_ms(update, reps)));
   }
   return out;
+}
+
+double fma_peak_gflops(int reps) {
+  using namespace simd;
+  constexpr int kChains = 12;  // > FMA latency x FMA ports (4 x 2 on Zen 4/5, Intel cores)
+  const long iters = 4000000;  // x 12 chains x 2·kLanes flops: ~6 ms a thread at 200 GFLOP/s
+  double best = 0;
+  for (int r = 0; r < reps; ++r) {
+    float sink = 0;
+    int threads = 1;
+    const double t0 = omp_get_wtime();
+#pragma omp parallel reduction(+ : sink)
+    {
+#pragma omp master
+      threads = omp_get_num_threads();
+      // a ← a·x + y stays finite and normal: x just above 1, y just below
+      V acc[kChains];
+      const V x = bcast(1.0000001f), y = bcast(0.9999999f);
+      for (int c = 0; c < kChains; ++c) acc[c] = bcast((float)c);
+      for (long i = 0; i < iters; ++i)
+        for (int c = 0; c < kChains; ++c) acc[c] = fmadd(acc[c], x, y);
+      V s = acc[0];
+      for (int c = 1; c < kChains; ++c) s = add(s, acc[c]);
+      sink += hsum(s);
+    }
+    const double dt = omp_get_wtime() - t0;
+    // the sum is used, so the chains are not optimised away
+    if (sink == 0.123f) std::printf(" ");
+    const double gflops = threads * (double)iters * kChains * 2.0 * kLanes / dt / 1e9;
+    best = std::max(best, gflops);
+  }
+  return best;
 }
 
 double sgemm_probe_gflops(const BenchShapes& s, int reps) {

@@ -29,6 +29,12 @@ std::vector<KernelResult> bench_kernels(const BenchShapes& s = {}, int reps = 20
 // bare per-task cblas_sgemm calls (OpenMP over tasks); returns GFLOP/s (median of reps)
 double sgemm_probe_gflops(const BenchShapes& s = {}, int reps = 20);
 
+// the machine's FMA peak with the current OpenMP thread count: every thread runs 12 independent
+// chains of vector FMAs of the build's widest kind (simd::V) from registers, no memory traffic;
+// GFLOP/s (2 per lane per FMA), best of reps. No GEMM can beat it: achieved / peak says how much
+// of the machine the update uses, comparable across machines of different speed.
+double fma_peak_gflops(int reps = 5);
+
 // one 128-row GEMM of each layer shape (39→400, 43→400, 400→400, 400→8, 400→1) as forward
 // (X W), dX (dY Wᵀ) and dW (Xᵀ dY), single-threaded, with the given backend: GFLOP/s rows named
 // "<in>x<out> fwd|dX|dW"
