@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "alloc_counter.h"
 #include "nn/adam.h"
 #include "nn/bench.h"
 #include "nn/comp_linear.h"
@@ -22,29 +23,6 @@
 #include "util/rng.h"
 
 using namespace nn;
-
-// count heap allocations (malloc/calloc/realloc from any library, operator new included) while
-// g_count_allocs is set: the hot-path kernels must not allocate
-static std::atomic<bool> g_count_allocs{false};
-static std::atomic<long> g_allocs{0};
-// AddressSanitizer owns malloc: under it (a debugging build, never CI) nothing is counted
-#ifndef __SANITIZE_ADDRESS__
-extern "C" void* __libc_malloc(size_t);
-extern "C" void* __libc_calloc(size_t, size_t);
-extern "C" void* __libc_realloc(void*, size_t);
-extern "C" void* malloc(size_t n) {
-  if (g_count_allocs.load(std::memory_order_relaxed)) ++g_allocs;
-  return __libc_malloc(n);
-}
-extern "C" void* calloc(size_t n, size_t m) {
-  if (g_count_allocs.load(std::memory_order_relaxed)) ++g_allocs;
-  return __libc_calloc(n, m);
-}
-extern "C" void* realloc(void* p, size_t n) {
-  if (g_count_allocs.load(std::memory_order_relaxed)) ++g_allocs;
-  return __libc_realloc(p, n);
-}
-#endif
 
 namespace {
 
