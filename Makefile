@@ -14,8 +14,8 @@ $(BUILD)/Makefile: CMakeLists.txt
 test: all
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
-# every suite under AddressSanitizer + UBSan in build/asan (a debugging check, slower: ~15 min
-# on 2 cores; not part of CI). The allocation counters of test_nn / test_env_alloc are off there.
+# every suite under AddressSanitizer + UBSan in build/asan (a debugging check: ~25 min on 2 cores
+# from scratch; not part of CI). The allocation counters of test_nn / test_env_alloc are off there.
 SAN_FLAGS = -fsanitize=address,undefined -fno-omit-frame-pointer
 sanitize:
 	cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo \

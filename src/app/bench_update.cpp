@@ -224,8 +224,8 @@ int bench_update(int argc, char** argv) {
       "3 x 400 hidden; numbers are noisy on a shared machine\n",
       updates, warmup);
   std::printf("%-16s %3s %9s %8s %8s %9s %9s %7s %8s | %7s %7s %7s %6s %6s %6s %6s\n", "preset",
-              "thr", "upd/s", "ms/upd", "GFLOP/u", "GFLOP/s", "probe", "FMApeak", "rss_MB", "compose", "critic",
-              "actor", "alpha", "target", "reset", "sample");
+              "thr", "upd/s", "ms/upd", "GFLOP/u", "GFLOP/s", "probe", "FMApeak", "rss_MB",
+              "compose", "critic", "actor", "alpha", "target", "reset", "sample");
   nlohmann::json out;
   out["git_commit"] = PACO_GIT_COMMIT;
   out["kernels"] = nn::tile_gemm_isa();                // the layers' own GEMM kernels
@@ -240,8 +240,8 @@ int bench_update(int argc, char** argv) {
           "%-16s %3d %9.2f %8.2f %8.3f %9.1f %9.1f %7.0f %8.0f | %7.2f %7.2f %7.2f %6.3f %6.2f "
           "%6.3f %6.2f\n",
           r.preset.c_str(), r.threads, r.updates_per_s, r.ms_per_update, r.gemm_gflop, r.achieved,
-          r.probe, r.fma_peak, r.rss, r.phases.compose, r.phases.critic, r.phases.actor, r.phases.alpha,
-          r.phases.target, r.phases.reset, r.sample_ms);
+          r.probe, r.fma_peak, r.rss, r.phases.compose, r.phases.critic, r.phases.actor,
+          r.phases.alpha, r.phases.target, r.phases.reset, r.sample_ms);
       std::fflush(stdout);
       nlohmann::json j;
       j["preset"] = r.preset;
