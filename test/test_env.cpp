@@ -14,6 +14,7 @@
 #include "env/sawyer.h"
 #include "env/task_vectors.h"
 #include "env/vec_env.h"
+#include "seed0_vectors.h"
 #include "util/error.h"
 #include "util/rng.h"
 
@@ -25,13 +26,6 @@ const std::string kAssets = kShared + "/metaworld_v2_assets";
 bool file_exists(const std::string& p) {
   std::ifstream f(p);
   return f.good();
-}
-
-// one of MT10(seed=0)'s vectors (task in MT10 order, goal 0..49); the table lives for the whole
-// run, so the pointer stays valid (a pointer into mt10_task_vectors(0)'s temporary would dangle)
-const double* seed0_vector(int task, int goal) {
-  static const std::vector<double> all = env::mt10_task_vectors(0);
-  return &all[((size_t)task * env::kGoalsPerTask + goal) * 6];
 }
 
 // one instance of a task on our scene

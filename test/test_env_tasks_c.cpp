@@ -16,6 +16,7 @@
 #include "env/reward_utils.h"
 #include "env/sawyer.h"
 #include "env/task_vectors.h"
+#include "seed0_vectors.h"
 
 using namespace env;
 
@@ -38,8 +39,7 @@ std::unique_ptr<SawyerEnv> make_env(int task_index, const std::string& assets = 
 
 // the MT10(seed=0) vector #i of a task
 std::vector<double> mt10_vector(int task_index, int i) {
-  static const std::vector<double> all = mt10_task_vectors(0);
-  const double* v = &all[((size_t)task_index * kGoalsPerTask + i) * 6];
+  const double* v = seed0_vector(task_index, i);
   return std::vector<double>(v, v + 6);
 }
 
