@@ -94,7 +94,7 @@ add_test(NAME run_scripts
 
 #---- the tile kernels' fallbacks (AVX2, plain), compiled and tested on any x86 machine ----
 foreach(isa avx2 generic)
-  add_executable(tile_gemm_${isa} test/tile_gemm_isa.cpp src/nn/tile_gemm.cpp
+  add_executable(tile_gemm_${isa} test/tile_gemm_isa.cpp src/nn/tile_gemm.cpp src/nn/bf16_gemm.cpp
                  $<TARGET_OBJECTS:paco_doctest_main>)
   target_include_directories(tile_gemm_${isa} PRIVATE ${DOCTEST_INCLUDE_DIR} ${CMAKE_SOURCE_DIR}/test)
   target_link_libraries(tile_gemm_${isa} PRIVATE paco_util)

@@ -11,8 +11,10 @@
 #include <vector>
 
 #include "alloc_counter.h"
+#include "bf16_gemm_cases.h"
 #include "nn/adam.h"
 #include "nn/bench.h"
+#include "nn/bf16_gemm.h"
 #include "nn/comp_linear.h"
 #include "nn/gemm.h"
 #include "nn/init.h"
@@ -178,6 +180,122 @@ TEST_CASE("comp layer: optimised forward/backward equal the reference (all kinds
         comp_backward_ref(s, kOffsets.data(), X.data(), dY.data(), phi.data(), phib.data(),
                           w.data(), gc);
         CHECK(max_rel(dXc.data(), dXr.data(), dXc.size()) < 1e-5);
+      }
+}
+
+// ---- the bf16 layer (the kernels: bf16_gemm_cases.h)
+
+TEST_CASE("bf16 layer: every GEMM within the bf16 rounding bound of the fp32 reference") {
+  gemm_setup();
+  util::Rng r = util::Rng::stream(5, "test_bf16_layer");
+  const int T = (int)kOffsets.size() - 1;
+  // only hidden-to-hidden layers qualify (in, out even and >= 64)
+  CHECK_FALSE(CompLinear(CompLinearShape{9, 20, 3, T, LayerKind::compositional}, true, 16, true)
+                  .uses_bf16());
+  CHECK_FALSE(
+      CompLinear(CompLinearShape{39, 400, 1, T, LayerKind::shared}, true, 16, true).uses_bf16());
+  CHECK_FALSE(
+      CompLinear(CompLinearShape{400, 8, 1, T, LayerKind::shared}, true, 16, true).uses_bf16());
+  CHECK_FALSE(
+      CompLinear(CompLinearShape{64, 64, 1, T, LayerKind::shared}, true, 16, false).uses_bf16());
+  // odd row groups keep the weight grads in fp32 (the fp32 layer's bits); even ones (the
+  // trainer's batches) sum them from bf16 pairs where the build has AVX-512 BF16
+  const std::vector<int> even_offsets = {0, 4, 4, 10, 12, 12};
+  const int shapes[3][2] = {{64, 64}, {96, 80}, {66, 70}};
+  for (const std::vector<int>* offs : {&kOffsets, &even_offsets})
+    for (const auto& io : shapes)
+      for (LayerKind kind : {LayerKind::compositional, LayerKind::shared, LayerKind::per_task}) {
+        const bool even = offs == &even_offsets;
+        const int N = offs->back();
+        const int* off = offs->data();
+        CAPTURE(even);
+        CAPTURE(io[0]);
+        CAPTURE(io[1]);
+        CAPTURE((int)kind);
+        const int K = kind == LayerKind::shared ? 1 : kind == LayerKind::per_task ? T : 3;
+        CompLinearShape s{io[0], io[1], K, T, kind};
+        CompLinear lb(s, true, N, true), lf(s, true, N, false);
+        REQUIRE(lb.uses_bf16());
+        auto phi = randn(r, s.weight_size(), 0.2), phib = randn(r, s.bias_size()),
+             w = randn(r, (size_t)T * K);
+        auto X = randn(r, (size_t)N * s.in), dY = randn(r, (size_t)N * s.out);
+        for (size_t i = 0; i < X.size(); i += 3) X[i] = -std::fabs(X[i]);
+        lb.compose(phi.data(), phib.data(), w.data());
+        lf.compose(phi.data(), phib.data(), w.data());
+        // the error scales from the reference on absolute values: Σ|x||W_τ|, Σ|dy||W_τ|
+        // (|W_τ| ≤ Σ_k |w_τk| |Φ_k|), Σ_τ |w_τk| Σ|x||dy| and Σ ⟨|Φ_k|, |X_τ|ᵀ|dY_τ|⟩
+        auto absv = [](std::vector<float> v) {
+          for (auto& x : v) x = std::fabs(x);
+          return v;
+        };
+        const auto aphi = absv(phi), aw = absv(w), aX = absv(X), adY = absv(dY);
+        const std::vector<float> zb(s.bias_size(), 0.f);
+        std::vector<float> Sx((size_t)N * s.out), Sdy(X.size()), Sphi(s.weight_size()),
+            Sphib(s.bias_size()), Sw(w.size(), 0.f);
+        comp_forward_ref(s, off, aX.data(), aphi.data(), zb.data(), aw.data(), Sx.data(), false);
+        {
+          LayerGrads ga{Sdy.data(), false, Sphi.data(), Sphib.data(), false, Sw.data()};
+          comp_backward_ref(s, off, aX.data(), adY.data(), aphi.data(), zb.data(), aw.data(), ga);
+        }
+        // bf16 rounds each operand by at most 2^-9 relative: a product by 2^-8 (+ its square)
+        const double rel = 2 * std::ldexp(1.0, -8);
+        auto within = [&](const std::vector<float>& got, const std::vector<float>& ref,
+                          const std::vector<float>& scale) {
+          int bad = 0;
+          for (size_t e = 0; e < got.size(); ++e)
+            bad += std::fabs((double)got[e] - ref[e]) >
+                   rel * scale[e] + 1e-5 * (1 + std::fabs(ref[e]));
+          return bad;
+        };
+        std::vector<float> Yb((size_t)N * s.out), Yf(Yb.size()), Yr(Yb.size());
+        lb.forward(off, X.data(), phi.data(), phib.data(), Yb.data(), false);
+        lf.forward(off, X.data(), phi.data(), phib.data(), Yf.data(), false);
+        comp_forward_ref(s, off, X.data(), phi.data(), phib.data(), w.data(), Yr.data(), false);
+        CHECK(within(Yb, Yr, Sx) == 0);
+        CHECK(Yb != Yf);  // the bf16 path really ran
+        // forward_pair: the same bits as two forwards
+        std::vector<float> P1(Yb.size()), P2(Yb.size()), Yrelu(Yb.size());
+        lb.forward_pair(off, X.data(), P1.data(), off, X.data(), P2.data(), phi.data(), phib.data(),
+                        true);
+        lb.forward(off, X.data(), phi.data(), phib.data(), Yrelu.data(), true);
+        CHECK(P1 == Yrelu);
+        CHECK(P2 == Yrelu);
+        // backward: dX masked where X ≤ 0; every gradient within its bound of the reference
+        std::vector<float> dXb(X.size()), dXf(X.size()), dXr(X.size());
+        std::vector<float> dphib_(s.weight_size()), dbb(s.bias_size()), dwb(w.size(), 0.f);
+        auto dphif = dphib_, dbf = dbb, dwf = dwb, dphir = dphib_, dbr = dbb, dwr = dwb;
+        LayerGrads gb{dXb.data(), true, dphib_.data(), dbb.data(), false, dwb.data()};
+        LayerGrads gf{dXf.data(), true, dphif.data(), dbf.data(), false, dwf.data()};
+        LayerGrads gr{dXr.data(), true, dphir.data(), dbr.data(), false, dwr.data()};
+        lb.backward(off, X.data(), dY.data(), phi.data(), phib.data(), w.data(), gb);
+        lf.backward(off, X.data(), dY.data(), phi.data(), phib.data(), w.data(), gf);
+        comp_backward_ref(s, off, X.data(), dY.data(), phi.data(), phib.data(), w.data(), gr);
+        CHECK(within(dXb, dXr, Sdy) == 0);
+        CHECK(dXb != dXf);
+        CHECK(dbb == dbf);  // bias grads are column sums of the fp32 dY
+        CHECK(within(dphib_, dphir, Sphi) == 0);
+        if (kind == LayerKind::compositional) CHECK(within(dwb, dwr, Sw) == 0);
+        if (even && bf16_native()) {
+          CHECK(dphib_ != dphif);  // summed from bf16 pairs
+        } else {
+          CHECK(dphib_ == dphif);
+          CHECK(dwb == dwf);
+        }
+        // the input grad of a column range (a critic's action columns) equals the full one's
+        std::vector<float> dXc((size_t)N * 6);
+        LayerGrads gc;
+        gc.dX = dXc.data();
+        gc.dx_col0 = s.in - 6;
+        std::vector<float> dXu(X.size());
+        LayerGrads gu;
+        gu.dX = dXu.data();
+        lb.backward(off, X.data(), dY.data(), phi.data(), phib.data(), w.data(), gc);
+        lb.backward(off, X.data(), dY.data(), phi.data(), phib.data(), w.data(), gu);
+        int diff = 0;
+        for (int rr = 0; rr < N; ++rr)
+          for (int j = 0; j < 6; ++j)
+            diff += dXc[(size_t)rr * 6 + j] != dXu[(size_t)rr * s.in + s.in - 6 + j];
+        CHECK(diff == 0);
       }
 }
 
@@ -515,10 +633,12 @@ TEST_CASE("1 vs 2 OpenMP threads give bit-identical results") {
   std::vector<int> offs = {0};
   for (int t = 0; t < 10; ++t) offs.push_back(offs.back() + 60 + 17 * (t % 4) - (t == 3 ? 60 : 0));
   const int N = offs.back();
-  for (LK kind : {LK::compositional, LK::shared}) {
-    {
+  for (LK kind : {LK::compositional, LK::shared})
+    for (bool bf16 : {false, true}) {
+      CAPTURE(bf16);
       MlpConfig c;
       c.dims = {39, 96, 80, 96, 8};
+      c.bf16 = bf16;
       c.kinds.assign(4, kind);
       c.K = 5;
       c.T = 10;
@@ -556,7 +676,6 @@ TEST_CASE("1 vs 2 OpenMP threads give bit-identical results") {
               0);
       }
     }
-  }
 }
 
 TEST_CASE("compose, forward, backward and Adam do not allocate") {

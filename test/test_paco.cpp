@@ -9,13 +9,14 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <new>
 #include <fstream>
 #include <map>
+#include <new>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "nn/bf16_gemm.h"
 #include "paco/agent.h"
 #include "paco/config.h"
 #include "paco/stability.h"
@@ -612,10 +613,14 @@ bool identical(const Snapshot& a, const Snapshot& b) {
 }  // namespace
 
 TEST_CASE("determinism: same seed gives bit-identical parameters, also with 1 vs 2 threads") {
-  for (const char* preset : {"paco", "mt-sac"}) {
-    INFO(preset);
-    paco::Config c = small_config(preset);
-    c.hidden = 64;  // enough work per layer for the threads to split it
+  for (const char* preset : {"paco", "mt-sac", "paco bf16", "mt-sac bf16"}) {
+    INFO(std::string(preset));
+    const std::string name = preset;
+    const bool bf16 = name.size() > 5 && name.substr(name.size() - 5) == " bf16";
+    if (bf16 && !nn::bf16_native()) continue;  // the config refuses bf16 without AVX-512 BF16
+    paco::Config c = small_config(bf16 ? name.substr(0, name.size() - 5).c_str() : preset);
+    c.hidden = 64;  // enough work per layer for the threads to split it (and a bf16 layer)
+    if (bf16) c.precision = "bf16";
     const Snapshot a = run_updates(c, 6, 1), b = run_updates(c, 6, 1), d = run_updates(c, 6, 2);
     CHECK(identical(a, b));
     CHECK(identical(a, d));
@@ -685,14 +690,18 @@ TEST_CASE("learning: PaCo and MT-SAC find each task's optimal action of a contex
   // one thread: tiny layers, and OpenMP barriers on a loaded 2-core machine cost more than the work
   const int saved_threads = omp_get_max_threads();
   omp_set_num_threads(1);
-  for (const char* preset : {"paco", "mt-sac"}) {
-    INFO(preset);
+  // and PaCo in bf16 (64 wide, so its middle layer is a bf16 layer)
+  for (const char* preset : {"paco", "mt-sac", "paco bf16"}) {
+    INFO(std::string(preset));
+    const bool bf16 = std::string(preset) == "paco bf16";
+    if (bf16 && !nn::bf16_native()) continue;  // the config refuses bf16 without AVX-512 BF16
     paco::Config c;
     c.num_tasks = 3;
-    paco::apply_preset(preset, &c);
+    paco::apply_preset(bf16 ? "paco" : preset, &c);
     c.obs_dim = 3;
     c.act_dim = 2;
-    c.hidden = 32;
+    c.hidden = bf16 ? 64 : 32;
+    if (bf16) c.precision = "bf16";
     c.hidden_layers = 2;
     if (c.K > 1) c.K = 3;
     c.batch_per_task = 32;
@@ -842,10 +851,17 @@ TEST_CASE("update refuses a batch with a non-finite value or the wrong shape") {
 }
 
 TEST_CASE("update() and act() allocate nothing after construction") {
-  for (const char* preset : {"paco", "mt-sac", "single-task-sac"}) {
-    INFO(preset);
-    paco::Config c = small_config(preset);
-    if (std::string(preset) == "paco") c.polyak_w = c.separate_w = true;
+  for (const char* preset : {"paco", "mt-sac", "single-task-sac", "paco bf16", "mt-sac bf16"}) {
+    INFO(std::string(preset));
+    const std::string name = preset;
+    const bool bf16 = name.size() > 5 && name.substr(name.size() - 5) == " bf16";
+    if (bf16 && !nn::bf16_native()) continue;  // the config refuses bf16 without AVX-512 BF16
+    paco::Config c = small_config(bf16 ? name.substr(0, name.size() - 5).c_str() : preset);
+    if (name == "paco") c.polyak_w = c.separate_w = true;
+    if (bf16) {
+      c.precision = "bf16";
+      c.hidden = 64;  // a bf16 layer
+    }
     const long at_start = g_news;
     paco::Agent a(c);
     CHECK(g_news > at_start);  // the counter sees the constructor's allocations

@@ -2,6 +2,7 @@
 // as in test_nn, plus a check that the build really took the fallback path.
 #include <cstring>
 
+#include "bf16_gemm_cases.h"
 #include "tile_gemm_cases.h"
 
 TEST_CASE("the kernels were built for the expected instruction set") {

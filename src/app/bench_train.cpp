@@ -138,6 +138,8 @@ int bench_train(int argc, char** argv) {
   j["preset"] = c.preset;
   j["profile"] = c.profile;
   j["threads"] = c.threads;
+  // the --set overrides the measurement ran with (e.g. sac.precision=bf16); empty: the preset's
+  j["set"] = a.count("set") ? a["set"].as<std::vector<std::string>>() : std::vector<std::string>{};
   j["envs"] = n;
   j["measured_env_steps"] = steps;
   j["updates"] = updates;

@@ -19,6 +19,7 @@
 #include "app/checkpoint.h"
 #include "app/commands.h"
 #include "nn/bench.h"
+#include "nn/bf16_gemm.h"
 #include "nn/gemm.h"
 #include "nn/tile_gemm.h"
 #include "paco/agent.h"
@@ -47,20 +48,23 @@ std::vector<std::string> split_list(const std::string& s) {
 }
 
 struct Result {
-  std::string preset;
+  std::string preset, precision;
   int threads = 1;
   double updates_per_s = 0, ms_per_update = 0, gemm_gflop = 0, achieved = 0, probe = 0, rss = 0;
-  double fma_peak = 0;  // GFLOP/s, the FMA-peak probe on the same threads
+  double fma_peak = 0;   // GFLOP/s, the FMA-peak probe on the same threads
+  double bf16_peak = 0;  // GFLOP/s, the bf16 dot-product peak (bf16 runs only)
   double ms_min = 0, ms_max = 0;
   paco::PhaseTimes phases;  // mean per update
   double sample_ms = 0;     // replay sampling (not part of update())
 };
 
-Result run_one(const std::string& preset, int threads, int updates, int warmup, uint64_t seed) {
+Result run_one(const std::string& preset, const std::string& precision, int threads, int updates,
+               int warmup, uint64_t seed) {
   omp_set_num_threads(threads);
   paco::Config cfg;
   paco::apply_preset(preset, &cfg);
   cfg.seed = seed;
+  cfg.precision = precision;
   paco::Agent agent(cfg);
   // a small replay of random transitions (sampling is timed as its own phase)
   sac::Replay replay(cfg.num_tasks, cfg.obs_dim, cfg.act_dim, 20000, seed);
@@ -83,6 +87,7 @@ Result run_one(const std::string& preset, int threads, int updates, int warmup, 
   }
   Result res;
   res.preset = preset;
+  res.precision = precision;
   res.threads = threads;
   std::vector<double> per;
   paco::PhaseTimes sum;
@@ -136,6 +141,7 @@ Result run_one(const std::string& preset, int threads, int updates, int warmup, 
   sh.critic_out = 1;
   res.probe = nn::sgemm_probe_gflops(sh, 10);
   res.fma_peak = nn::fma_peak_gflops();
+  if (precision == "bf16") res.bf16_peak = nn::bf16_dot_peak_gflops();
   res.rss = peak_rss_mb();
   return res;
 }
@@ -175,6 +181,10 @@ int bench_update(int argc, char** argv) {
   opts.add_options()("json", "write the results as JSON to FILE", cxxopts::value<std::string>())(
       "presets", "comma-separated presets",
       cxxopts::value<std::string>()->default_value("paco,mt-sac"))(
+      "precision",
+      "comma-separated GEMM precisions: fp32 (the paper's), bf16 (opt-in, needs AVX-512 BF16 "
+      "to be fast)",
+      cxxopts::value<std::string>()->default_value("fp32"))(
       "threads", "comma-separated OpenMP thread counts",
       cxxopts::value<std::string>()->default_value("1,2"))(
       "updates", "timed updates per configuration", cxxopts::value<int>()->default_value("30"))(
@@ -218,68 +228,84 @@ int bench_update(int argc, char** argv) {
     paco::Config probe;
     paco::apply_preset(p, &probe);  // unknown names fail before any timing
   }
+  const auto precisions = split_list(a["precision"].as<std::string>());
+  for (const auto& p : precisions)
+    if (p != "fp32" && p != "bf16")
+      util::fail("bench update: --precision '%s' is not fp32 or bf16", p.c_str());
 
   std::printf(
       "# bench update: %d timed updates (+%d warm-up) per configuration; batch 10 x 128, "
       "3 x 400 hidden; numbers are noisy on a shared machine\n",
       updates, warmup);
-  std::printf("%-16s %3s %9s %8s %8s %9s %9s %7s %8s | %7s %7s %7s %6s %6s %6s %6s\n", "preset",
-              "thr", "upd/s", "ms/upd", "GFLOP/u", "GFLOP/s", "probe", "FMApeak", "rss_MB",
+  std::printf("%-16s %4s %3s %9s %8s %8s %9s %9s %7s %8s | %7s %7s %7s %6s %6s %6s %6s\n", "preset",
+              "prec", "thr", "upd/s", "ms/upd", "GFLOP/u", "GFLOP/s", "probe", "FMApeak", "rss_MB",
               "compose", "critic", "actor", "alpha", "target", "reset", "sample");
   nlohmann::json out;
   out["git_commit"] = PACO_GIT_COMMIT;
-  out["kernels"] = nn::tile_gemm_isa();                // the layers' own GEMM kernels
+  out["kernels"] = nn::tile_gemm_isa();                  // the layers' own GEMM kernels
   out["sgemm_probe_backend"] = nn::gemm_backend_name();  // what the bare-sgemm probe ran on
   const char* wait = std::getenv("OMP_WAIT_POLICY");
   out["omp_wait_policy"] = wait ? wait : "runtime default";
+  out["bf16_native"] = nn::bf16_native();
   out["results"] = nlohmann::json::array();
   for (const auto& p : presets)
     for (int t : threads) {
-      const Result r = run_one(p, t, updates, warmup, a["seed"].as<uint64_t>());
-      std::printf(
-          "%-16s %3d %9.2f %8.2f %8.3f %9.1f %9.1f %7.0f %8.0f | %7.2f %7.2f %7.2f %6.3f %6.2f "
-          "%6.3f %6.2f\n",
-          r.preset.c_str(), r.threads, r.updates_per_s, r.ms_per_update, r.gemm_gflop, r.achieved,
-          r.probe, r.fma_peak, r.rss, r.phases.compose, r.phases.critic, r.phases.actor,
-          r.phases.alpha, r.phases.target, r.phases.reset, r.sample_ms);
-      std::fflush(stdout);
-      nlohmann::json j;
-      j["preset"] = r.preset;
-      j["threads"] = r.threads;
-      j["updates_per_s"] = r.updates_per_s;
-      j["ms_per_update"] = r.ms_per_update;
-      j["ms_per_update_min"] = r.ms_min;
-      j["ms_per_update_max"] = r.ms_max;
-      j["gemm_gflop_per_update"] = r.gemm_gflop;
-      j["achieved_gflops"] = r.achieved;
-      j["sgemm_probe_gflops"] = r.probe;
-      // the machine's FMA peak on these threads, measured in this run: the bound on GEMM work
-      j["fma_peak_gflops"] = r.fma_peak;
-      j["fraction_of_fma_peak"] = r.achieved / r.fma_peak;
-      j["updates_per_s_bound_at_fma_peak"] = r.fma_peak / r.gemm_gflop;
-      j["peak_rss_mb"] = r.rss;
-      j["phases_ms"] = {{"compose", r.phases.compose}, {"critic", r.phases.critic},
-                        {"actor", r.phases.actor},     {"alpha", r.phases.alpha},
-                        {"target", r.phases.target},   {"reset", r.phases.reset},
-                        {"replay_sample", r.sample_ms}};
-      // the peer right after our run of the same preset (same machine state): against our
-      // 1-thread run one torch thread, against our 2-thread run one torch thread + 2 BLAS threads
-      if (a.count("peer") && (t == 1 || t == 2)) {
-        const double peer =
-            run_peer(a["peer"].as<std::string>(), p, a["peer-repeats"].as<int>(), t);
-        if (peer > 0) {
-          const char* how = t == 1 ? "1 thread" : "1 thread + BLAS 2";
-          j["peer_setting"] = how;
-          j["peer_updates_per_s"] = peer;
-          j["ratio_vs_peer"] = r.updates_per_s / peer;
-          std::printf("%-16s peer (PyTorch, %s) %.2f upd/s -> ours / peer = %.2f\n", p.c_str(),
-                      how, peer, r.updates_per_s / peer);
-        } else {
-          std::printf("%-16s peer: no result (script missing or failed)\n", p.c_str());
-        }
+      double peer = 0;  // measured once per preset and thread count, after the first precision
+      for (size_t pi = 0; pi < precisions.size(); ++pi) {
+        const Result r = run_one(p, precisions[pi], t, updates, warmup, a["seed"].as<uint64_t>());
+        std::printf(
+            "%-16s %4s %3d %9.2f %8.2f %8.3f %9.1f %9.1f %7.0f %8.0f | %7.2f %7.2f %7.2f %6.3f "
+            "%6.2f "
+            "%6.3f %6.2f\n",
+            r.preset.c_str(), r.precision.c_str(), r.threads, r.updates_per_s, r.ms_per_update,
+            r.gemm_gflop, r.achieved, r.probe, r.fma_peak, r.rss, r.phases.compose, r.phases.critic,
+            r.phases.actor, r.phases.alpha, r.phases.target, r.phases.reset, r.sample_ms);
         std::fflush(stdout);
+        nlohmann::json j;
+        j["preset"] = r.preset;
+        j["precision"] = r.precision;
+        j["threads"] = r.threads;
+        j["updates_per_s"] = r.updates_per_s;
+        j["ms_per_update"] = r.ms_per_update;
+        j["ms_per_update_min"] = r.ms_min;
+        j["ms_per_update_max"] = r.ms_max;
+        j["gemm_gflop_per_update"] = r.gemm_gflop;
+        j["achieved_gflops"] = r.achieved;
+        j["sgemm_probe_gflops"] = r.probe;
+        // the machine's FMA peak on these threads, measured in this run: the bound on GEMM work
+        j["fma_peak_gflops"] = r.fma_peak;
+        j["fraction_of_fma_peak"] = r.achieved / r.fma_peak;
+        j["updates_per_s_bound_at_fma_peak"] = r.fma_peak / r.gemm_gflop;
+        // bf16: the dot-product peak bounds the bf16 GEMMs (most, not all, of the work: input
+        // layers and heads stay fp32)
+        if (r.precision == "bf16") {
+          j["bf16_dot_peak_gflops"] = r.bf16_peak;
+          j["fraction_of_bf16_dot_peak"] = r.achieved / r.bf16_peak;
+        }
+        j["peak_rss_mb"] = r.rss;
+        j["phases_ms"] = {{"compose", r.phases.compose}, {"critic", r.phases.critic},
+                          {"actor", r.phases.actor},     {"alpha", r.phases.alpha},
+                          {"target", r.phases.target},   {"reset", r.phases.reset},
+                          {"replay_sample", r.sample_ms}};
+        // the peer right after our run of the same preset (same machine state): against our
+        // 1-thread run one torch thread, against our 2-thread run one torch thread + 2 BLAS threads
+        if (a.count("peer") && (t == 1 || t == 2)) {
+          if (pi == 0)
+            peer = run_peer(a["peer"].as<std::string>(), p, a["peer-repeats"].as<int>(), t);
+          if (peer > 0) {
+            const char* how = t == 1 ? "1 thread" : "1 thread + BLAS 2";
+            j["peer_setting"] = how;
+            j["peer_updates_per_s"] = peer;
+            j["ratio_vs_peer"] = r.updates_per_s / peer;
+            std::printf("%-16s peer (PyTorch, %s) %.2f upd/s -> ours / peer = %.2f\n", p.c_str(),
+                        how, peer, r.updates_per_s / peer);
+          } else {
+            std::printf("%-16s peer: no result (script missing or failed)\n", p.c_str());
+          }
+          std::fflush(stdout);
+        }
+        out["results"].push_back(j);
       }
-      out["results"].push_back(j);
     }
   if (a.count("json")) {
     const std::string path = a["json"].as<std::string>(), text = out.dump(2) + "\n";

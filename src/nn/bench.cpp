@@ -230,6 +230,42 @@ double fma_peak_gflops(int reps) {
   return best;
 }
 
+double bf16_dot_peak_gflops(int reps) {
+#if defined(__AVX512BF16__) && defined(__AVX512BW__)
+  constexpr int kChains = 12;
+  const long iters = 4000000;
+  double best = 0;
+  for (int r = 0; r < reps; ++r) {
+    float sink = 0;
+    int threads = 1;
+    const double t0 = omp_get_wtime();
+#pragma omp parallel reduction(+ : sink)
+    {
+#pragma omp master
+      threads = omp_get_num_threads();
+      // a ← a + x₀y₀ + x₁y₁ with tiny products: stays finite; x, y opaque to the compiler
+      __m512 acc[kChains];
+      volatile float xv = 1e-20f;
+      const __m512bh x = _mm512_cvtne2ps_pbh(_mm512_set1_ps(xv), _mm512_set1_ps(xv));
+      const __m512bh y = _mm512_cvtne2ps_pbh(_mm512_set1_ps(1.f), _mm512_set1_ps(1.f));
+      for (int c = 0; c < kChains; ++c) acc[c] = _mm512_set1_ps((float)c);
+      for (long i = 0; i < iters; ++i)
+        for (int c = 0; c < kChains; ++c) acc[c] = _mm512_dpbf16_ps(acc[c], x, y);
+      __m512 s = acc[0];
+      for (int c = 1; c < kChains; ++c) s = _mm512_add_ps(s, acc[c]);
+      sink += simd::hsum(simd::V{s});
+    }
+    const double dt = omp_get_wtime() - t0;
+    if (sink == 0.123f) std::printf(" ");
+    best = std::max(best, threads * (double)iters * kChains * 4.0 * 16 / dt / 1e9);
+  }
+  return best;
+#else
+  (void)reps;
+  return 0;
+#endif
+}
+
 double sgemm_probe_gflops(const BenchShapes& s, int reps) {
   gemm_setup();
   util::Rng rng = util::Rng::stream(3, "sgemm_probe");

@@ -35,6 +35,10 @@ double sgemm_probe_gflops(const BenchShapes& s = {}, int reps = 20);
 // of the machine the update uses, comparable across machines of different speed.
 double fma_peak_gflops(int reps = 5);
 
+// the same for the bf16 dot product (vdpbf16ps: 2 multiply-adds per fp32 lane, 4 FLOPs), the
+// bound on the bf16 GEMMs; 0 where the build has no AVX-512 BF16
+double bf16_dot_peak_gflops(int reps = 5);
+
 // one 128-row GEMM of each layer shape (39→400, 43→400, 400→400, 400→8, 400→1) as forward
 // (X W), dX (dY Wᵀ) and dW (Xᵀ dY), single-threaded, with the given backend: GFLOP/s rows named
 // "<in>x<out> fwd|dX|dW"

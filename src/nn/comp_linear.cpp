@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "nn/bf16_gemm.h"
 #include "nn/tile_gemm.h"
 #include "util/error.h"
 
@@ -50,21 +51,23 @@ void CompLinearShape::validate() const {
     util::fail("comp linear: per_task layer needs K=T=%d (got K=%d)", T, K);
 }
 
-CompLinear::CompLinear(const CompLinearShape& shape, bool with_grads, int max_rows)
+CompLinear::CompLinear(const CompLinearShape& shape, bool with_grads, int max_rows, bool bf16)
     : s_(shape), with_grads_(with_grads), max_rows_(std::max(0, max_rows)) {
   s_.validate();
+  bf16_ = bf16 && s_.in % 2 == 0 && s_.out % 2 == 0 && s_.in >= 64 && s_.out >= 64;
   if (s_.kind == LayerKind::compositional) {
     const size_t E = (size_t)s_.in * s_.out;
-    W_.assign((size_t)s_.T * E, 0.f);
+    if (!bf16_) W_.assign((size_t)s_.T * E, 0.f);  // bf16 layers compose into Wp_ / Wdx_ only
     b_.assign((size_t)s_.T * s_.out, 0.f);
   }
   // the input grad's workspace: a transposed copy of Φ made by backward (shared, per_task), of
-  // W_τ (narrow compositional layers), or the transposes of dY and dX (wide compositional ones)
-  if (with_grads_ && s_.kind != LayerKind::compositional) {
+  // W_τ (narrow compositional layers), or the transposes of dY and dX (wide compositional ones);
+  // none for bf16 layers (their dX reads Wdx_)
+  if (with_grads_ && !bf16_ && s_.kind != LayerKind::compositional) {
     const int sets = s_.kind == LayerKind::shared ? 1 : s_.T;
     Wt_.assign((size_t)sets * s_.in * s_.out, 0.f);
   }
-  if (with_grads_ && s_.kind == LayerKind::compositional) {
+  if (with_grads_ && !bf16_ && s_.kind == LayerKind::compositional) {
     if (direct_dx())
       Wt_.assign((size_t)s_.T * s_.in * s_.out, 0.f);
     else
@@ -74,6 +77,53 @@ CompLinear::CompLinear(const CompLinearShape& shape, bool with_grads, int max_ro
     db_.assign((size_t)s_.T * s_.out, 0.f);
     dw_vec_.assign((size_t)blocks_i() * blocks_j() * s_.T * s_.K * tg_lanes(), 0.f);
   }
+  // bf16: the rounded weights (and, with grads, their rounded transposes), inputs and output grads
+  if (bf16_) {
+    const size_t sets = s_.kind == LayerKind::shared ? 1 : (size_t)s_.T;
+    const size_t E = (size_t)s_.in * s_.out;
+    Wp_.assign(sets * E, 0);
+    xb_.assign((size_t)max_rows_ * s_.in, 0);
+    xb2_.assign((size_t)max_rows_ * s_.in, 0);
+    if (with_grads_) {
+      Wdx_.assign(sets * E, 0);
+      dyb_.assign((size_t)max_rows_ * s_.out, 0);
+      if (bf16_native()) {
+        Xp_.assign((size_t)max_rows_ * s_.in, 0);
+        dYp_.assign((size_t)max_rows_ * s_.out, 0);
+      }
+    }
+  }
+}
+
+void CompLinear::pack_bf16(const float* phi, const float* w) {
+  const int in = s_.in, out = s_.out;
+  const size_t E = (size_t)in * out;
+  uint16_t* wdx = with_grads_ ? Wdx_.data() : nullptr;
+  const int strips = (in + 15) / 16;
+  if (s_.kind == LayerKind::compositional) {
+    // W_τ = Σ_k w_τk Φ_k straight into both bf16 layouts, in strips of 16 rows of all tasks
+#pragma omp parallel for schedule(static)
+    for (int b = 0; b < strips; ++b)
+      compose_rows_bf16(in, out, s_.K, s_.T, phi, w, Wp_.data(), wdx, b * 16,
+                        std::min(in, b * 16 + 16));
+    return;
+  }
+  // shared (one set) and per_task (T sets): each set is its own weight (a composition with w = 1)
+  const int sets = s_.kind == LayerKind::shared ? 1 : s_.T;
+  const float one = 1.f;
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < sets * strips; ++i) {
+    const int t = i / strips, b = i % strips;
+    compose_rows_bf16(in, out, 1, 1, phi + t * E, &one, Wp_.data() + t * E,
+                      wdx ? wdx + t * E : nullptr, b * 16, std::min(in, b * 16 + 16));
+  }
+}
+
+const uint16_t* CompLinear::round_rows(util::Bf16Buffer& dst, const float* X, int r0,
+                                       int rows) const {
+  uint16_t* d = dst.data() + (size_t)r0 * s_.in;
+  bf16_round_rows(rows, s_.in, X + (size_t)r0 * s_.in, s_.in, d, s_.in);
+  return d;
 }
 
 int CompLinear::blocks_j() const { return (s_.out + tg_tile_cols() - 1) / tg_tile_cols(); }
@@ -104,13 +154,20 @@ const float* CompLinear::task_bias(const float* phib, int t) const {
 }
 
 void CompLinear::compose(const float* phi, const float* phib, const float* w) {
-  if (s_.kind != LayerKind::compositional) return;
+  if (s_.kind != LayerKind::compositional) {
+    if (bf16_) pack_bf16(phi, nullptr);
+    return;
+  }
   const int T = s_.T, K = s_.K;
-  // W_τ = Σ_k w_τk Φ_k in strips of 16 rows of all tasks
+  // W_τ = Σ_k w_τk Φ_k in strips of 16 rows of all tasks (bf16 layers: into their bf16 copies)
   const int in = s_.in, out = s_.out;
+  if (bf16_) {
+    pack_bf16(phi, w);
+  } else {
 #pragma omp parallel for schedule(static)
-  for (int i0 = 0; i0 < in; i0 += 16)
-    compose_rows(in, out, K, T, phi, w, W_.data(), nullptr, i0, std::min(in, i0 + 16));
+    for (int i0 = 0; i0 < in; i0 += 16)
+      compose_rows(in, out, K, T, phi, w, W_.data(), nullptr, i0, std::min(in, i0 + 16));
+  }
   // biases: T·K·out, small
   for (int t = 0; t < T; ++t) {
     float* dst = b_.data() + (size_t)t * s_.out;
@@ -124,6 +181,24 @@ void CompLinear::compose(const float* phi, const float* phib, const float* w) {
 void CompLinear::forward(const int* offset, const float* X, const float* phi, const float* phib,
                          float* Y, bool relu) const {
   const int in = s_.in, out = s_.out;
+  const size_t E = (size_t)in * out;
+  if (bf16_) {
+    PACO_CHECK(offset[s_.T] <= max_rows_, "bf16 forward: more rows than the layer was built for");
+    // row tiles (shared) or task groups, each rounded to bf16 and then one GEMM
+    const bool shared = s_.kind == LayerKind::shared;
+    const int N = offset[s_.T];
+    const int ntiles = shared ? (N + kRowTile - 1) / kRowTile : s_.T;
+#pragma omp parallel for schedule(static)
+    for (int i = 0; i < ntiles; ++i) {
+      const int r0 = shared ? i * kRowTile : offset[i];
+      const int rows = shared ? std::min(N, r0 + kRowTile) - r0 : offset[i + 1] - r0;
+      if (rows <= 0) continue;
+      const int set = shared ? 0 : i;
+      bf16_linear(rows, out, in, round_rows(xb_, X, r0, rows), in, Wp_.data() + set * E,
+                  task_bias(phib, set), relu, Y + (size_t)r0 * out, out);
+    }
+    return;
+  }
   if (s_.kind == LayerKind::shared) {
     // one weight for all rows: fixed row tiles, one GEMM each
     const int N = offset[s_.T];
@@ -156,6 +231,20 @@ void CompLinear::forward_pair(const int* offset1, const float* X1, float* Y1, co
     return;
   }
   const int in = s_.in, out = s_.out;
+  if (bf16_) {
+    PACO_CHECK(offset1[s_.T] <= max_rows_ && offset2[s_.T] <= max_rows_,
+               "bf16 forward: more rows than the layer was built for");
+    const size_t E = (size_t)in * out;
+#pragma omp parallel for schedule(static)
+    for (int t = 0; t < s_.T; ++t) {
+      const int a0 = offset1[t], na = offset1[t + 1] - a0;
+      const int b0 = offset2[t], nb = offset2[t + 1] - b0;
+      bf16_linear_pair(na, round_rows(xb_, X1, a0, na), Y1 + (size_t)a0 * out, nb,
+                       round_rows(xb2_, X2, b0, nb), Y2 + (size_t)b0 * out, out, in, in,
+                       Wp_.data() + t * E, task_bias(phib, t), relu, out);
+    }
+    return;
+  }
 #pragma omp parallel for schedule(static)
   for (int t = 0; t < s_.T; ++t) {
     const int a0 = offset1[t], na = offset1[t + 1] - a0;
@@ -186,7 +275,24 @@ void CompLinear::backward(const int* offset, const float* X, const float* dY, co
     PACO_CHECK(with_grads_, "forward-only layer: no dX");
     const int c0 = g.dx_col0, nx = in - c0;  // dX columns computed
     const bool shared = s_.kind == LayerKind::shared;
-    if (s_.kind == LayerKind::compositional && direct_dx()) {
+    if (bf16_) {
+      // bf16: dY rounded per row tile (shared) or task group, then dX = dY · Wᵀ on the packed Wᵀ
+      // (from its column c0)
+      if (N > max_rows_)
+        util::fail("comp linear: dX for %d rows, but the layer was built for %d", N, max_rows_);
+      const int ntiles = shared ? (N + kRowTile - 1) / kRowTile : T;
+#pragma omp parallel for schedule(static)
+      for (int i = 0; i < ntiles; ++i) {
+        const int r0 = shared ? i * kRowTile : offset[i];
+        const int rows = shared ? std::min(N, r0 + kRowTile) - r0 : offset[i + 1] - r0;
+        if (rows <= 0) continue;
+        uint16_t* dyb = dyb_.data() + (size_t)r0 * out;
+        bf16_round_rows(rows, out, dY + (size_t)r0 * out, out, dyb, out);
+        bf16_input_grad(rows, nx, out, dyb, out, Wdx_.data() + (size_t)set_of(i) * E + 2 * c0, in,
+                        g.dx_relu_mask ? X + (size_t)r0 * in : nullptr, in, g.dX + (size_t)r0 * nx,
+                        nx);
+      }
+    } else if (s_.kind == LayerKind::compositional && direct_dx()) {
       // a narrow layer (a head): W_τᵀ (out, in) is small, so transpose it and run dY_τ W_τᵀ
       // directly (the same sums in the same order as the transposed route below)
 #pragma omp parallel for schedule(static)
@@ -253,10 +359,37 @@ void CompLinear::weight_grads(const int* offset, const float* X, const float* dY
   const bool want_dw = g.dw != nullptr && s_.kind == LayerKind::compositional;
   const bool want_dparams = g.dphi != nullptr;
 
+  // bf16 weight grads: X and dY pair-packed along the rows, per row tile (shared) or task group;
+  // needs every group even (a pair never straddles two groups)
+  bool bf16_dw = bf16_ && !Xp_.empty() && N <= max_rows_;
+  for (int t = 0; t <= T && bf16_dw; ++t) bf16_dw = offset[t] % 2 == 0;
+  if (bf16_dw) {
+    const bool shared = s_.kind == LayerKind::shared;
+    const int ntiles = shared ? (N + kRowTile - 1) / kRowTile : T;
+#pragma omp parallel for schedule(static)
+    for (int i = 0; i < ntiles; ++i) {
+      const int r0 = shared ? i * kRowTile : offset[i];
+      const int rows = shared ? std::min(N, r0 + kRowTile) - r0 : offset[i + 1] - r0;
+      if (rows <= 0) continue;
+      bf16_pack_pairs(rows, in, X + (size_t)r0 * in, in, Xp_.data() + (size_t)r0 * in);
+      bf16_pack_pairs(rows, out, dY + (size_t)r0 * out, out, dYp_.data() + (size_t)r0 * out);
+    }
+  }
+
   if (s_.kind == LayerKind::shared) {
     // dΦ = Xᵀ dY over all rows (each element one sum over the rows), a block of kBlockRows rows ×
     // one tile panel at a time: the panel of dY stays in L2 across the block's row tiles
     const int nb_i = blocks_i(), nb_j = blocks_j(), cols = tg_tile_cols();
+    if (bf16_dw) {
+#pragma omp parallel for schedule(static)
+      for (int b = 0; b < nb_i * nb_j; ++b) {
+        const int i0 = b / nb_j * kBlockRows, j0 = b % nb_j * cols;
+        bf16_at_b(std::min(kBlockRows, in - i0), std::min(cols, out - j0), N, Xp_.data() + 2 * i0,
+                  in, dYp_.data() + 2 * j0, out, g.accumulate, g.dphi + (size_t)i0 * out + j0, out);
+      }
+      col_sums(dY, N, out, g.dphib, g.accumulate);
+      return;
+    }
 #pragma omp parallel for schedule(static)
     for (int b = 0; b < nb_i * nb_j; ++b) {
       const int i0 = b / nb_j * kBlockRows, j0 = b % nb_j * cols;
@@ -281,8 +414,12 @@ void CompLinear::weight_grads(const int* offset, const float* X, const float* dY
         }
         continue;
       }
-      tg_at_b(in, out, rows, X + (size_t)r0 * in, in, dY + (size_t)r0 * out, out, g.accumulate,
-              dphi, out);
+      if (bf16_dw)
+        bf16_at_b(in, out, rows, Xp_.data() + (size_t)r0 * in, in, dYp_.data() + (size_t)r0 * out,
+                  out, g.accumulate, dphi, out);
+      else
+        tg_at_b(in, out, rows, X + (size_t)r0 * in, in, dY + (size_t)r0 * out, out, g.accumulate,
+                dphi, out);
       col_sums(dY + (size_t)r0 * out, rows, out, dphib, g.accumulate);
     }
     return;
@@ -310,6 +447,10 @@ void CompLinear::weight_grads(const int* offset, const float* X, const float* dY
   m.phi = phi;
   m.dphi = want_dparams ? g.dphi : nullptr;
   m.accumulate = g.accumulate;
+  if (bf16_dw) {
+    m.Xp = Xp_.data();
+    m.dYp = dYp_.data();
+  }
   const int L = tg_lanes(), nb_i = blocks_i(), nb_j = blocks_j(), nblocks = nb_i * nb_j;
   const size_t per_block = (size_t)T * K * L;
   float* dwv = dw_vec_.data();  // (blocks, T, K, L)

@@ -55,12 +55,21 @@ class CompLinear {
   CompLinear() = default;
   // with_grads = false: a forward-only layer (a target net) without the backward's workspace;
   // max_rows: the most rows a compositional layer's dX is asked for (its transposes' workspace)
-  explicit CompLinear(const CompLinearShape& shape, bool with_grads = true, int max_rows = 0);
+  // bf16: run the forward, the input grad and (on AVX-512 BF16, when every row group is even)
+  // the weight grads on bf16 operands (see bf16_gemm.h) where the layer qualifies (uses_bf16());
+  // parameters and their gradients stay fp32
+  explicit CompLinear(const CompLinearShape& shape, bool with_grads = true, int max_rows = 0,
+                      bool bf16 = false);
 
   const CompLinearShape& shape() const { return s_; }
+  // whether this layer computes in bf16: asked for, and a hidden-to-hidden layer (in and out even
+  // and >= 64; input layers and heads stay fp32). Such a layer needs compose() after every change
+  // of its parameters (or w), whatever its kind: compose() makes the bf16 copies of the weights.
+  bool uses_bf16() const { return bf16_; }
 
   // W_τ = Σ_k w_τk Φ_k, b_τ = Σ_k w_τk b_k for every task into the workspace; phi (K, in, out),
-  // phib (K, out), w (T, K). No-op for shared and per_task (they use phi directly).
+  // phib (K, out), w (T, K). No-op for shared and per_task (they use phi directly) unless the
+  // layer uses bf16: then it also rounds every weight in use into its bf16 copies.
   void compose(const float* phi, const float* phib, const float* w);
 
   // the weights the forward uses for task t: composed (compositional), phi_t (per_task), phi
@@ -95,9 +104,24 @@ class CompLinear {
   void weight_grads(const int* offset, const float* X, const float* dY, const float* phi,
                     const float* phib, const float* w, const LayerGrads& g);
 
+  // the bf16 copies of the weights in use: sets = T (compositional: composed from phi and w,
+  // per_task) or 1 (shared)
+  void pack_bf16(const float* phi, const float* w);
+  // input rows of task t's group (or of the rows [r0, r0 + rows)) rounded into the bf16 workspace
+  const uint16_t* round_rows(util::Bf16Buffer& dst, const float* X, int r0, int rows) const;
+  int set_of(int t) const { return s_.kind == LayerKind::shared ? 0 : t; }
+
   CompLinearShape s_;
   bool with_grads_ = true;
-  util::FloatBuffer W_;  // (T, in, out) composed weights (compositional only)
+  bool bf16_ = false;
+  util::Bf16Buffer Wp_;   // (sets, in/2, out, 2) W pair-packed along in: the forward's B
+  util::Bf16Buffer Wdx_;  // (sets, out/2, in, 2) Wᵀ pair-packed along out: the input grad's B
+  mutable util::Bf16Buffer xb_, xb2_;  // (max_rows, in) the forward's inputs in bf16 (2: pair)
+  util::Bf16Buffer dyb_;               // (max_rows, out) the output grad in bf16
+  // (max_rows, in) and (max_rows, out): X and dY pair-packed along the rows, per row group (the
+  // weight grads' operands; AVX-512 BF16 builds)
+  util::Bf16Buffer Xp_, dYp_;
+  util::FloatBuffer W_;  // (T, in, out) composed weights (compositional fp32 only)
   util::FloatBuffer b_;  // (T, out) composed biases (compositional only)
   // (T or 1, out, in) transposed weights for dX: Φ (shared and per_task) or W_τ (compositional
   // with direct_dx()), with grads

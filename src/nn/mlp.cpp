@@ -24,7 +24,7 @@ Mlp::Mlp(const MlpConfig& cfg) : cfg_(cfg) {
     s.T = cfg.T;
     s.kind = cfg.kinds[l];
     s.K = s.kind == LayerKind::shared ? 1 : s.kind == LayerKind::per_task ? cfg.T : cfg.K;
-    layers_.emplace_back(s, !cfg.forward_only, cfg.max_rows);
+    layers_.emplace_back(s, !cfg.forward_only, cfg.max_rows, cfg.bf16);
     off_.push_back(n);
     n += s.param_count();
     if (l < L - 1) max_hidden = std::max(max_hidden, s.out);
@@ -78,6 +78,8 @@ void Mlp::compose(const float* w) {
   for (int l = 0; l < num_layers(); ++l)
     if (layers_[l].shape().kind == LayerKind::compositional) {
       PACO_CHECK(w != nullptr, "compositional layer needs w");
+      layers_[l].compose(layer_phi(l), layer_phib(l), w);
+    } else if (layers_[l].uses_bf16()) {
       layers_[l].compose(layer_phi(l), layer_phib(l), w);
     }
 }

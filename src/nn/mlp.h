@@ -26,6 +26,7 @@ struct MlpConfig {
   int max_rows = 0;              // batch capacity N (rows over all tasks)
   bool forward_only = false;     // no backward (target nets): no gradient buffers or workspace
   bool second_batch = false;     // also keeps a second batch's activations (forward_pair)
+  bool bf16 = false;             // hidden-to-hidden layers compute in bf16 (CompLinear::uses_bf16)
 };
 
 // what one backward computes
@@ -64,8 +65,9 @@ class Mlp {
   void init(util::Rng& rng, const std::vector<InitSpec>& wspec, const std::vector<InitSpec>& bspec,
             bool identical);
 
-  // compose every compositional layer from w (T, K); call after params or w change, before
-  // forward. No-op for nets without compositional layers (w may be null then).
+  // compose every compositional layer from w (T, K) and make the bf16 copies of bf16 layers; call
+  // after params or w change, before forward. No-op for nets without compositional or bf16 layers
+  // (w may be null when no layer is compositional).
   void compose(const float* w);
 
   // forward over a task-grouped batch: offset (T+1), x (N, dims[0]) with N = offset[T] ≤ max_rows.

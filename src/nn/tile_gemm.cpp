@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "nn/bf16_gemm.h"
+#include "nn/bf16_tile.h"
 #include "nn/simd.h"
 
 namespace nn {
@@ -316,6 +318,39 @@ TaskTileFn pick_task_tile(int mr, int nv, bool tail) {
   return nullptr;
 }
 
+#if defined(__AVX512BF16__) && defined(__AVX512BW__)
+// the same task tile summed from bf16 pairs: A (pairs of rows, M, 2) at the tile's first column,
+// B (pairs of rows, N, 2) at its first column; K2 pairs of rows
+struct BufEpiBf16 {
+  V* buf;
+  int nv;
+  __m512 init(int, int, int) const { return _mm512_setzero_ps(); }
+  void store(int i, int j, int, __m512 c) const { buf[i * nv + j / kLanes] = V{c}; }
+};
+template <int MR, int NV, bool TAIL>
+void task_tile_bf16(int K2, const uint16_t* A, long acs, const uint16_t* B, long bps, int nlast,
+                    V* buf) {
+  bf16_detail::tile<MR, NV, TAIL>(K2, A, 2, acs, B, bps, nlast, 0, 0, BufEpiBf16{buf, NV});
+}
+using TaskTileBf16Fn = void (*)(int, const uint16_t*, long, const uint16_t*, long, int, V*);
+template <int MR, int NV = kNV>
+TaskTileBf16Fn pick_nv_bf16(int nv, bool tail) {
+  if constexpr (NV >= 1) {
+    if (nv == NV) return tail ? &task_tile_bf16<MR, NV, true> : &task_tile_bf16<MR, NV, false>;
+    return pick_nv_bf16<MR, NV - 1>(nv, tail);
+  }
+  return nullptr;
+}
+template <int MR = kMR>
+TaskTileBf16Fn pick_task_tile_bf16(int mr, int nv, bool tail) {
+  if constexpr (MR >= 1) {
+    if (mr == MR) return pick_nv_bf16<MR>(nv, tail);
+    return pick_task_tile_bf16<MR - 1>(mr, nv, tail);
+  }
+  return nullptr;
+}
+#endif
+
 // the geometry of one output tile inside the (M, N) weight: rows [i, i + mr), nv vectors from
 // column j, the last holding nlast lanes
 struct TileAt {
@@ -495,6 +530,21 @@ void tg_at_b_mix(const AtBMix& a, int i0, int i1, int j0, int j1) {
     }
     return;
   }
+#if defined(__AVX512BF16__) && defined(__AVX512BW__)
+  if (a.Xp && a.dYp) {
+    for (int j = j0; j < j1; j += NR)
+      for (int i = i0; i < i1; i += kMR) {
+        const int cols = std::min(NR, j1 - j), nv = (cols + kLanes - 1) / kLanes;
+        const TileAt at{i, j, std::min(kMR, i1 - i), nv, cols - (nv - 1) * kLanes, E, a.N};
+        const TaskTileBf16Fn fn = pick_task_tile_bf16(at.mr, nv, at.nlast != kLanes);
+        tile_of_tasks(at, [&](int r0, int rows, V* slot) {
+          fn(rows / 2, a.Xp + (long)r0 * a.M + 2 * i, 2L * a.M, a.dYp + (long)r0 * a.N + 2 * j,
+             2L * a.N, at.nlast, slot);
+        });
+      }
+    return;
+  }
+#endif
   for (int j = j0; j < j1; j += NR)
     for (int i = i0; i < i1; i += kMR) {
       const int cols = std::min(NR, j1 - j), nv = (cols + kLanes - 1) / kLanes;
@@ -666,6 +716,65 @@ void compose_rows(int in, int out, int K, int T, const float* phi, const float* 
         for (int j = 0; j < out; ++j) dst[j] = __builtin_fmaf(wt[k], p[k * E + j], dst[j]);
     }
     if (Wt) transpose(i1 - i0, out, W + t * E + (long)i0 * out, out, Wt + t * E + i0, in);
+  }
+}
+
+void compose_rows_bf16(int in, int out, int K, int T, const float* phi, const float* w,
+                       uint16_t* Wp, uint16_t* Wdx, int i0, int i1) {
+  const long E = (long)in * out;
+#if defined(__AVX512BF16__) && defined(__AVX512BW__)
+  // the register path: a 16 × 16 block of W_τ in registers; pairs of its rows interleaved into Wp,
+  // pairs of its transpose's rows into Wdx; streamed stores, as compose_rows
+  const bool aligned = ((uintptr_t)Wp | (uintptr_t)(Wdx ? Wdx : Wp) | (uintptr_t)phi) % 64 == 0;
+  if (aligned && in % 16 == 0 && out % 16 == 0 && i0 % 16 == 0 && i1 % 16 == 0) {
+    // bf16 lanes (a0, b0, a1, b1, ...) from cvtne2ps_pbh(b, a) = (a0 .. a15, b0 .. b15)
+    alignas(64) static const uint16_t kInterleave[32] = {0,  16, 1,  17, 2,  18, 3,  19, 4,  20, 5,
+                                                         21, 6,  22, 7,  23, 8,  24, 9,  25, 10, 26,
+                                                         11, 27, 12, 28, 13, 29, 14, 30, 15, 31};
+    const __m512i idx = _mm512_load_si512(kInterleave);
+    auto pairs = [&](__m512 a, __m512 b) {
+      return _mm512_permutexvar_epi16(idx, (__m512i)_mm512_cvtne2ps_pbh(b, a));
+    };
+    for (int r0 = i0; r0 < i1; r0 += 16)
+      for (int c0 = 0; c0 < out; c0 += 16)
+        for (int t = 0; t < T; ++t) {
+          // this task's 16 × 16 block, Σ_k in the order k = 0 .. K-1 (as compose_rows)
+          __m512 b[16];
+          const float* wt = w + (long)t * K;
+          for (int i = 0; i < 16; ++i) {
+            const float* p = phi + (long)(r0 + i) * out + c0;
+            __m512 acc = _mm512_mul_ps(_mm512_set1_ps(wt[0]), _mm512_loadu_ps(p));
+            for (int k = 1; k < K; ++k)
+              acc = _mm512_fmadd_ps(_mm512_set1_ps(wt[k]), _mm512_loadu_ps(p + k * E), acc);
+            b[i] = acc;
+          }
+          // Wp row (r0/2 + q): columns c0 .. c0+15 of rows r0+2q, r0+2q+1
+          for (int q = 0; q < 8; ++q)
+            _mm512_stream_si512((__m512i*)(Wp + t * E + (long)(r0 / 2 + q) * 2 * out + 2 * c0),
+                                pairs(b[2 * q], b[2 * q + 1]));
+          if (!Wdx) continue;
+          transpose16(b);  // b[j]: column c0 + j of rows r0 .. r0+15
+          for (int q = 0; q < 8; ++q)
+            _mm512_stream_si512((__m512i*)(Wdx + t * E + (long)(c0 / 2 + q) * 2 * in + 2 * r0),
+                                pairs(b[2 * q], b[2 * q + 1]));
+        }
+    _mm_sfence();
+    return;
+  }
+#endif
+  // plain loops: each value the same fp32 sum, rounded into both layouts
+  for (int t = 0; t < T; ++t) {
+    const float* wt = w + (long)t * K;
+    for (int i = i0; i < i1; ++i) {
+      const float* p = phi + (long)i * out;
+      for (int j = 0; j < out; ++j) {
+        float v = wt[0] * p[j];
+        for (int k = 1; k < K; ++k) v = __builtin_fmaf(wt[k], p[k * E + j], v);
+        const uint16_t h = to_bf16(v);
+        Wp[t * E + (long)(i / 2) * 2 * out + 2 * j + (i & 1)] = h;
+        if (Wdx) Wdx[t * E + (long)(j / 2) * 2 * in + 2 * i + (j & 1)] = h;
+      }
+    }
   }
 }
 

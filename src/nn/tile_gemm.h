@@ -9,6 +9,7 @@
 // OpenBLAS's 192 (NN) and 230 against 205 (TN), the FMA peak being ≈ 230.
 // Plain reference versions (double accumulation) sit beside each for tests.
 #pragma once
+#include <cstdint>
 
 namespace nn {
 
@@ -58,6 +59,11 @@ struct AtBMix {
   float* dphi = nullptr;       // (K, M, N) or null
   bool accumulate = false;
   float* dwv = nullptr;  // (T, K, tg_lanes()) or null
+  // bf16 (AVX-512 BF16 builds; ignored elsewhere): X and dY pair-packed along the rows, (rows/2,
+  // M, 2) and (rows/2, N, 2), task τ's pairs from row offset[τ] (every group even); dW_τ is then
+  // summed from these instead of X and dY
+  const uint16_t* Xp = nullptr;
+  const uint16_t* dYp = nullptr;
 };
 void tg_at_b_mix(const AtBMix& a, int i0, int i1, int j0, int j1);
 // floats per vector of the kernels (the lane count of dwv) and the columns of one register tile
@@ -80,6 +86,13 @@ void compose_rows(int in, int out, int K, int T, const float* phi, const float* 
                   float* Wt, int i0, int i1);
 void compose_rows_ref(int in, int out, int K, int T, const float* phi, const float* w, float* W,
                       float* Wt, int i0, int i1);
+// the same composition written straight into the bf16 operands of the bf16 GEMMs (bf16_gemm.h):
+// Wp (T, in/2, out, 2), W_τ pair-packed along in (the forward's B), and, unless Wdx is null,
+// Wdx (T, out/2, in, 2), W_τᵀ pair-packed along out (the input grad's B). Each value is the fp32
+// sum compose_rows makes, rounded once. in, out, i0 and i1 even; AVX-512 and in, out multiples
+// of 16 take the register path (one 16 × 16 block of every task at a time), others plain loops.
+void compose_rows_bf16(int in, int out, int K, int T, const float* phi, const float* w,
+                       uint16_t* Wp, uint16_t* Wdx, int i0, int i1);
 
 // the same contracts with plain loops in double
 void tg_linear_ref(int M, int N, int K, const float* X, int ldx, const float* W, int ldw,

@@ -166,6 +166,7 @@ Agent::Agent(const Config& cfg) : cfg_(cfg) {
   ac.max_rows = cc.max_rows = N_;
   // the actor runs s and s' together, the critics (s, a) and (s, a~pi): forward_pair
   ac.second_batch = cc.second_batch = true;
+  ac.bf16 = cc.bf16 = cfg_.precision == "bf16";
   actor_ = nn::Mlp(ac);
   for (int i = 0; i < 2; ++i) {
     critic_[i] = nn::Mlp(cc);

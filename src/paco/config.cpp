@@ -7,6 +7,7 @@
 #include <map>
 #include <type_traits>
 
+#include "nn/bf16_gemm.h"
 #include "util/error.h"
 
 namespace paco {
@@ -160,6 +161,7 @@ const std::vector<std::pair<std::string, Field>>& fields() {
       PACO_BOOL_FIELD(polyak_w),
       PACO_BOOL_FIELD(identical_init),
       PACO_BOOL_FIELD(append_task_id),
+      PACO_STRING_FIELD(precision),
       PACO_BOOL_FIELD(maskout),
       PACO_BOOL_FIELD(reset),
       PACO_DOUBLE_FIELD(loss_threshold),
@@ -265,6 +267,9 @@ void validate(const Config& c) {
        "layout=multi-head/single-task needs K = num_tasks");
   need(c.w_init == "normal" || c.w_init == "onehot", "w_init must be normal or onehot");
   need(c.w_init != "onehot" || c.K == c.num_tasks, "w_init=onehot needs K = num_tasks");
+  need(c.precision == "fp32" || c.precision == "bf16", "precision must be fp32 or bf16");
+  need(c.precision != "bf16" || nn::bf16_native(),
+       "precision=bf16 needs a CPU (and a build) with AVX-512 BF16; this one has none");
   need(c.reset_beta == "dirichlet" || c.reset_beta == "uniform-normalised",
        "reset_beta must be dirichlet or uniform-normalised");
   need(!c.reset || c.maskout, "reset=true needs maskout=true (reset acts on masked tasks)");

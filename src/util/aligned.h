@@ -3,6 +3,7 @@
 // vector access would otherwise straddle two cache lines.
 #pragma once
 #include <cstddef>
+#include <cstdint>
 #include <new>
 #include <vector>
 
@@ -34,5 +35,7 @@ struct AlignedAllocator {
 
 // (n) floats starting on a cache line
 using FloatBuffer = std::vector<float, AlignedAllocator<float>>;
+// (n) bfloat16 bit patterns starting on a cache line (the bf16 GEMM operands)
+using Bf16Buffer = std::vector<uint16_t, AlignedAllocator<uint16_t>>;
 
 }  // namespace util
