@@ -634,6 +634,29 @@ TEST_CASE("determinism: same seed gives bit-identical parameters, also with 1 vs
 }
 
 TEST_CASE("checkpoint: save/load continues bit-identically; mismatch and truncation are errors") {
+  // bf16: the loaded agent remakes its bf16 weight copies from the loaded fp32 parameters
+  if (nn::bf16_native()) {
+    paco::Config c = small_config("paco");
+    c.hidden = 64;
+    c.precision = "bf16";
+    paco::Agent a(c), b(c);
+    a.update(random_batch(c, 32));
+    // b acts first: its bf16 actor copies then hold its own weights, which load must replace
+    std::vector<float> obs(c.num_tasks * c.obs_dim, 0.2f), act(c.num_tasks * c.act_dim);
+    std::vector<int> off = {0, 1, 2, 3};
+    b.act(obs.data(), off.data(), true, nullptr, act.data());
+    std::stringstream ss;
+    a.save(ss);
+    b.load(ss);
+    std::vector<float> act_a(act.size()), act_b(act.size());
+    a.act(obs.data(), off.data(), true, nullptr, act_a.data());
+    b.act(obs.data(), off.data(), true, nullptr, act_b.data());
+    CHECK(act_a == act_b);
+    const sac::Batch nb = random_batch(c, 33);
+    a.update(nb);
+    b.update(nb);
+    CHECK(identical(snap(a), snap(b)));
+  }
   paco::Config c = small_config("paco");
   c.polyak_w = true;
   c.separate_w = true;
@@ -799,6 +822,15 @@ TEST_CASE("config: presets, key=value round trip and validation errors") {
   paco::Config g;
   g.gamma = 1.5;
   CHECK_THROWS_AS(paco::validate(g), util::Error);
+  // precision: fp32 or bf16, and bf16 only where the CPU has AVX-512 BF16
+  paco::Config h;
+  h.precision = "bf17";
+  CHECK_THROWS_AS(paco::validate(h), util::Error);
+  h.precision = "bf16";
+  if (nn::bf16_native())
+    CHECK_NOTHROW(paco::validate(h));
+  else
+    CHECK_THROWS_AS(paco::validate(h), util::Error);
 }
 
 TEST_CASE("layouts: which layers are compositional, input widths, separate w") {
