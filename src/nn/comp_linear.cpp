@@ -17,6 +17,21 @@ namespace {
 // pack, so small tiles cost nothing and balance the threads
 constexpr int kRowTile = 64;
 
+// the row blocks of a task-grouped batch: fixed tiles of kRowTile rows (shared: one weight for all
+// rows) or the task groups (block i = task i); f(i, r0, rows) for each non-empty block, OpenMP
+// static over the blocks
+template <class F>
+void for_row_blocks(bool shared, int T, const int* offset, F&& f) {
+  const int N = offset[T];
+  const int nblocks = shared ? (N + kRowTile - 1) / kRowTile : T;
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < nblocks; ++i) {
+    const int r0 = shared ? i * kRowTile : offset[i];
+    const int rows = shared ? std::min(N, r0 + kRowTile) - r0 : offset[i + 1] - r0;
+    if (rows > 0) f(i, r0, rows);
+  }
+}
+
 // mixing coefficient of set k for task t: w for compositional, 1 for shared, one-hot for per_task
 double coef(const CompLinearShape& s, const float* w, int t, int k) {
   switch (s.kind) {
@@ -185,18 +200,11 @@ void CompLinear::forward(const int* offset, const float* X, const float* phi, co
   if (bf16_) {
     PACO_CHECK(offset[s_.T] <= max_rows_, "bf16 forward: more rows than the layer was built for");
     // row tiles (shared) or task groups, each rounded to bf16 and then one GEMM
-    const bool shared = s_.kind == LayerKind::shared;
-    const int N = offset[s_.T];
-    const int ntiles = shared ? (N + kRowTile - 1) / kRowTile : s_.T;
-#pragma omp parallel for schedule(static)
-    for (int i = 0; i < ntiles; ++i) {
-      const int r0 = shared ? i * kRowTile : offset[i];
-      const int rows = shared ? std::min(N, r0 + kRowTile) - r0 : offset[i + 1] - r0;
-      if (rows <= 0) continue;
-      const int set = shared ? 0 : i;
+    for_row_blocks(s_.kind == LayerKind::shared, s_.T, offset, [&](int i, int r0, int rows) {
+      const int set = set_of(i);
       bf16_linear(rows, out, in, round_rows(xb_, X, r0, rows), in, Wp_.data() + set * E,
                   task_bias(phib, set), relu, Y + (size_t)r0 * out, out);
-    }
+    });
     return;
   }
   if (s_.kind == LayerKind::shared) {
@@ -280,18 +288,13 @@ void CompLinear::backward(const int* offset, const float* X, const float* dY, co
       // (from its column c0)
       if (N > max_rows_)
         util::fail("comp linear: dX for %d rows, but the layer was built for %d", N, max_rows_);
-      const int ntiles = shared ? (N + kRowTile - 1) / kRowTile : T;
-#pragma omp parallel for schedule(static)
-      for (int i = 0; i < ntiles; ++i) {
-        const int r0 = shared ? i * kRowTile : offset[i];
-        const int rows = shared ? std::min(N, r0 + kRowTile) - r0 : offset[i + 1] - r0;
-        if (rows <= 0) continue;
+      for_row_blocks(shared, T, offset, [&](int i, int r0, int rows) {
         uint16_t* dyb = dyb_.data() + (size_t)r0 * out;
         bf16_round_rows(rows, out, dY + (size_t)r0 * out, out, dyb, out);
         bf16_input_grad(rows, nx, out, dyb, out, Wdx_.data() + (size_t)set_of(i) * E + 2 * c0, in,
                         g.dx_relu_mask ? X + (size_t)r0 * in : nullptr, in, g.dX + (size_t)r0 * nx,
                         nx);
-      }
+      });
     } else if (s_.kind == LayerKind::compositional && direct_dx()) {
       // a narrow layer (a head): W_τᵀ (out, in) is small, so transpose it and run dY_τ W_τᵀ
       // directly (the same sums in the same order as the transposed route below)
@@ -336,17 +339,12 @@ void CompLinear::backward(const int* offset, const float* X, const float* dY, co
           if (offset[t + 1] > offset[t])
             transpose(in, out, phi + t * E, out, Wt_.data() + t * E, in);
       }
-      const int ntiles = shared ? (N + kRowTile - 1) / kRowTile : T;
-#pragma omp parallel for schedule(static)
-      for (int i = 0; i < ntiles; ++i) {
-        const int r0 = shared ? i * kRowTile : offset[i];
-        const int rows = shared ? std::min(N, r0 + kRowTile) - r0 : offset[i + 1] - r0;
-        if (rows <= 0) continue;
+      for_row_blocks(shared, T, offset, [&](int i, int r0, int rows) {
         const float* wt = Wt_.data() + (shared ? 0 : (size_t)i * E) + c0;
         tg_input_grad(rows, nx, out, dY + (size_t)r0 * out, out, wt, in,
                       g.dx_relu_mask ? X + (size_t)r0 * in : nullptr, in, g.dX + (size_t)r0 * nx,
                       nx);
-      }
+      });
     }
   }
 }
@@ -364,16 +362,10 @@ void CompLinear::weight_grads(const int* offset, const float* X, const float* dY
   bool bf16_dw = bf16_ && !Xp_.empty() && N <= max_rows_;
   for (int t = 0; t <= T && bf16_dw; ++t) bf16_dw = offset[t] % 2 == 0;
   if (bf16_dw) {
-    const bool shared = s_.kind == LayerKind::shared;
-    const int ntiles = shared ? (N + kRowTile - 1) / kRowTile : T;
-#pragma omp parallel for schedule(static)
-    for (int i = 0; i < ntiles; ++i) {
-      const int r0 = shared ? i * kRowTile : offset[i];
-      const int rows = shared ? std::min(N, r0 + kRowTile) - r0 : offset[i + 1] - r0;
-      if (rows <= 0) continue;
+    for_row_blocks(s_.kind == LayerKind::shared, T, offset, [&](int, int r0, int rows) {
       bf16_pack_pairs(rows, in, X + (size_t)r0 * in, in, Xp_.data() + (size_t)r0 * in);
       bf16_pack_pairs(rows, out, dY + (size_t)r0 * out, out, dYp_.data() + (size_t)r0 * out);
-    }
+    });
   }
 
   if (s_.kind == LayerKind::shared) {
