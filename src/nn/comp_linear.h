@@ -107,7 +107,7 @@ class CompLinear {
   // the bf16 copies of the weights in use: sets = T (compositional: composed from phi and w,
   // per_task) or 1 (shared)
   void pack_bf16(const float* phi, const float* w);
-  // input rows of task t's group (or of the rows [r0, r0 + rows)) rounded into the bf16 workspace
+  // rows [r0, r0 + rows) of the layer input X rounded into the same rows of dst (returned)
   const uint16_t* round_rows(util::Bf16Buffer& dst, const float* X, int r0, int rows) const;
   int set_of(int t) const { return s_.kind == LayerKind::shared ? 0 : t; }
 

@@ -32,8 +32,8 @@ struct Config {
   bool identical_init = true;     // the K sets of every layer start as copies of one init
   bool append_task_id = false;    // one-hot task id appended to the network inputs (MT-SAC)
   // GEMM precision: "fp32" (default, the paper's) or "bf16" (opt-in, not the paper's setting: the
-  // hidden-to-hidden layers' forward and input-grad GEMMs round both operands to bfloat16 and sum
-  // in fp32; weight grads, parameters, Adam, losses stay fp32; see nn/bf16_gemm.h)
+  // hidden-to-hidden layers' forward, input-grad and weight-grad GEMMs round both operands to
+  // bfloat16 and sum in fp32; parameters, gradients, Adam, losses stay fp32; see nn/bf16_gemm.h)
   std::string precision = "fp32";
 
   // stability: loss maskout, w-reset, CARE's stop-relaunch detector
