@@ -2,7 +2,7 @@
 """Turn runs' eval.csv files into per-task and mean success tables and an SVG plot.
 
 Usage: /usr/bin/python3 run/summarize_eval.py runs/*/eval.csv [--out DIR] [--until ENV_STEPS]
-Runs are grouped by preset (the name in the run's config.json); seeds of a preset are averaged
+Runs are grouped by preset (the name in the run's config.json; genuine-scene and bf16 runs apart); seeds of a preset are averaged
 (mean and standard deviation over seeds) at each evaluation step they share. Writes DIR/summary.md,
 DIR/summary.json, DIR/success.svg (mean success) and DIR/success_tasks.svg (a panel per task);
 for each run whose eval.jsonl carries the learned task
@@ -38,6 +38,9 @@ def load_run(path):
         # runs on the genuine Meta-World scenes form their own group
         if cfg.get("assets"):
             preset += "/genuine"
+        # runs with the opt-in bf16 GEMMs form their own group too
+        if cfg.get("sac.precision", "fp32") != "fp32":
+            preset += "/" + cfg["sac.precision"]
         seed = cfg.get("seed", "?")
     tasks = [k[len("success_"):] for k in (rows[0].keys() if rows else [])
              if k.startswith("success_") and k != "success_mean"]

@@ -19,7 +19,17 @@ for preset in paco mt-sac; do
   done
 done
 
-# summarize_eval.py: every file, and the means over seeds equal the eval.csv rows
+# summarize_eval.py: every file, and the means over seeds equal the eval.csv rows; a run whose
+# config says sac.precision=bf16 (here a relabelled copy: the CI machine may lack AVX-512 BF16)
+# forms a group of its own
+cp -r "$tmp/mt-sac-s1" "$tmp/mt-sac-bf16-s1"
+"$py" - "$tmp/mt-sac-bf16-s1/config.json" <<'PYEOF'
+import json, sys
+c = json.load(open(sys.argv[1]))
+assert c["sac.precision"] == "fp32", c["sac.precision"]
+c["sac.precision"] = "bf16"
+json.dump(c, open(sys.argv[1], "w"))
+PYEOF
 "$py" "$root/run/summarize_eval.py" "$tmp"/*/eval.csv --out "$tmp/sum" > "$tmp/sum.log"
 for f in summary.md summary.json success.svg success_tasks.svg w_paco-s1.svg w_paco-s2.svg; do
   [ -s "$tmp/sum/$f" ] || { echo "summarize_eval.py wrote no $f"; exit 1; }
@@ -28,7 +38,10 @@ done
 import csv, json, sys
 tmp = sys.argv[1]
 s = json.load(open(f"{tmp}/sum/summary.json"))
-assert set(s["presets"]) == {"paco/tiny", "mt-sac/tiny"}, s["presets"].keys()
+assert set(s["presets"]) == {"paco/tiny", "mt-sac/tiny", "mt-sac/tiny/bf16"}, s["presets"].keys()
+b = s["presets"]["mt-sac/tiny/bf16"]
+want = float(list(csv.DictReader(open(f"{tmp}/mt-sac-bf16-s1/eval.csv")))[-1]["success_mean"])
+assert b["seeds"] == 1 and abs(b["success_mean"] - want) < 1e-12, b
 for preset, name in (("paco/tiny", "paco"), ("mt-sac/tiny", "mt-sac")):
     p = s["presets"][preset]
     last = [list(csv.DictReader(open(f"{tmp}/{name}-s{k}/eval.csv")))[-1] for k in (1, 2)]
