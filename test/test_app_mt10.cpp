@@ -161,6 +161,31 @@ TEST_CASE("mt10 setup: no-argument defaults are the paper's PaCo settings; prese
   CHECK(a->table.learning_hash() != b->table.learning_hash());
 }
 
+// (the learner is refused on its plan, before any of its buffers is allocated or filled)
+TEST_CASE("mt10 train: a learner or a replay larger than the machine is one line at start") {
+  const ScratchFolder scratch("/tmp/paco_test_memory_");
+  const std::string& d = scratch.path;
+  struct Case {
+    std::vector<std::string> set;
+    std::string expect;
+  };
+  const std::vector<Case> cases = {
+      {{"--set", "sac.replay_capacity=100000000000"},
+       "not enough memory: the replay (100000000000 transitions)"},
+      {{"--set", "sac.hidden=16384", "--set", "sac.K=256"}, "not enough memory: this learner needs"},
+  };
+  for (const Case& c : cases) {
+    std::vector<std::string> args = {"train", "--profile", "tiny", "--run-dir", d + "/run"};
+    args.insert(args.end(), c.set.begin(), c.set.end());
+    std::remove((d + "/err.txt").c_str());
+    CHECK(run_wait(args, d, false, "") == 2);
+    const std::string err = slurp(d + "/err.txt");
+    CHECK_MESSAGE(err.find(c.expect) != std::string::npos, err);
+    CHECK(std::count(err.begin(), err.end(), '\n') == 1);
+    (void)std::system(("rm -rf '" + d + "/run'").c_str());
+  }
+}
+
 TEST_CASE("mt10 eval: episodes in waves give the same episodes as all side by side") {
   auto s = app::make_setup("mt10", "paco", "tiny");
   s->train.eval_episodes = 3;

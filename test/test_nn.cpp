@@ -22,6 +22,7 @@
 #include "nn/tanh_gaussian.h"
 #include "tile_gemm_cases.h"
 #include "util/error.h"
+#include "util/memory.h"
 #include "util/rng.h"
 
 using namespace nn;
@@ -908,5 +909,36 @@ TEST_CASE("bench kernels (run explicitly)" * doctest::skip()) {
     std::printf("== sgemm on %s\n", gemm_backend_name());
     print_kernel_results(bench_gemm_shapes());
     std::printf("sgemm probe: %.1f GFLOP/s\n", sgemm_probe_gflops());
+  }
+}
+
+TEST_CASE("mlp planned_bytes: exactly what a net of every layer kind allocates") {
+  // shared, compositional (narrow and wide heads), per_task; with and without a backward, the
+  // second batch, and bf16 (hidden 64: its hidden layers qualify)
+  const nn::LayerKind S = nn::LayerKind::shared, C = nn::LayerKind::compositional,
+                      P = nn::LayerKind::per_task;
+  for (int variant = 0; variant < 8; ++variant) {
+    nn::MlpConfig m;
+    m.dims = {13, 64, 64, variant % 2 ? 20 : 1};
+    m.kinds = variant < 2 ? std::vector<nn::LayerKind>{C, C, C}
+              : variant < 4 ? std::vector<nn::LayerKind>{S, S, P}
+              : variant < 6 ? std::vector<nn::LayerKind>{S, C, S}
+                            : std::vector<nn::LayerKind>{C, P, C};
+    m.K = 3;
+    m.T = 4;
+    m.max_rows = 4 * 6;
+    m.forward_only = variant == 2 || variant == 7;
+    m.second_batch = variant % 3 == 0;
+    for (bool bf16 : {false, true}) {
+      m.bf16 = bf16;
+      CAPTURE(variant);
+      CAPTURE(bf16);
+      const size_t before = util::memory_charged();
+      {
+        nn::Mlp net(m);
+        CHECK(util::memory_charged() - before == nn::Mlp::planned_bytes(m));
+      }
+      CHECK(util::memory_charged() == before);
+    }
   }
 }

@@ -22,6 +22,7 @@
 #include "paco/stability.h"
 #include "sac/replay.h"
 #include "util/error.h"
+#include "util/memory.h"
 
 // count operator new calls, to check that update() and act() allocate nothing (the replacement
 // pairs malloc/free on purpose)
@@ -105,11 +106,15 @@ paco::Config fixture_config(const Fixture& fx) {
 sac::Batch fixture_batch(const Fixture& fx, const paco::Config& c) {
   sac::Batch b;
   b.resize(c.num_tasks, c.batch_per_task, c.obs_dim, c.act_dim);
-  b.obs = at(fx, "obs");
-  b.act = at(fx, "act");
-  b.reward = at(fx, "reward");
-  b.next_obs = at(fx, "next_obs");
-  b.terminal = at(fx, "terminal");
+  auto put = [&](util::FloatBuffer& dst, const char* name) {
+    const std::vector<float>& v = at(fx, name);
+    dst.assign(v.begin(), v.end());
+  };
+  put(b.obs, "obs");
+  put(b.act, "act");
+  put(b.reward, "reward");
+  put(b.next_obs, "next_obs");
+  put(b.terminal, "terminal");
   return b;
 }
 
@@ -911,4 +916,58 @@ TEST_CASE("update() and act() allocate nothing after construction") {
     }
     CHECK(g_news == before);
   }
+}
+
+TEST_CASE("agent planned_bytes: what every layout allocates; a learner over the budget is refused") {
+  std::vector<std::string> presets = {"paco", "mt-sac", "mh-sac", "single-task-sac",
+                                      "paco-actor-only", "paco-output-only"};
+  for (const std::string& p : presets) {
+    for (bool bf16 : {false, true}) {
+      if (bf16 && !nn::bf16_native()) continue;
+      paco::Config c = small_config(p.c_str());
+      c.hidden = 64;  // bf16 layers need >= 64
+      if (bf16) c.precision = "bf16";
+      CAPTURE(p);
+      CAPTURE(bf16);
+      const size_t before = util::memory_charged();
+      {
+        paco::Agent ag(c);
+        CHECK(util::memory_charged() - before == paco::Agent::planned_bytes(c));
+      }
+      CHECK(util::memory_charged() == before);
+    }
+  }
+  // the paper's PaCo needs about 0.1 GiB (3x400, K = 5, batch 1280)
+  paco::Config paper;
+  paco::apply_preset("paco", &paper);
+  const double gib = paco::Agent::planned_bytes(paper) / 1073741824.0;
+  CHECK(gib > 0.05);
+  CHECK(gib < 0.5);
+
+  // a budget below the plan: one error before anything is allocated, nothing left charged
+  paco::Config c = small_config();
+  const size_t before = util::memory_charged();
+  util::set_memory_budget(before + paco::Agent::planned_bytes(c) - 1);
+  std::string msg;
+  try {
+    paco::Agent ag(c);
+  } catch (const util::Error& e) {
+    msg = e.what();
+  }
+  CHECK(msg.find("not enough memory: this learner needs") == 0);
+  CHECK(util::memory_charged() == before);
+  // and a replay that does not fit next to it
+  util::set_memory_budget(before + paco::Agent::planned_bytes(c) + 1000);
+  {
+    paco::Agent ag(c);
+    msg.clear();
+    try {
+      sac::Replay r(c.num_tasks, c.obs_dim, c.act_dim, 100000, 1);
+    } catch (const util::Error& e) {
+      msg = e.what();
+    }
+    CHECK(msg.find("not enough memory: the replay (99999 transitions)") == 0);
+  }
+  util::set_memory_budget(0);
+  CHECK(util::memory_charged() == before);
 }

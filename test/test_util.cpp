@@ -3,8 +3,12 @@
 
 #include <cmath>
 #include <set>
+#include <string>
 #include <vector>
 
+#include "util/aligned.h"
+#include "util/error.h"
+#include "util/memory.h"
 #include "util/rng.h"
 
 TEST_CASE("rng streams: same seed and name give the same sequence, others differ") {
@@ -54,4 +58,44 @@ TEST_CASE("rng normal_fill: standard normal moments, pairs uncorrelated, odd len
   util::Rng r2 = util::Rng::stream(2, "fill");
   r2.normal_fill(again.data(), again.size());
   CHECK(again == z);
+}
+
+// ---- the memory budget (util/memory.h) ----
+
+TEST_CASE("memory budget: aligned buffers and charges count exactly, over budget is one error") {
+  const size_t base = util::memory_charged();
+  {
+    util::FloatBuffer a(1000, 0.f);
+    util::Bf16Buffer b(300, 0);
+    CHECK(util::memory_charged() == base + 1000 * sizeof(float) + 300 * sizeof(uint16_t));
+    util::MemoryCharge c(12345, "a test charge");
+    CHECK(util::memory_charged() == base + 4000 + 600 + 12345);
+    // a move hands the charge over (released once)
+    util::MemoryCharge d(std::move(c));
+    CHECK(c.bytes() == 0);
+    CHECK(d.bytes() == 12345);
+    CHECK(util::memory_charged() == base + 4000 + 600 + 12345);
+  }
+  CHECK(util::memory_charged() == base);
+
+  // a small budget: what exceeds it throws util::Error naming it, and nothing stays charged
+  util::set_memory_budget(base + (1 << 20));
+  util::FloatBuffer fits(1000, 0.f);
+  std::string msg;
+  try {
+    util::FloatBuffer too_big((size_t)1 << 20, 0.f);  // 4 MiB
+  } catch (const util::Error& e) {
+    msg = e.what();
+  }
+  CHECK(msg.find("not enough memory: a buffer of ") == 0);
+  msg.clear();
+  try {
+    util::MemoryCharge c((size_t)2 << 20, "the test's ring");
+  } catch (const util::Error& e) {
+    msg = e.what();
+  }
+  CHECK(msg.find("not enough memory: the test's ring") == 0);
+  CHECK(util::memory_charged() == base + 1000 * sizeof(float));
+  util::set_memory_budget(0);  // the machine's again
+  CHECK(util::memory_budget() > ((size_t)256 << 20));
 }

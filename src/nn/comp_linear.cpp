@@ -66,48 +66,76 @@ void CompLinearShape::validate() const {
     util::fail("comp linear: per_task layer needs K=T=%d (got K=%d)", T, K);
 }
 
-CompLinear::CompLinear(const CompLinearShape& shape, bool with_grads, int max_rows, bool bf16)
-    : s_(shape), with_grads_(with_grads), max_rows_(std::max(0, max_rows)) {
-  s_.validate();
-  bf16_ = bf16 && s_.in % 2 == 0 && s_.out % 2 == 0 && s_.in >= 64 && s_.out >= 64;
-  if (s_.kind == LayerKind::compositional) {
-    const size_t E = (size_t)s_.in * s_.out;
-    if (!bf16_) W_.assign((size_t)s_.T * E, 0.f);  // bf16 layers compose into Wp_ / Wdx_ only
-    b_.assign((size_t)s_.T * s_.out, 0.f);
+CompLinear::Sizes CompLinear::sizes(const CompLinearShape& s, bool with_grads, int max_rows,
+                                    bool bf16) {
+  Sizes z;
+  const size_t rows = (size_t)std::max(0, max_rows);
+  const size_t E = (size_t)s.in * s.out;
+  const bool comp = s.kind == LayerKind::compositional;
+  z.bf16 = bf16 && s.in % 2 == 0 && s.out % 2 == 0 && s.in >= 64 && s.out >= 64;
+  if (comp) {
+    if (!z.bf16) z.W = (size_t)s.T * E;  // bf16 layers compose into Wp_ / Wdx_ only
+    z.b = (size_t)s.T * s.out;
   }
   // the input grad's workspace: a transposed copy of Φ made by backward (shared, per_task), of
   // W_τ (narrow compositional layers), or the transposes of dY and dX (wide compositional ones);
   // none for bf16 layers (their dX reads Wdx_)
-  if (with_grads_ && !bf16_ && s_.kind != LayerKind::compositional) {
-    const int sets = s_.kind == LayerKind::shared ? 1 : s_.T;
-    Wt_.assign((size_t)sets * s_.in * s_.out, 0.f);
-  }
-  if (with_grads_ && !bf16_ && s_.kind == LayerKind::compositional) {
-    if (direct_dx())
-      Wt_.assign((size_t)s_.T * s_.in * s_.out, 0.f);
+  if (with_grads && !z.bf16 && !comp) z.Wt = (s.kind == LayerKind::shared ? 1 : (size_t)s.T) * E;
+  if (with_grads && !z.bf16 && comp) {
+    if (s.out <= kDirectDxOut)
+      z.Wt = (size_t)s.T * E;
     else
-      dx_work_.assign((size_t)max_rows_ * (s_.in + s_.out), 0.f);
+      z.dx_work = rows * (s.in + s.out);
   }
-  if (s_.kind == LayerKind::compositional && with_grads_) {
-    db_.assign((size_t)s_.T * s_.out, 0.f);
-    dw_vec_.assign((size_t)blocks_i() * blocks_j() * s_.T * s_.K * tg_lanes(), 0.f);
+  if (comp && with_grads) {
+    const size_t bi = (s.in + kBlockRows - 1) / kBlockRows;
+    const size_t bj = (s.out + tg_tile_cols() - 1) / tg_tile_cols();
+    z.db = (size_t)s.T * s.out;
+    z.dw_vec = bi * bj * s.T * s.K * tg_lanes();
   }
   // bf16: the rounded weights (and, with grads, their rounded transposes), inputs and output grads
-  if (bf16_) {
-    const size_t sets = s_.kind == LayerKind::shared ? 1 : (size_t)s_.T;
-    const size_t E = (size_t)s_.in * s_.out;
-    Wp_.assign(sets * E, 0);
-    xb_.assign((size_t)max_rows_ * s_.in, 0);
-    xb2_.assign((size_t)max_rows_ * s_.in, 0);
-    if (with_grads_) {
-      Wdx_.assign(sets * E, 0);
-      dyb_.assign((size_t)max_rows_ * s_.out, 0);
+  if (z.bf16) {
+    const size_t sets = s.kind == LayerKind::shared ? 1 : (size_t)s.T;
+    z.Wp = sets * E;
+    z.xb = z.xb2 = rows * s.in;
+    if (with_grads) {
+      z.Wdx = sets * E;
+      z.dyb = rows * s.out;
       if (bf16_native()) {
-        Xp_.assign((size_t)max_rows_ * s_.in, 0);
-        dYp_.assign((size_t)max_rows_ * s_.out, 0);
+        z.Xp = rows * s.in;
+        z.dYp = rows * s.out;
       }
     }
   }
+  return z;
+}
+
+size_t CompLinear::planned_bytes(const CompLinearShape& shape, bool with_grads, int max_rows,
+                                 bool bf16) {
+  shape.validate();
+  const Sizes z = sizes(shape, with_grads, max_rows, bf16);
+  return sizeof(float) * (z.W + z.b + z.Wt + z.dx_work + z.db + z.dw_vec) +
+         sizeof(uint16_t) * (z.Wp + z.Wdx + z.xb + z.xb2 + z.dyb + z.Xp + z.dYp);
+}
+
+CompLinear::CompLinear(const CompLinearShape& shape, bool with_grads, int max_rows, bool bf16)
+    : s_(shape), with_grads_(with_grads), max_rows_(std::max(0, max_rows)) {
+  s_.validate();
+  const Sizes z = sizes(s_, with_grads, max_rows, bf16);
+  bf16_ = z.bf16;
+  W_.assign(z.W, 0.f);
+  b_.assign(z.b, 0.f);
+  Wt_.assign(z.Wt, 0.f);
+  dx_work_.assign(z.dx_work, 0.f);
+  db_.assign(z.db, 0.f);
+  dw_vec_.assign(z.dw_vec, 0.f);
+  Wp_.assign(z.Wp, 0);
+  Wdx_.assign(z.Wdx, 0);
+  xb_.assign(z.xb, 0);
+  xb2_.assign(z.xb2, 0);
+  dyb_.assign(z.dyb, 0);
+  Xp_.assign(z.Xp, 0);
+  dYp_.assign(z.dYp, 0);
 }
 
 void CompLinear::pack_bf16(const float* phi, const float* w) {

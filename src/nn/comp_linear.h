@@ -60,6 +60,10 @@ class CompLinear {
   // parameters and their gradients stay fp32
   explicit CompLinear(const CompLinearShape& shape, bool with_grads = true, int max_rows = 0,
                       bool bf16 = false);
+  // the bytes of workspace such a layer allocates (what the constructor charges to the memory
+  // budget), without allocating it
+  static size_t planned_bytes(const CompLinearShape& shape, bool with_grads, int max_rows,
+                              bool bf16);
 
   const CompLinearShape& shape() const { return s_; }
   // whether this layer computes in bf16: asked for, and a hidden-to-hidden layer (in and out even
@@ -110,6 +114,15 @@ class CompLinear {
   // rows [r0, r0 + rows) of the layer input X rounded into the same rows of dst (returned)
   const uint16_t* round_rows(util::Bf16Buffer& dst, const float* X, int r0, int rows) const;
   int set_of(int t) const { return s_.kind == LayerKind::shared ? 0 : t; }
+
+  // element counts of every workspace buffer, from the constructor's arguments (one function
+  // for the constructor and planned_bytes, so the plan is what gets allocated)
+  struct Sizes {
+    bool bf16 = false;  // the layer computes in bf16 (uses_bf16())
+    size_t W = 0, b = 0, Wt = 0, dx_work = 0, db = 0, dw_vec = 0;  // floats
+    size_t Wp = 0, Wdx = 0, xb = 0, xb2 = 0, dyb = 0, Xp = 0, dYp = 0;  // bf16 values
+  };
+  static Sizes sizes(const CompLinearShape& s, bool with_grads, int max_rows, bool bf16);
 
   CompLinearShape s_;
   bool with_grads_ = true;

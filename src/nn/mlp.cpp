@@ -8,22 +8,53 @@
 
 namespace nn {
 
-Mlp::Mlp(const MlpConfig& cfg) : cfg_(cfg) {
+namespace {
+
+// the config's checks and layer l's shape (shared by the constructor and planned_bytes)
+int checked_layers(const MlpConfig& cfg) {
   const int L = (int)cfg.dims.size() - 1;
   if (L < 1) util::fail("mlp: need at least 2 dims (got %d)", (int)cfg.dims.size());
   if ((int)cfg.kinds.size() != L)
     util::fail("mlp: %d layers but %d layer kinds", L, (int)cfg.kinds.size());
   if (cfg.max_rows <= 0) util::fail("mlp: max_rows must be > 0 (got %d)", cfg.max_rows);
+  return L;
+}
+CompLinearShape layer_shape_of(const MlpConfig& cfg, int l) {
+  CompLinearShape s;
+  s.in = cfg.dims[l];
+  s.out = cfg.dims[l + 1];
+  s.T = cfg.T;
+  s.kind = cfg.kinds[l];
+  s.K = s.kind == LayerKind::shared ? 1 : s.kind == LayerKind::per_task ? cfg.T : cfg.K;
+  return s;
+}
+
+}  // namespace
+
+size_t Mlp::planned_bytes(const MlpConfig& cfg) {
+  const int L = checked_layers(cfg);
+  size_t bytes = 0, n = 0, acts = 0;
+  int max_hidden = 1;
+  for (int l = 0; l < L; ++l) {
+    const CompLinearShape s = layer_shape_of(cfg, l);
+    bytes += CompLinear::planned_bytes(s, !cfg.forward_only, cfg.max_rows, cfg.bf16);
+    n += s.param_count();
+    acts += (size_t)cfg.max_rows * cfg.dims[l + 1];
+    if (l < L - 1) max_hidden = std::max(max_hidden, s.out);
+  }
+  // params_, acts_ (and acts2_), then with a backward grads_ and the two dbuf_
+  size_t floats = n + acts * (cfg.second_batch ? 2 : 1);
+  if (!cfg.forward_only) floats += n + 2 * (size_t)cfg.max_rows * max_hidden;
+  return bytes + floats * sizeof(float);
+}
+
+Mlp::Mlp(const MlpConfig& cfg) : cfg_(cfg) {
+  const int L = checked_layers(cfg);
   // layers and where their parameters sit in the flat buffer
   size_t n = 0;
   int max_hidden = 1;
   for (int l = 0; l < L; ++l) {
-    CompLinearShape s;
-    s.in = cfg.dims[l];
-    s.out = cfg.dims[l + 1];
-    s.T = cfg.T;
-    s.kind = cfg.kinds[l];
-    s.K = s.kind == LayerKind::shared ? 1 : s.kind == LayerKind::per_task ? cfg.T : cfg.K;
+    const CompLinearShape s = layer_shape_of(cfg, l);
     layers_.emplace_back(s, !cfg.forward_only, cfg.max_rows, cfg.bf16);
     off_.push_back(n);
     n += s.param_count();

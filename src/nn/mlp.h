@@ -43,6 +43,9 @@ class Mlp {
  public:
   Mlp() = default;
   explicit Mlp(const MlpConfig& cfg);  // throws util::Error on an inconsistent config
+  // the bytes such a net allocates (parameters, grads, activations, every layer's workspace;
+  // what its constructor charges to the memory budget), without allocating them
+  static size_t planned_bytes(const MlpConfig& cfg);
 
   const MlpConfig& config() const { return cfg_; }
   int num_layers() const { return (int)layers_.size(); }

@@ -1,5 +1,7 @@
 #include "paco/agent.h"
 
+#include "util/memory.h"
+
 #include <omp.h>
 
 #include <algorithm>
@@ -136,8 +138,93 @@ void get_adam(std::istream& in, const char* tag, nn::Adam* a) {
 
 }  // namespace
 
+namespace {
+
+// the three nets' configs (actor obs -> 2A (mean | raw log-std), critics obs+act -> 1, their
+// forward-only targets) and the input widths, for the constructor and planned_bytes
+struct NetPlan {
+  int actor_in = 0, critic_in = 0;
+  nn::MlpConfig actor, critic, target;
+};
+NetPlan plan_nets(const Config& c) {
+  NetPlan p;
+  const int T = c.num_tasks, A = c.act_dim, L = c.hidden_layers + 1;
+  const bool critic_onehot = c.append_task_id || c.layout == "actor-only";
+  p.actor_in = c.obs_dim + (c.append_task_id ? T : 0);
+  p.critic_in = c.obs_dim + (critic_onehot ? T : 0) + A;
+  nn::MlpConfig& ac = p.actor;
+  nn::MlpConfig& cc = p.critic;
+  ac.dims.push_back(p.actor_in);
+  cc.dims.push_back(p.critic_in);
+  for (int l = 0; l < c.hidden_layers; ++l) {
+    ac.dims.push_back(c.hidden);
+    cc.dims.push_back(c.hidden);
+  }
+  ac.dims.push_back(2 * A);
+  cc.dims.push_back(1);
+  ac.kinds = layer_kinds(c.layout, L, false);
+  cc.kinds = layer_kinds(c.layout, L, true);
+  ac.K = cc.K = c.K;
+  ac.T = cc.T = T;
+  ac.max_rows = cc.max_rows = T * c.batch_per_task;
+  // the actor runs s and s' together, the critics (s, a) and (s, a~pi): forward_pair
+  ac.second_batch = cc.second_batch = true;
+  ac.bf16 = cc.bf16 = c.precision == "bf16";
+  p.target = cc;
+  p.target.forward_only = true;  // targets never backprop: no gradient workspace
+  p.target.second_batch = false;
+  return p;
+}
+
+size_t mlp_params(const nn::MlpConfig& m) {
+  size_t n = 0;
+  for (size_t l = 0; l + 1 < m.dims.size(); ++l) {
+    const int sets = m.kinds[l] == nn::LayerKind::shared     ? 1
+                     : m.kinds[l] == nn::LayerKind::per_task ? m.T
+                                                             : m.K;
+    n += (size_t)sets * ((size_t)m.dims[l] * m.dims[l + 1] + m.dims[l + 1]);
+  }
+  return n;
+}
+
+}  // namespace
+
+size_t Agent::planned_bytes(const Config& cfg) {
+  validate(cfg);
+  const NetPlan p = plan_nets(cfg);
+  const size_t T = cfg.num_tasks, A = cfg.act_dim, N = T * cfg.batch_per_task;
+  // w has K columns when some layer is compositional, else one (as the constructor's init_w)
+  bool uses_w = false;
+  for (const nn::MlpConfig* m : {&p.actor, &p.critic})
+    for (nn::LayerKind k : m->kinds) uses_w = uses_w || k == nn::LayerKind::compositional;
+  const size_t Kw = uses_w ? (size_t)cfg.K : 1;
+  // the five nets
+  size_t bytes = nn::Mlp::planned_bytes(p.actor) + 2 * nn::Mlp::planned_bytes(p.critic) +
+                 2 * nn::Mlp::planned_bytes(p.target);
+  // Adam moments (m, v) of the actor, both critics, w (one or two) and alpha
+  size_t floats = 2 * (mlp_params(p.actor) + 2 * mlp_params(p.critic) +
+                       (cfg.separate_w ? 2 : 1) * T * Kw + T);
+  // the update's workspace (the (N, ...) buffers of agent.h)
+  floats += N * (2 * (size_t)p.actor_in + 3 * (size_t)p.critic_in);  // x_obs, x_next, x_*
+  floats += 2 * N * ((size_t)p.critic_in + 1 + A);                   // sel_[i].x, dq, dx
+  floats += 2 * N;                                                   // q_pi_
+  floats += 5 * N * A + 2 * N * A;  // a_next, eps_next, eps_cur, a, da; dhead (N, 2A)
+  floats += 9 * N;                  // logp, logp_next, y, q, dq, dlogp, row_mask
+  return bytes + floats * sizeof(float);
+}
+
 Agent::Agent(const Config& cfg) : cfg_(cfg) {
   validate(cfg_);
+  // fail here, in one line, when the learner cannot fit (before any buffer is touched)
+  {
+    const size_t need = planned_bytes(cfg_), used = util::memory_charged();
+    const size_t budget = util::memory_budget();
+    if (need > budget || used > budget - need)
+      util::fail("not enough memory: this learner needs %.2f GiB, but of the %.2f GiB this "
+                 "machine had available %.2f GiB are taken (by the replay, if it came first); "
+                 "lower sac.hidden, sac.K, sac.batch_per_task or sac.replay_capacity",
+                 need / 1073741824.0, budget / 1073741824.0, used / 1073741824.0);
+  }
   T_ = cfg_.num_tasks;
   Bt_ = cfg_.batch_per_task;
   N_ = T_ * Bt_;
@@ -145,35 +232,16 @@ Agent::Agent(const Config& cfg) : cfg_(cfg) {
   obs_dim_ = cfg_.obs_dim;
   actor_onehot_ = cfg_.append_task_id;
   critic_onehot_ = cfg_.append_task_id || cfg_.layout == "actor-only";
-  actor_in_ = obs_dim_ + (actor_onehot_ ? T_ : 0);
-  critic_in_ = obs_dim_ + (critic_onehot_ ? T_ : 0) + A_;
   const int L = cfg_.hidden_layers + 1;
 
-  // the nets: actor obs -> 2A (mean | raw log-std), critics obs+act -> 1
-  nn::MlpConfig ac, cc;
-  ac.dims.push_back(actor_in_);
-  cc.dims.push_back(critic_in_);
-  for (int l = 0; l < cfg_.hidden_layers; ++l) {
-    ac.dims.push_back(cfg_.hidden);
-    cc.dims.push_back(cfg_.hidden);
-  }
-  ac.dims.push_back(2 * A_);
-  cc.dims.push_back(1);
-  ac.kinds = layer_kinds(cfg_.layout, L, false);
-  cc.kinds = layer_kinds(cfg_.layout, L, true);
-  ac.K = cc.K = cfg_.K;
-  ac.T = cc.T = T_;
-  ac.max_rows = cc.max_rows = N_;
-  // the actor runs s and s' together, the critics (s, a) and (s, a~pi): forward_pair
-  ac.second_batch = cc.second_batch = true;
-  ac.bf16 = cc.bf16 = cfg_.precision == "bf16";
-  actor_ = nn::Mlp(ac);
+  // the nets
+  const NetPlan plan = plan_nets(cfg_);
+  actor_in_ = plan.actor_in;
+  critic_in_ = plan.critic_in;
+  actor_ = nn::Mlp(plan.actor);
   for (int i = 0; i < 2; ++i) {
-    critic_[i] = nn::Mlp(cc);
-    nn::MlpConfig tc = cc;
-    tc.forward_only = true;  // targets never backprop: no gradient workspace
-    tc.second_batch = false;
-    target_[i] = nn::Mlp(tc);
+    critic_[i] = nn::Mlp(plan.critic);
+    target_[i] = nn::Mlp(plan.target);
   }
   K_w_ = (actor_.uses_w() || critic_[0].uses_w()) ? cfg_.K : 0;
   // a paired forward pays when some layer has per-task weights (shared ones are read once anyway)

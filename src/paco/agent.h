@@ -54,6 +54,7 @@
 #include "paco/config.h"
 #include "paco/stability.h"
 #include "sac/replay.h"
+#include "util/aligned.h"
 #include "util/rng.h"
 
 namespace paco {
@@ -90,6 +91,10 @@ class Agent {
  public:
   // builds and initialises every net from named rng streams of cfg.seed; validates cfg
   explicit Agent(const Config& cfg);
+  // the bytes such an agent allocates (nets, Adam moments, the update's workspace: what its
+  // constructor charges to the memory budget), without allocating them; the constructor refuses
+  // a config that does not fit the budget before it allocates anything
+  static size_t planned_bytes(const Config& cfg);
 
   const Config& config() const { return cfg_; }
   int num_tasks() const { return T_; }
@@ -166,35 +171,35 @@ class Agent {
 
   // workspace (all (N, ...) for the update; act uses the first B rows)
   std::vector<int> offset_;        // (T+1) row offsets of the update batch
-  std::vector<float> x_obs_;       // (N, actor_in) actor input of s
-  std::vector<float> x_next_;      // (N, actor_in) actor input of s'
-  std::vector<float> x_critic_;    // (N, critic_in) critic input
-  std::vector<float> eps_next_;    // (N, A) policy noise of the target pass
-  std::vector<float> eps_cur_;     // (N, A) policy noise of the actor step
-  std::vector<float> a_;           // (N, A) sampled actions
-  std::vector<float> logp_;        // (N) log pi
-  std::vector<float> y_;           // (N) TD target
-  std::vector<float> q_[2];        // (N) critic outputs
-  std::vector<float> dq_[2];       // (N) grads wrt the critic outputs
-  std::vector<float> x_target_;    // (N, critic_in) target critics' input (s', a')
-  std::vector<float> x_pi_;        // (N, critic_in) critic input of the actor step (s, a~pi)
-  std::vector<float> a_next_;      // (N, A) a' ~ pi(.|s')
-  std::vector<float> logp_next_;   // (N) log pi(a'|s')
-  std::vector<float> q_pi_[2];     // (N) critic outputs at (s, a~pi)
+  util::FloatBuffer x_obs_;       // (N, actor_in) actor input of s
+  util::FloatBuffer x_next_;      // (N, actor_in) actor input of s'
+  util::FloatBuffer x_critic_;    // (N, critic_in) critic input
+  util::FloatBuffer eps_next_;    // (N, A) policy noise of the target pass
+  util::FloatBuffer eps_cur_;     // (N, A) policy noise of the actor step
+  util::FloatBuffer a_;           // (N, A) sampled actions
+  util::FloatBuffer logp_;        // (N) log pi
+  util::FloatBuffer y_;           // (N) TD target
+  util::FloatBuffer q_[2];        // (N) critic outputs
+  util::FloatBuffer dq_[2];       // (N) grads wrt the critic outputs
+  util::FloatBuffer x_target_;    // (N, critic_in) target critics' input (s', a')
+  util::FloatBuffer x_pi_;        // (N, critic_in) critic input of the actor step (s, a~pi)
+  util::FloatBuffer a_next_;      // (N, A) a' ~ pi(.|s')
+  util::FloatBuffer logp_next_;   // (N) log pi(a'|s')
+  util::FloatBuffer q_pi_[2];     // (N) critic outputs at (s, a~pi)
   std::vector<float> dw_part_[2];  // (T, K) each critic's w grads, summed in a fixed order
   // the rows of the actor step one critic back-propagates (those where it is the smaller)
   struct Selection {
-    std::vector<float> x;   // (N, critic_in) their critic input
-    std::vector<float> dq;  // (N) their dq
-    std::vector<float> dx;  // (N, A) grad of their action
+    util::FloatBuffer x;   // (N, critic_in) their critic input
+    util::FloatBuffer dq;  // (N) their dq
+    util::FloatBuffer dx;  // (N, A) grad of their action
     std::vector<int> rows;  // (N) their batch rows (ascending)
     std::vector<int> off;   // (T+1) their task groups
   };
   Selection sel_[2];
-  std::vector<float> da_;         // (N, A) dL/da
-  std::vector<float> dlogp_;      // (N) dL/dlog pi
-  std::vector<float> dhead_;      // (N, 2A)
-  std::vector<float> row_mask_;   // (N) 1 = row counts, 0 = its task is masked
+  util::FloatBuffer da_;         // (N, A) dL/da
+  util::FloatBuffer dlogp_;      // (N) dL/dlog pi
+  util::FloatBuffer dhead_;      // (N, 2A)
+  util::FloatBuffer row_mask_;   // (N) 1 = row counts, 0 = its task is masked
   std::vector<float> J_;          // (T) maskout statistic
   std::vector<uint8_t> extreme_;  // (T)
   std::vector<double> beta_;      // (T) reset workspace

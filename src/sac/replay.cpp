@@ -1,6 +1,7 @@
 #include "sac/replay.h"
 
 #include <cstring>
+#include <string>
 
 #include "util/error.h"
 
@@ -42,7 +43,10 @@ Replay::Replay(int num_tasks, int obs_dim, int act_dim, int64_t capacity_total, 
     util::fail("replay: capacity %lld is smaller than the number of tasks %d",
                (long long)capacity_total, num_tasks);
   cap_ = capacity_total / num_tasks;
-  // new[] without value-init: the OS maps pages only as rows are written
+  // charged in full now (the rows fill it over the run), then new[] without value-init: the OS
+  // maps pages only as rows are written
+  const std::string what = util::fmt("the replay (%lld transitions)", (long long)(cap_ * num_tasks));
+  charge_ = util::MemoryCharge((size_t)reserved_bytes(), what.c_str());
   data_.reset(new float[(size_t)num_tasks * cap_ * row_floats()]);
   size_.assign(num_tasks, 0);
   cursor_.assign(num_tasks, 0);

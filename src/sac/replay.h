@@ -9,6 +9,8 @@
 #include <ostream>
 #include <vector>
 
+#include "util/aligned.h"
+#include "util/memory.h"
 #include "util/rng.h"
 
 namespace sac {
@@ -16,11 +18,11 @@ namespace sac {
 // a task-grouped batch of transitions (rows [t*rows_per_task, (t+1)*rows_per_task) are task t)
 struct Batch {
   int num_tasks = 0, rows_per_task = 0, obs_dim = 0, act_dim = 0;
-  std::vector<float> obs;       // (N, obs_dim)
-  std::vector<float> act;       // (N, act_dim)
-  std::vector<float> reward;    // (N)
-  std::vector<float> next_obs;  // (N, obs_dim)
-  std::vector<float> terminal;  // (N) 1 = true terminal (no bootstrap), 0 otherwise
+  util::FloatBuffer obs;       // (N, obs_dim)
+  util::FloatBuffer act;       // (N, act_dim)
+  util::FloatBuffer reward;    // (N)
+  util::FloatBuffer next_obs;  // (N, obs_dim)
+  util::FloatBuffer terminal;  // (N) 1 = true terminal (no bootstrap), 0 otherwise
   int rows() const { return num_tasks * rows_per_task; }
   // allocate every buffer for the given shape (done once, outside the hot loop)
   void resize(int tasks, int per_task, int obs_d, int act_d);
@@ -64,6 +66,7 @@ class Replay {
 
   int num_tasks_, obs_dim_, act_dim_;
   int64_t cap_;                    // rows per task ring
+  util::MemoryCharge charge_;      // the ring's bytes, charged to the memory budget up front
   std::unique_ptr<float[]> data_;  // (T, cap, 2*obs + act + 2) packed rows, not zero-filled
   std::vector<int64_t> size_;      // (T) rows stored per task
   std::vector<int64_t> cursor_;    // (T) next slot to write per task
