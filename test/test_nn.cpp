@@ -937,6 +937,7 @@ TEST_CASE("mlp planned_bytes: exactly what a net of every layer kind allocates")
       {
         nn::Mlp net(m);
         CHECK(util::memory_charged() - before == nn::Mlp::planned_bytes(m));
+        CHECK(net.num_params() == nn::Mlp::planned_params(m));
       }
       CHECK(util::memory_charged() == before);
     }

@@ -48,6 +48,13 @@ size_t Mlp::planned_bytes(const MlpConfig& cfg) {
   return bytes + floats * sizeof(float);
 }
 
+size_t Mlp::planned_params(const MlpConfig& cfg) {
+  const int L = checked_layers(cfg);
+  size_t n = 0;
+  for (int l = 0; l < L; ++l) n += layer_shape_of(cfg, l).param_count();
+  return n;
+}
+
 Mlp::Mlp(const MlpConfig& cfg) : cfg_(cfg) {
   const int L = checked_layers(cfg);
   // layers and where their parameters sit in the flat buffer

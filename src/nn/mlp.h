@@ -46,6 +46,8 @@ class Mlp {
   // the bytes such a net allocates (parameters, grads, activations, every layer's workspace;
   // what its constructor charges to the memory budget), without allocating them
   static size_t planned_bytes(const MlpConfig& cfg);
+  // num_params() of such a net, without building it
+  static size_t planned_params(const MlpConfig& cfg);
 
   const MlpConfig& config() const { return cfg_; }
   int num_layers() const { return (int)layers_.size(); }

@@ -1,7 +1,5 @@
 #include "paco/agent.h"
 
-#include "util/memory.h"
-
 #include <omp.h>
 
 #include <algorithm>
@@ -14,6 +12,7 @@
 #include "nn/tile_gemm.h"
 #include "sac/losses.h"
 #include "util/error.h"
+#include "util/memory.h"
 
 namespace paco {
 
@@ -136,10 +135,6 @@ void get_adam(std::istream& in, const char* tag, nn::Adam* a) {
   get(in, &a->t, sizeof(a->t));
 }
 
-}  // namespace
-
-namespace {
-
 // the three nets' configs (actor obs -> 2A (mean | raw log-std), critics obs+act -> 1, their
 // forward-only targets) and the input widths, for the constructor and planned_bytes
 struct NetPlan {
@@ -176,17 +171,6 @@ NetPlan plan_nets(const Config& c) {
   return p;
 }
 
-size_t mlp_params(const nn::MlpConfig& m) {
-  size_t n = 0;
-  for (size_t l = 0; l + 1 < m.dims.size(); ++l) {
-    const int sets = m.kinds[l] == nn::LayerKind::shared     ? 1
-                     : m.kinds[l] == nn::LayerKind::per_task ? m.T
-                                                             : m.K;
-    n += (size_t)sets * ((size_t)m.dims[l] * m.dims[l + 1] + m.dims[l + 1]);
-  }
-  return n;
-}
-
 }  // namespace
 
 size_t Agent::planned_bytes(const Config& cfg) {
@@ -202,7 +186,7 @@ size_t Agent::planned_bytes(const Config& cfg) {
   size_t bytes = nn::Mlp::planned_bytes(p.actor) + 2 * nn::Mlp::planned_bytes(p.critic) +
                  2 * nn::Mlp::planned_bytes(p.target);
   // Adam moments (m, v) of the actor, both critics, w (one or two) and alpha
-  size_t floats = 2 * (mlp_params(p.actor) + 2 * mlp_params(p.critic) +
+  size_t floats = 2 * (nn::Mlp::planned_params(p.actor) + 2 * nn::Mlp::planned_params(p.critic) +
                        (cfg.separate_w ? 2 : 1) * T * Kw + T);
   // the update's workspace (the (N, ...) buffers of agent.h)
   floats += N * (2 * (size_t)p.actor_in + 3 * (size_t)p.critic_in);  // x_obs, x_next, x_*
@@ -230,14 +214,14 @@ Agent::Agent(const Config& cfg) : cfg_(cfg) {
   N_ = T_ * Bt_;
   A_ = cfg_.act_dim;
   obs_dim_ = cfg_.obs_dim;
-  actor_onehot_ = cfg_.append_task_id;
-  critic_onehot_ = cfg_.append_task_id || cfg_.layout == "actor-only";
   const int L = cfg_.hidden_layers + 1;
 
   // the nets
   const NetPlan plan = plan_nets(cfg_);
   actor_in_ = plan.actor_in;
   critic_in_ = plan.critic_in;
+  actor_onehot_ = actor_in_ > obs_dim_;
+  critic_onehot_ = critic_in_ > obs_dim_ + A_;
   actor_ = nn::Mlp(plan.actor);
   for (int i = 0; i < 2; ++i) {
     critic_[i] = nn::Mlp(plan.critic);
