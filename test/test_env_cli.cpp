@@ -3,10 +3,14 @@
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <map>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "env/registry.h"
 
@@ -80,6 +84,12 @@ TEST_CASE("scripted: bad flags and missing assets give one-line errors and exit 
   CHECK(out.find('\n') == out.size() - 1);
   CHECK(run("scripted --align --episodes 1", &out) == 2);
   CHECK(run("scripted --max-steps 900", &out) == 2);
+  // --trace belongs to --align, and an unwritable trace path fails before any simulation
+  CHECK(run("scripted --episodes 1 --trace /tmp/paco_test_trace_unused.csv", &out) == 2);
+  CHECK(out.find("--trace") != std::string::npos);
+  CHECK(run("scripted --align --episodes 1 --assets /tmp --trace /nonexistent_dir/t.csv", &out) == 2);
+  CHECK(out.find("/nonexistent_dir/t.csv") != std::string::npos);
+  CHECK(out.find('\n') == out.size() - 1);
 }
 
 TEST_CASE("bench update --json FILE: the issue's shape, plus the FMA peak of the same run") {
@@ -133,8 +143,34 @@ TEST_CASE("scripted --align: the calibrated hand follows the genuine arm on ever
     MESSAGE("skipped: " << assets << " is absent");
     return;
   }
-  nlohmann::json j =
-      run_json("scripted --align --episodes 5 --assets " + assets, "/tmp/paco_test_align.json");
+  const std::string trace = "/tmp/paco_test_align_trace.csv";
+  std::remove(trace.c_str());
+  nlohmann::json j = run_json("scripted --align --episodes 5 --trace " + trace + " --assets " + assets,
+                              "/tmp/paco_test_align.json");
+  // the trace: a header and one row per task, episode and step, whose hands give the JSON's
+  // worst deviation per task
+  std::map<std::string, double> trace_max;
+  {
+    std::ifstream f(trace);
+    REQUIRE(f.good());
+    std::string line;
+    REQUIRE(std::getline(f, line));
+    CHECK(line.rfind("task,episode,step,ours_x", 0) == 0);
+    long rows = 0;
+    while (std::getline(f, line)) {
+      std::stringstream ss(line);
+      std::string task, cell;
+      std::getline(ss, task, ',');
+      std::vector<double> v;
+      while (std::getline(ss, cell, ',')) v.push_back(std::stod(cell));
+      REQUIRE(v.size() == 11);
+      double dx = v[2] - v[5], dy = v[3] - v[6], dz = v[4] - v[7];
+      trace_max[task] = std::max(trace_max[task], std::sqrt(dx * dx + dy * dy + dz * dz));
+      ++rows;
+    }
+    CHECK(rows == (long)env::available_tasks().size() * 5 * 150);
+  }
+  std::remove(trace.c_str());
   // worst step and mean over 5 episodes; before the calibration (free 1 kg hand, no reach
   // limit) the worst were reach 5.1, push 7.4, pick-place 6.8, door 12, drawer-open 6.3,
   // drawer-close 8.5, button 8.5 cm; with the 11 cm tall gripper base the means were door-open
@@ -147,6 +183,7 @@ TEST_CASE("scripted --align: the calibrated hand follows the genuine arm on ever
     double mean = j["align"][name]["mean_hand_dev_m"].get<double>();
     CHECK(dev > 0.0);
     CHECK(dev < 0.045);
+    CHECK(std::fabs(trace_max[name] - dev) < 1e-4);  // the trace prints 5 decimals
     CHECK(mean < 0.012);
   }
 }

@@ -74,7 +74,9 @@ struct AlignResult {
 };
 
 // expert actions on our scene, replayed open loop on the genuine scene, same task vectors
-AlignResult align_task(int task, const std::string& assets, int episodes, int max_steps) {
+// trace (optional): one CSV row per step: task, episode, step, our hand, genuine hand, mocap
+AlignResult align_task(int task, const std::string& assets, int episodes, int max_steps,
+                       std::FILE* trace) {
   std::vector<double> vecs = env::mt10_task_vectors(0);
   auto make = [&](const std::string& dir) {
     std::unique_ptr<env::Task> t = env::make_task(task);
@@ -100,6 +102,12 @@ AlignResult align_task(int task, const std::string& assets, int episodes, int ma
       double dev = std::sqrt(dx * dx + dy * dy + dz * dz);
       r.max_dev = std::max(r.max_dev, dev);
       sum += dev;
+      if (trace) {
+        const double* mp = ours->sim().d->mocap_pos + 3 * ours->sim().ids.mocap;
+        std::fprintf(trace, "%s,%d,%d,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f\n",
+                     env::kMT10Names[task], ep, s, oa[0], oa[1], oa[2], og[0], og[1], og[2], mp[0],
+                     mp[1], mp[2]);
+      }
       ++count;
     }
   }
@@ -119,7 +127,9 @@ int cmd_scripted(int argc, char** argv) {
       "max-steps", "episode length", cxxopts::value<int>()->default_value("150"))(
       "threads", "OpenMP threads", cxxopts::value<int>()->default_value("1"))(
       "align", "replay our experts' actions on the genuine scenes (needs --assets) and report "
-               "the hand deviation")("h,help", "this help");
+               "the hand deviation")(
+      "trace", "with --align: write every step's hands and mocap to this CSV file",
+      cxxopts::value<std::string>())("h,help", "this help");
   cxxopts::ParseResult a;
   try {
     a = opts.parse(argc, argv);
@@ -134,6 +144,8 @@ int cmd_scripted(int argc, char** argv) {
     util::fail("scripted: unexpected argument '%s'", a.unmatched()[0].c_str());
   // a bad --json path fails now, not after the measurement
   if (a.count("json")) check_output_path(a["json"].as<std::string>(), "scripted");
+  if (a.count("trace") && !a.count("align"))
+    util::fail("scripted: --trace writes the steps of --align; add --align --assets DIR");
   int episodes = a["episodes"].as<int>();
   int max_steps = a["max-steps"].as<int>();
   std::string assets = a["assets"].as<std::string>();
@@ -151,17 +163,26 @@ int cmd_scripted(int argc, char** argv) {
   if (a.count("align")) {
     // align mode: hand deviation between our scene and the genuine one under the same actions
     if (assets.empty()) util::fail("scripted: --align needs --assets DIR (the genuine scenes)");
+    double worst = 0;
+    std::FILE* trace = nullptr;
+    if (a.count("trace")) {
+      const std::string tp = a["trace"].as<std::string>();
+      trace = std::fopen(tp.c_str(), "w");
+      if (!trace) util::fail("scripted: cannot write --trace file %s", tp.c_str());
+      std::fprintf(trace, "task,episode,step,ours_x,ours_y,ours_z,genuine_x,genuine_y,genuine_z,"
+                          "mocap_x,mocap_y,mocap_z\n");
+    }
     std::printf("align: our expert's actions replayed on %s, %d episodes x %d steps\n",
                 assets.c_str(), episodes, max_steps);
-    double worst = 0;
     for (int t : tasks) {
-      AlignResult r = align_task(t, assets, episodes, max_steps);
+      AlignResult r = align_task(t, assets, episodes, max_steps, trace);
       std::printf("  %-22s max hand deviation %.4f m  mean %.4f m\n", env::kMT10Names[t],
                   r.max_dev, r.mean_dev);
       out["align"][env::kMT10Names[t]] = {{"max_hand_dev_m", r.max_dev},
                                           {"mean_hand_dev_m", r.mean_dev}};
       worst = std::max(worst, r.max_dev);
     }
+    if (trace && std::fclose(trace) != 0) util::fail("scripted: writing the --trace file failed");
     std::printf("  largest deviation %.4f m (target < 0.01)\n", worst);
     out["align_max_hand_dev_m"] = worst;
   } else {
