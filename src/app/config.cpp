@@ -344,9 +344,11 @@ void add_train_fields(ConfigTable& t, TrainConfig& c) {
   t.add_int("warmup_vec_steps", &c.warmup_vec_steps, 0, 1e9, "vector steps before updates");
   t.add_choice("warmup_policy", &c.warmup_policy, {"initial", "uniform"},
                "actions during warm-up");
-  t.add_int("eval_every", &c.eval_every, 0, 1e12, "env steps between evaluations");
+  t.add_int("eval_every", &c.eval_every, 0, 1e12,
+            "env steps between evaluations (0: only the final one)");
   t.add_int("eval_episodes", &c.eval_episodes, 1, 1e6, "eval episodes per task");
-  t.add_int("ckpt_every", &c.ckpt_every, 0, 1e12, "env steps between checkpoints");
+  t.add_int("ckpt_every", &c.ckpt_every, 0, 1e12,
+            "env steps between checkpoints (0: only the final one and on a signal)");
   t.add_int("keep_checkpoints", &c.keep_checkpoints, 1, 1e6, "checkpoints kept");
   t.add_int("seed", &c.seed, 0, 9.007199254740992e15, "root seed");
   t.add_int("threads", &c.threads, 1, 1024, "OpenMP threads");
