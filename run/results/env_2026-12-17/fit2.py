@@ -1,0 +1,53 @@
+import subprocess, re, sys, json, numpy as np, time
+names = ['sy','sz','L1','L2','d','m1','m2','damp','wdamp','hinertia','wf','hmass','L3','m3','wlim']
+x0 = json.load(open('/tmp/probe/best1.json')); x0['L3'] = 0.12; x0['d'] = x0['d'] - 0.06; x0['L2'] = x0['L2'] - 0.06; x0['m3'] = 0.8; x0['wlim'] = 0.8
+logp = {'m1','m2','damp','wdamp','hinertia','hmass','m3','wlim'}
+scale = dict(sy=0.1, sz=0.1, L1=0.05, L2=0.05, d=0.05, wf=10.0, L3=0.05)
+def decode(v):
+    P = {}
+    for i, n in enumerate(names):
+        P[n] = x0[n] * float(np.exp(v[i])) if n in logp else x0[n] + v[i] * scale[n]
+    return P
+EP = int(sys.argv[1]) if len(sys.argv) > 1 else 5
+log = open('/tmp/probe/fit2_log.jsonl', 'a')
+def evaluate(P):
+    subprocess.run(['/usr/bin/python3', '/tmp/probe/genarm2.py'] + ['%s=%r' % (k, v) for k, v in P.items()], check=True, capture_output=True)
+    r = subprocess.run(['/tmp/armexp/build/paco_mt10', 'scripted', '--align', '--episodes', str(EP), '--assets', '/work/shared/metaworld_v2_assets'], capture_output=True, text=True)
+    mx, mn = [], []
+    for line in r.stdout.splitlines():
+        m = re.search(r'max hand deviation ([\d.]+) m\s+mean ([\d.]+) m', line)
+        if m: mx.append(float(m.group(1))); mn.append(float(m.group(2)))
+    if len(mx) != 10: return 1e3, mx, mn
+    f = sum(mx) + 2 * sum(mn)
+    return f, mx, mn
+best = [1e9]
+def obj(v):
+    P = decode(v)
+    if P['L1'] < 0.2 or P['L2'] < 0.2 or P['d'] < 0.03 or P['L3'] < 0.02: return 1e3
+    f, mx, mn = evaluate(P)
+    log.write(json.dumps(dict(P=P, f=f, mx=mx, mn=mn, ep=EP)) + '\n'); log.flush()
+    if f < best[0]:
+        best[0] = f
+        print('%.4f max %.4f %s' % (f, max(mx) if mx else -1, ' '.join('%s=%.4g' % kv for kv in P.items())), flush=True)
+    return f
+# Nelder-Mead
+n = len(names); v0 = np.zeros(n)
+simplex = [v0] + [v0 + np.eye(n)[i] * 0.5 for i in range(n)]
+fs = [obj(v) for v in simplex]
+for it in range(int(sys.argv[2]) if len(sys.argv) > 2 else 150):
+    o = np.argsort(fs); simplex = [simplex[i] for i in o]; fs = [fs[i] for i in o]
+    c = np.mean(simplex[:-1], axis=0)
+    xr = c + (c - simplex[-1]); fr = obj(xr)
+    if fr < fs[0]:
+        xe = c + 2 * (c - simplex[-1]); fe = obj(xe)
+        if fe < fr: simplex[-1], fs[-1] = xe, fe
+        else: simplex[-1], fs[-1] = xr, fr
+    elif fr < fs[-2]:
+        simplex[-1], fs[-1] = xr, fr
+    else:
+        xc = c + 0.5 * (simplex[-1] - c); fc = obj(xc)
+        if fc < fs[-1]: simplex[-1], fs[-1] = xc, fc
+        else:
+            for i in range(1, n + 1):
+                simplex[i] = simplex[0] + 0.5 * (simplex[i] - simplex[0]); fs[i] = obj(simplex[i])
+print('done', fs[0])
