@@ -1,15 +1,24 @@
 import subprocess, re, sys, json, numpy as np, time
+# fit.py EPISODES ITERATIONS [redundant]: the three-joint arm from a first guess, or (redundant) the
+# arm with the wrist-pitch link, started from the three-joint fit's best (best1.json)
+REDUNDANT = len(sys.argv) > 3 and sys.argv[3] == 'redundant'
 names = ['sy','sz','L1','L2','d','m1','m2','damp','wdamp','hinertia','wf','hmass']
 x0 = dict(sy=0.0, sz=0.7, L1=0.49, L2=0.49, d=0.2, m1=4.0, m2=2.5, damp=10, wdamp=10, hinertia=0.005, wf=0.0, hmass=0.132)
 logp = {'m1','m2','damp','wdamp','hinertia','hmass'}
 scale = dict(sy=0.1, sz=0.1, L1=0.05, L2=0.05, d=0.05, wf=10.0)
+if REDUNDANT:
+    names += ['L3', 'm3', 'wlim']
+    x0 = json.load(open('/tmp/probe/best1.json'))
+    x0.update(L3=0.12, d=x0['d'] - 0.06, L2=x0['L2'] - 0.06, m3=0.8, wlim=0.8)
+    logp |= {'m3', 'wlim'}
+    scale['L3'] = 0.05
 def decode(v):
     P = {}
     for i, n in enumerate(names):
         P[n] = x0[n] * float(np.exp(v[i])) if n in logp else x0[n] + v[i] * scale[n]
     return P
 EP = int(sys.argv[1]) if len(sys.argv) > 1 else 5
-log = open('/tmp/probe/fit_log.jsonl', 'a')
+log = open('/tmp/probe/fit2_log.jsonl' if REDUNDANT else '/tmp/probe/fit_log.jsonl', 'a')
 def evaluate(P):
     subprocess.run(['/usr/bin/python3', '/tmp/probe/genarm.py'] + ['%s=%r' % (k, v) for k, v in P.items()], check=True, capture_output=True)
     r = subprocess.run(['/tmp/armexp/build/paco_mt10', 'scripted', '--align', '--episodes', str(EP), '--assets', '/work/shared/metaworld_v2_assets'], capture_output=True, text=True)
@@ -23,7 +32,8 @@ def evaluate(P):
 best = [1e9]
 def obj(v):
     P = decode(v)
-    if P['L1'] < 0.2 or P['L2'] < 0.2 or P['d'] < 0.05: return 1e3
+    if P['L1'] < 0.2 or P['L2'] < 0.2 or P['d'] < (0.03 if REDUNDANT else 0.05): return 1e3
+    if REDUNDANT and P['L3'] < 0.02: return 1e3
     f, mx, mn = evaluate(P)
     log.write(json.dumps(dict(P=P, f=f, mx=mx, mn=mn, ep=EP)) + '\n'); log.flush()
     if f < best[0]:

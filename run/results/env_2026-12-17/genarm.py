@@ -1,10 +1,12 @@
 # generate an articulated-arm gripper.xml variant into /tmp/armexp/models/common/
+# L3 = 0 (default): shoulder yaw + pitch, elbow, wrist ball; L3 > 0: a wrist-pitch link of that
+# length between the forearm and the ball
 import sys, math, re, json
-P = dict(sx=0.0, sy=0.0, sz=0.7, L1=0.49, L2=0.49, d=0.2, m1=4.0, m2=2.5, damp=10.0, wdamp=10.0,
+P = dict(L3=0.0, m3=0.5, wlim=1.0, sx=0.0, sy=0.0, sz=0.7, L1=0.49, L2=0.49, d=0.2, m1=4.0, m2=2.5, damp=10.0, wdamp=10.0,
          arm=0.001, hx=0.0, hy=0.6, hz=0.2, hmass=0.132, hinertia=0.005)
 for a in sys.argv[1:]:
     k, v = a.split('='); P[k] = float(v)
-S = (P['sx'], P['sy'], P['sz']); W = (P['hx'], P['hy'], P['hz'] + P['d'])
+S = (P['sx'], P['sy'], P['sz']); B = (P['hx'], P['hy'], P['hz'] + P['d']); W = (B[0], B[1], B[2] + P['L3'])
 dv = [W[i]-S[i] for i in range(3)]; D = math.sqrt(sum(x*x for x in dv))
 L1, L2 = P['L1'], P['L2']
 # elbow in the plane through S, W and world z, bent upward
@@ -28,7 +30,7 @@ end_hand = src.rindex('  </body>')
 hand_block = src[hand_open:end_hand+len('  </body>')]
 hand_block = re.sub(r'<joint name="hand_free"[^>]*/>',
     '<joint name="arm_wrist" type="ball" pos="%g 0 0" damping="%g" armature="%g"/>' % (-P['d'], P['wdamp'], P['arm']), hand_block)
-hand_block = hand_block.replace('<body name="hand" pos="0 0.6 0.2"', '<body name="hand" pos="%s"' % f(rel(W,(P['hx'],P['hy'],P['hz']))))
+hand_block = hand_block.replace('<body name="hand" pos="0 0.6 0.2"', '<body name="hand" pos="%s"' % f(rel(B,(P['hx'],P['hy'],P['hz']))))
 hand_block = re.sub(r'mass="0.132" diaginertia="0.005 0.005 0.005"', 'mass="%g" diaginertia="%g %g %g"' % (P['hmass'], P['hinertia'],P['hinertia'],P['hinertia']), hand_block)
 arm = f'''  <body name="arm_upper" pos="{f(S)}">
     <joint name="arm_yaw" type="hinge" axis="0 0 1" damping="{P['damp']}" armature="{P['arm']}"/>
@@ -39,8 +41,14 @@ arm = f'''  <body name="arm_upper" pos="{f(S)}">
       <geom name="arm_fore_geom" type="capsule" fromto="0 0 0 {f(rel(E,W))}" size="0.035" mass="{P['m2']}" contype="0" conaffinity="0" group="5"/>
       <body name="arm_wrist_frame" pos="{f(rel(E,W))}">
 '''
+if P['L3'] > 0:
+    arm += f'''        <joint name="arm_wrist_pitch" type="hinge" axis="{f(ax)}" limited="true" range="{-P['wlim']:.4f} {P['wlim']:.4f}" damping="{P['damp']}" armature="{P['arm']}"/>
+        <geom name="arm_wrist_geom" type="capsule" fromto="0 0 0 0 0 {-P['L3']:.6g}" size="0.03" mass="{P['m3']}" contype="0" conaffinity="0" group="5"/>
+        <body name="arm_ball_frame" pos="0 0 {-P['L3']:.6g}">
+'''
 hand_block = '\n'.join('      ' + l if l.strip() else l for l in hand_block.split('\n'))
-out = src[:start] + arm + hand_block + '\n      </body>\n    </body>\n  </body>\n</mujoco>\n'
+close = '        </body>\n' if P['L3'] > 0 else ''
+out = src[:start] + arm + hand_block + '\n' + close + '      </body>\n    </body>\n  </body>\n</mujoco>\n'
 open('/tmp/armexp/models/common/gripper.xml', 'w').write(out)
 ctl = open('/work/main/models/common/gripper_control.xml').read()
 if P.get('wf', 0) <= 0:
