@@ -89,6 +89,8 @@ TEST_CASE("scripted: bad flags and missing assets give one-line errors and exit 
   CHECK(out.find("--trace") != std::string::npos);
   CHECK(run("scripted --align --episodes 1 --assets /tmp --trace /nonexistent_dir/t.csv", &out) == 2);
   CHECK(out.find("/nonexistent_dir/t.csv") != std::string::npos);
+  CHECK(run("scripted --episodes 1 --threads 0", &out) == 2);
+  CHECK(out.find("--threads") != std::string::npos);
   CHECK(out.find('\n') == out.size() - 1);
 }
 
@@ -186,4 +188,33 @@ TEST_CASE("scripted --align: the calibrated hand follows the genuine arm on ever
     CHECK(std::fabs(trace_max[name] - dev) < 1e-4);  // the trace prints 5 decimals
     CHECK(mean < 0.012);
   }
+}
+
+TEST_CASE("scripted --align: the same deviations and trace on 1 and 2 threads") {
+  std::string assets = std::string(PACO_SOURCE_DIR) + "/../shared/metaworld_v2_assets";
+  std::ifstream probe(assets + "/sawyer_xyz/sawyer_reach_v2.xml");
+  if (!probe.good()) {
+    MESSAGE("skipped: " << assets << " is absent");
+    return;
+  }
+  auto slurp = [](const std::string& path) {
+    std::ifstream f(path, std::ios::binary);
+    REQUIRE(f.good());
+    std::stringstream ss;
+    ss << f.rdbuf();
+    return ss.str();
+  };
+  std::string trace[2];
+  nlohmann::json j[2];
+  for (int i = 0; i < 2; ++i) {
+    const std::string tp = "/tmp/paco_test_align_threads_" + std::to_string(i + 1) + ".csv";
+    j[i] = run_json("scripted --align --episodes 1 --max-steps 60 --threads " +
+                        std::to_string(i + 1) + " --trace " + tp + " --assets " + assets,
+                    "/tmp/paco_test_align_threads.json");
+    trace[i] = slurp(tp);
+    std::remove(tp.c_str());
+  }
+  CHECK(j[0]["align"] == j[1]["align"]);
+  CHECK(trace[0].size() > 1000);
+  CHECK(trace[0] == trace[1]);
 }

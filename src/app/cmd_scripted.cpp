@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -73,40 +74,57 @@ struct AlignResult {
   double mean_dev = 0;  // mean over steps
 };
 
-// expert actions on our scene, replayed open loop on the genuine scene, same task vectors
-// trace (optional): one CSV row per step: task, episode, step, our hand, genuine hand, mocap
-AlignResult align_task(int task, const std::string& assets, int episodes, int max_steps,
-                       std::FILE* trace) {
-  std::vector<double> vecs = env::mt10_task_vectors(0);
+// one task's pair of scenes for the align check: ours and the genuine one
+struct AlignPair {
+  int task = 0;
+  std::unique_ptr<env::SawyerEnv> ours, genuine;
+};
+
+AlignPair make_align_pair(int task, const std::string& assets) {
   auto make = [&](const std::string& dir) {
     std::unique_ptr<env::Task> t = env::make_task(task);
     std::string path = env::scene_path(*t, dir);
     return std::make_unique<env::SawyerEnv>(std::move(t), env::load_model(path), path);
   };
-  auto ours = make("");
-  auto genuine = make(assets);
+  AlignPair p;
+  p.task = task;
+  p.ours = make("");
+  p.genuine = make(assets);
+  return p;
+}
+
+// expert actions on our scene, replayed open loop on the genuine scene, same task vectors
+// trace (optional): one CSV row per step: task, episode, step, our hand, genuine hand, mocap
+AlignResult align_task(AlignPair& pair, const std::vector<double>& vecs, int episodes,
+                       int max_steps, std::string* trace) {
+  env::SawyerEnv& ours = *pair.ours;
+  env::SawyerEnv& genuine = *pair.genuine;
   AlignResult r;
   double sum = 0;
   long count = 0;
+  char row[256];
   for (int ep = 0; ep < episodes; ++ep) {
-    const double* v = &vecs[((size_t)task * env::kGoalsPerTask + ep % env::kGoalsPerTask) * 6];
+    const double* v =
+        &vecs[((size_t)pair.task * env::kGoalsPerTask + ep % env::kGoalsPerTask) * 6];
     double oa[39], og[39], a[4];
     env::StepInfo ia, ig;
-    ours->reset(v, oa);
-    genuine->reset(v, og);
+    ours.reset(v, oa);
+    genuine.reset(v, og);
     for (int s = 0; s < max_steps; ++s) {
-      ours->task().expert(oa, a);
-      ours->step(a, oa, &ia);
-      genuine->step(a, og, &ig);
+      ours.task().expert(oa, a);
+      ours.step(a, oa, &ia);
+      genuine.step(a, og, &ig);
       double dx = oa[0] - og[0], dy = oa[1] - og[1], dz = oa[2] - og[2];
       double dev = std::sqrt(dx * dx + dy * dy + dz * dz);
       r.max_dev = std::max(r.max_dev, dev);
       sum += dev;
       if (trace) {
-        const double* mp = ours->sim().d->mocap_pos + 3 * ours->sim().ids.mocap;
-        std::fprintf(trace, "%s,%d,%d,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f\n",
-                     env::kMT10Names[task], ep, s, oa[0], oa[1], oa[2], og[0], og[1], og[2], mp[0],
-                     mp[1], mp[2]);
+        const double* mp = ours.sim().d->mocap_pos + 3 * ours.sim().ids.mocap;
+        int n = std::snprintf(row, sizeof(row),
+                              "%s,%d,%d,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f\n",
+                              env::kMT10Names[pair.task], ep, s, oa[0], oa[1], oa[2], og[0], og[1],
+                              og[2], mp[0], mp[1], mp[2]);
+        trace->append(row, (size_t)std::max(0, std::min(n, (int)sizeof(row) - 1)));
       }
       ++count;
     }
@@ -147,6 +165,9 @@ int cmd_scripted(int argc, char** argv) {
   if (a.count("trace") && !a.count("align"))
     util::fail("scripted: --trace writes the steps of --align; add --align --assets DIR");
   int episodes = a["episodes"].as<int>();
+  const int threads = a["threads"].as<int>();
+  if (threads < 1 || threads > 1024)
+    util::fail("scripted: --threads must be in 1..1024 (got %d)", threads);
   int max_steps = a["max-steps"].as<int>();
   std::string assets = a["assets"].as<std::string>();
   if (episodes < 1) util::fail("scripted: --episodes must be >= 1 (got %d)", episodes);
@@ -174,20 +195,34 @@ int cmd_scripted(int argc, char** argv) {
     }
     std::printf("align: our expert's actions replayed on %s, %d episodes x %d steps\n",
                 assets.c_str(), episodes, max_steps);
-    for (int t : tasks) {
-      AlignResult r = align_task(t, assets, episodes, max_steps, trace);
-      std::printf("  %-22s max hand deviation %.4f m  mean %.4f m\n", env::kMT10Names[t],
-                  r.max_dev, r.mean_dev);
-      out["align"][env::kMT10Names[t]] = {{"max_hand_dev_m", r.max_dev},
-                                          {"mean_hand_dev_m", r.mean_dev}};
-      worst = std::max(worst, r.max_dev);
+    // both scenes of every task loaded first (a bad file fails here, on this thread), then the
+    // tasks simulated in parallel (--threads), each on its own pair: the same numbers on any
+    // thread count; results and trace rows in task order
+    const int n = (int)tasks.size();
+    std::vector<AlignPair> pairs;
+    for (int t : tasks) pairs.push_back(make_align_pair(t, assets));
+    const std::vector<double> vecs = env::mt10_task_vectors(0);
+    std::vector<AlignResult> res(n);
+    std::vector<std::string> rows(trace ? n : 0);
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+    for (int i = 0; i < n; ++i)
+      res[i] = align_task(pairs[i], vecs, episodes, max_steps, trace ? &rows[i] : nullptr);
+    for (int i = 0; i < n; ++i) {
+      const char* name = env::kMT10Names[tasks[i]];
+      std::printf("  %-22s max hand deviation %.4f m  mean %.4f m\n", name, res[i].max_dev,
+                  res[i].mean_dev);
+      out["align"][name] = {{"max_hand_dev_m", res[i].max_dev},
+                            {"mean_hand_dev_m", res[i].mean_dev}};
+      worst = std::max(worst, res[i].max_dev);
+      if (trace && std::fwrite(rows[i].data(), 1, rows[i].size(), trace) != rows[i].size())
+        util::fail("scripted: writing the --trace file failed");
     }
     if (trace && std::fclose(trace) != 0) util::fail("scripted: writing the --trace file failed");
     std::printf("  largest deviation %.4f m (target < 0.01)\n", worst);
     out["align_max_hand_dev_m"] = worst;
   } else {
     std::vector<ScriptedResult> res = run_experts(assets, a["seed"].as<uint64_t>(), episodes,
-                                                  max_steps, a["threads"].as<int>());
+                                                  max_steps, threads);
     std::printf("scripted experts, MT10-rand, %d episodes x %d steps, scenes: %s\n", episodes,
                 max_steps, assets.empty() ? "ours" : assets.c_str());
     for (size_t i = 0; i < tasks.size(); ++i) {
