@@ -1,11 +1,20 @@
-import subprocess, re, sys, json, numpy as np, time
+import subprocess, re, sys, os, json, numpy as np, time
 # fit.py EPISODES ITERATIONS [redundant]: the three-joint arm from a first guess, or (redundant) the
 # arm with the wrist-pitch link, started from the three-joint fit's best (best1.json)
 REDUNDANT = len(sys.argv) > 3 and sys.argv[3] == 'redundant'
+FREE = len(sys.argv) > 3 and sys.argv[3] == 'free'  # the calibrated free hand's own parameters
 names = ['sy','sz','L1','L2','d','m1','m2','damp','wdamp','hinertia','wf','hmass']
 x0 = dict(sy=0.0, sz=0.7, L1=0.49, L2=0.49, d=0.2, m1=4.0, m2=2.5, damp=10, wdamp=10, hinertia=0.005, wf=0.0, hmass=0.132)
 logp = {'m1','m2','damp','wdamp','hinertia','hmass'}
 scale = dict(sy=0.1, sz=0.1, L1=0.05, L2=0.05, d=0.05, wf=10.0)
+if FREE:
+    # the hand's mass stays: it sets the weld's force scale, matched to the genuine arm's
+    names = ['shy', 'shz', 'stop', 'stop_tc', 'dmp_r', 'dmp', 'hdamp', 'weight', 'rinertia']
+    x0 = dict(shy=0.0, shz=0.33, stop=0.83, stop_tc=0.02, dmp_r=0.71, dmp=300.0, hdamp=40.0,
+              hmass=0.132, weight=32.6, rinertia=0.005)
+    logp = {'stop_tc', 'dmp', 'hdamp', 'hmass', 'rinertia'}
+    scale = dict(shy=0.05, shz=0.05, stop=0.02, dmp_r=0.03, weight=5.0)
+    if os.environ.get('FIT_X0'): x0 = json.load(open(os.environ['FIT_X0']))  # restart from a point
 if REDUNDANT:
     names += ['L3', 'm3', 'wlim']
     x0 = json.load(open('/tmp/probe/best1.json'))
@@ -18,10 +27,11 @@ def decode(v):
         P[n] = x0[n] * float(np.exp(v[i])) if n in logp else x0[n] + v[i] * scale[n]
     return P
 EP = int(sys.argv[1]) if len(sys.argv) > 1 else 5
-log = open('/tmp/probe/fit2_log.jsonl' if REDUNDANT else '/tmp/probe/fit_log.jsonl', 'a')
+log = open('/tmp/probe/fit%s_log.jsonl' % ('2' if REDUNDANT else '3' if FREE else ''), 'a')
+GEN = '/tmp/probe/genfree.py' if FREE else '/tmp/probe/genarm.py'
 def evaluate(P):
-    subprocess.run(['/usr/bin/python3', '/tmp/probe/genarm.py'] + ['%s=%r' % (k, v) for k, v in P.items()], check=True, capture_output=True)
-    r = subprocess.run(['/tmp/armexp/build/paco_mt10', 'scripted', '--align', '--episodes', str(EP), '--assets', '/work/shared/metaworld_v2_assets'], capture_output=True, text=True)
+    subprocess.run(['/usr/bin/python3', GEN] + ['%s=%r' % (k, v) for k, v in P.items()], check=True, capture_output=True)
+    r = subprocess.run(['/tmp/armexp/build/paco_mt10', 'scripted', '--align', '--episodes', str(EP), '--threads', '2', '--assets', '/work/shared/metaworld_v2_assets'], capture_output=True, text=True)
     mx, mn = [], []
     for line in r.stdout.splitlines():
         m = re.search(r'max hand deviation ([\d.]+) m\s+mean ([\d.]+) m', line)
@@ -32,7 +42,9 @@ def evaluate(P):
 best = [1e9]
 def obj(v):
     P = decode(v)
-    if P['L1'] < 0.2 or P['L2'] < 0.2 or P['d'] < (0.03 if REDUNDANT else 0.05): return 1e3
+    if FREE:
+        if P['dmp_r'] >= P['stop']: return 1e3
+    elif P['L1'] < 0.2 or P['L2'] < 0.2 or P['d'] < (0.03 if REDUNDANT else 0.05): return 1e3
     if REDUNDANT and P['L3'] < 0.02: return 1e3
     f, mx, mn = evaluate(P)
     log.write(json.dumps(dict(P=P, f=f, mx=mx, mn=mn, ep=EP)) + '\n'); log.flush()
