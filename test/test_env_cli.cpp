@@ -41,10 +41,18 @@ nlohmann::json run_json(const std::string& args, const std::string& path) {
   return j;
 }
 
+// the genuine Meta-World V2 scenes beside the checkout (reference data), or "" when absent
+std::string genuine_assets() {
+  const std::string dir = std::string(PACO_SOURCE_DIR) + "/../shared/metaworld_v2_assets";
+  std::ifstream probe(dir + "/sawyer_xyz/sawyer_reach_v2.xml");
+  return probe.good() ? dir : std::string();
+}
+
 }  // namespace
 
 TEST_CASE("scripted --episodes N --json FILE writes the per-task success JSON") {
-  nlohmann::json j = run_json("scripted --episodes 2 --max-steps 120", "/tmp/paco_test_scripted.json");
+  nlohmann::json j =
+      run_json("scripted --episodes 2 --max-steps 120", "/tmp/paco_test_scripted.json");
   CHECK(j["episodes"] == 2);
   CHECK(j["assets"] == "ours");
   for (int t : env::available_tasks()) {
@@ -87,7 +95,8 @@ TEST_CASE("scripted: bad flags and missing assets give one-line errors and exit 
   // --trace belongs to --align, and an unwritable trace path fails before any simulation
   CHECK(run("scripted --episodes 1 --trace /tmp/paco_test_trace_unused.csv", &out) == 2);
   CHECK(out.find("--trace") != std::string::npos);
-  CHECK(run("scripted --align --episodes 1 --assets /tmp --trace /nonexistent_dir/t.csv", &out) == 2);
+  const std::string bad_trace = "--trace /nonexistent_dir/t.csv";
+  CHECK(run("scripted --align --episodes 1 --assets /tmp " + bad_trace, &out) == 2);
   CHECK(out.find("/nonexistent_dir/t.csv") != std::string::npos);
   CHECK(run("scripted --episodes 1 --threads 0", &out) == 2);
   CHECK(out.find("--threads") != std::string::npos);
@@ -139,16 +148,16 @@ TEST_CASE("a --json path that cannot be written fails at once, before any measur
 }
 
 TEST_CASE("scripted --align: the calibrated hand follows the genuine arm on every task") {
-  std::string assets = std::string(PACO_SOURCE_DIR) + "/../shared/metaworld_v2_assets";
-  std::ifstream probe(assets + "/sawyer_xyz/sawyer_reach_v2.xml");
-  if (!probe.good()) {
-    MESSAGE("skipped: " << assets << " is absent");
+  const std::string assets = genuine_assets();
+  if (assets.empty()) {
+    MESSAGE("skipped: the genuine Meta-World V2 scenes are absent");
     return;
   }
   const std::string trace = "/tmp/paco_test_align_trace.csv";
   std::remove(trace.c_str());
-  nlohmann::json j = run_json("scripted --align --episodes 5 --trace " + trace + " --assets " + assets,
-                              "/tmp/paco_test_align.json");
+  nlohmann::json j =
+      run_json("scripted --align --episodes 5 --trace " + trace + " --assets " + assets,
+               "/tmp/paco_test_align.json");
   // the trace: a header and one row per task, episode and step, whose hands give the JSON's
   // worst deviation per task
   std::map<std::string, double> trace_max;
@@ -191,10 +200,9 @@ TEST_CASE("scripted --align: the calibrated hand follows the genuine arm on ever
 }
 
 TEST_CASE("scripted --align: the same deviations and trace on 1 and 2 threads") {
-  std::string assets = std::string(PACO_SOURCE_DIR) + "/../shared/metaworld_v2_assets";
-  std::ifstream probe(assets + "/sawyer_xyz/sawyer_reach_v2.xml");
-  if (!probe.good()) {
-    MESSAGE("skipped: " << assets << " is absent");
+  const std::string assets = genuine_assets();
+  if (assets.empty()) {
+    MESSAGE("skipped: the genuine Meta-World V2 scenes are absent");
     return;
   }
   auto slurp = [](const std::string& path) {
