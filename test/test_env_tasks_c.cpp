@@ -192,11 +192,15 @@ TEST_CASE("button-press-topdown: reset layout, observation and the V2 reward") {
   double obs[39];
   env->reset(v.data(), obs);
 
-  // target = hole site = B + (0, 0, 0.10) (0.215, read after forward); point ~ B + (0,0,0.193)
+  // target = hole site = B + R (0, -0.10, 0) with R the box's -1.57 rad turn about x (spec 2.7:
+  // not exactly -pi/2, so the hole sits 0.08 mm toward -y; 0.215 up, read after forward);
+  // point ~ B + (0,0,0.193)
+  const double turn = -1.57;
   const double* g = env->task().target();
   CHECK(g[0] == doctest::Approx(v[0]).epsilon(1e-9));
-  CHECK(g[1] == doctest::Approx(v[1]).epsilon(1e-9));
-  CHECK(g[2] == doctest::Approx(v[2] + 0.10).epsilon(1e-12));
+  CHECK(g[1] == doctest::Approx(v[1] - 0.10 * std::cos(turn)).epsilon(1e-12));
+  CHECK(std::fabs(g[1] - v[1]) > 7e-5);
+  CHECK(g[2] == doctest::Approx(v[2] - 0.10 * std::sin(turn)).epsilon(1e-12));
   CHECK(std::fabs(g[2] - 0.215) < 1e-6);
   CHECK(obs[4] == doctest::Approx(v[0]).epsilon(1e-6));
   CHECK(obs[5] == doctest::Approx(v[1]).epsilon(1e-6));
@@ -214,7 +218,9 @@ TEST_CASE("button-press-topdown: reset layout, observation and the V2 reward") {
   for (int k = 0; k < 3; ++k) CHECK(obs[36 + k] == g[k]);
   EpisodeState ep = env->task().episode_state();
   REQUIRE(ep.n == 4);
-  CHECK(ep.data[3] == doctest::Approx(0.0935).epsilon(1e-9));
+  // |hole.z - buttonStart.z|: the sites 0.0935 apart along the box's turned local y
+  const double init_to_target = -0.0935 * std::sin(turn);
+  CHECK(ep.data[3] == doctest::Approx(init_to_target).epsilon(1e-12));
 
   // hand-placed states: far above, on the point (pressing), and with the button pressed in
   int btn = s.joint("btnbox_joint");
@@ -237,7 +243,7 @@ TEST_CASE("button-press-topdown: reset layout, observation and the V2 reward") {
     double tcp_to_obj = ref_dist(p, tcp);
     double obj_to_target = std::fabs(g[2] - p[2]);
     double near = ref_tol(tcp_to_obj, 0, 0.01, ref_dist(p, s.init_tcp), false);
-    double pressed = ref_tol(obj_to_target, 0, 0.005, 0.0935, false);
+    double pressed = ref_tol(obj_to_target, 0, 0.005, init_to_target, false);
     double r = 5 * ref_ham(1 - obs[3], near) + (tcp_to_obj <= 0.03 ? 5 * pressed : 0);
     CAPTURE(st.q);
     CHECK(info.reward == doctest::Approx(r).epsilon(1e-9));
