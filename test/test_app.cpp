@@ -404,3 +404,10 @@ TEST_CASE("eval: success rates are counts over episodes, the mean over all episo
   CHECK(r.ret[1] == doctest::Approx(2.0));
   CHECK(r.return_mean == doctest::Approx(2.0));
 }
+
+TEST_CASE("median: odd and even counts, unsorted input, none") {
+  CHECK(app::median({0.03, 0.01, 0.02}) == 0.02);
+  CHECK(app::median({0.04, 0.01, 0.03, 0.02}) == doctest::Approx(0.025).epsilon(1e-15));
+  CHECK(app::median({5.0}) == 5.0);
+  CHECK(app::median({}) == 0.0);
+}

@@ -13,6 +13,7 @@
 
 #include "app/checkpoint.h"
 #include "app/commands.h"
+#include "app/eval.h"
 #include "env/registry.h"
 #include "env/task_vectors.h"
 #include "env/vec_env.h"
@@ -220,12 +221,7 @@ int cmd_scripted(int argc, char** argv) {
       const std::vector<double>& em = res[i].episode_max;
       const long within =
           std::count_if(em.begin(), em.end(), [](double m) { return m < kAlignGoalM; });
-      std::vector<double> sorted = em;
-      std::sort(sorted.begin(), sorted.end());
-      const double median = sorted.empty() ? 0
-                            : sorted.size() % 2
-                                ? sorted[sorted.size() / 2]
-                                : 0.5 * (sorted[sorted.size() / 2 - 1] + sorted[sorted.size() / 2]);
+      const double median = app::median(em);
       std::printf(
           "  %-22s max hand deviation %.4f m  mean %.4f m  episodes within 1 cm %ld/%d"
           "  median episode's max %.4f m\n",
@@ -241,8 +237,8 @@ int cmd_scripted(int argc, char** argv) {
         util::fail("scripted: writing the --trace file failed");
     }
     if (trace && std::fclose(trace) != 0) util::fail("scripted: writing the --trace file failed");
-    std::printf("  largest deviation %.4f m (target < 0.01); episodes within 1 cm %ld/%d\n",
-                worst, all_within, n * episodes);
+    std::printf("  largest deviation %.4f m (target < %.2f); episodes within 1 cm %ld/%d\n",
+                worst, kAlignGoalM, all_within, n * episodes);
     out["align_max_hand_dev_m"] = worst;
     out["align_episodes_within_1cm"] = all_within;
   } else {

@@ -11,6 +11,13 @@
 
 namespace app {
 
+double median(std::vector<double> values) {
+  if (values.empty()) return 0;
+  const size_t n = values.size();
+  std::sort(values.begin(), values.end());
+  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
 EvalResult eval_aggregate(int T, int copies, const uint8_t* any_success, const double* ret) {
   EvalResult r;
   r.episodes_per_task = copies;

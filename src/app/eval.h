@@ -32,6 +32,9 @@ EvalResult evaluate(Backend& backend, Learner& learner, const TrainConfig& c, ui
 // ret (T, copies) returns; success rates are counts over episodes (10 of 10 is exactly 1)
 EvalResult eval_aggregate(int T, int copies, const uint8_t* any_success, const double* ret);
 
+// the median of values (the mean of the middle two for an even count; 0 for none)
+double median(std::vector<double> values);
+
 // {"env_steps":..., "success_mean":..., "tasks": {"reach": {"success":..., "return":...}, ...}}
 // the learned w of a learner as JSON: {"K", "w": {task: [K values]}, "cosine": {task: {task: c}}}
 // (cosine similarity of the task vectors); null when the method has no w
