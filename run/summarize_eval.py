@@ -2,6 +2,7 @@
 """Turn runs' eval.csv files into per-task and mean success tables and an SVG plot.
 
 Usage: /usr/bin/python3 run/summarize_eval.py runs/*/eval.csv [--out DIR] [--until ENV_STEPS]
+                                             [--label FILE=PRESET,SEED ...]
 Runs are grouped by preset (the name in the run's config.json; genuine-scene and bf16 runs apart); seeds of a preset are averaged
 (mean and standard deviation over seeds) at each evaluation step they share. Writes DIR/summary.md,
 DIR/summary.json, DIR/success.svg (mean success) and DIR/success_tasks.svg (a panel per task);
@@ -9,6 +10,12 @@ for each run whose eval.jsonl carries the learned task
 vectors (PaCo), also DIR/w_<run>.svg: the cosine similarity of the tasks' w at the last evaluation,
 with the w table in summary.md; from the train.csv beside each eval.csv, a table of loss maskout
 and w-reset events, env faults and the largest per-task loss J. Standard library only.
+
+A run's files are found beside its eval CSV under the same suffix: eval_s3.csv reads
+config_s3.json, train_s3.csv, events_s3.jsonl and eval_s3.jsonl (the names of results committed
+from several runs into one folder); eval.csv reads config.json and so on. An eval CSV committed
+without its config is grouped by --label FILE=PRESET,SEED (e.g. paco/paper,1), which also
+overrides a config's preset and seed.
 """
 import argparse
 import csv
@@ -26,10 +33,22 @@ def within(env_steps):
     return UNTIL is None or int(float(env_steps)) <= UNTIL
 
 
+# --label: eval CSV path (as given) -> (preset, seed)
+LABELS = {}
+
+
+def sibling(eval_path, base, ext):
+    """the file of the same run beside an eval CSV: eval<sfx>.csv -> <base><sfx><ext>"""
+    name = os.path.basename(eval_path)
+    stem = name[:-len(".csv")] if name.endswith(".csv") else name
+    sfx = stem[len("eval"):] if stem.startswith("eval") else ""
+    return os.path.join(os.path.dirname(eval_path), base + sfx + ext)
+
+
 def load_run(path):
     with open(path, newline="") as f:
         rows = [r for r in csv.DictReader(f) if within(r["env_steps"])]
-    cfg_path = os.path.join(os.path.dirname(path), "config.json")
+    cfg_path = sibling(path, "config", ".json")
     preset, seed, cfg = "?", "?", {}
     if os.path.exists(cfg_path):
         with open(cfg_path) as f:
@@ -42,6 +61,8 @@ def load_run(path):
         if cfg.get("sac.precision", "fp32") != "fp32":
             preset += "/" + cfg["sac.precision"]
         seed = cfg.get("seed", "?")
+    if path in LABELS:
+        preset, seed = LABELS[path]
     tasks = [k[len("success_"):] for k in (rows[0].keys() if rows else [])
              if k.startswith("success_") and k != "success_mean"]
     return {"path": path, "preset": preset, "seed": seed, "rows": rows, "tasks": tasks,
@@ -56,7 +77,7 @@ def run_name(path):
 def train_stability(eval_path):
     """Maskout/reset totals, env faults and the largest per-task loss J (a log window's mean) from
     the train.csv beside an eval.csv; None when there is no train.csv with rows."""
-    path = os.path.join(os.path.dirname(eval_path), "train.csv")
+    path = sibling(eval_path, "train", ".csv")
     if not os.path.exists(path):
         return None
     with open(path, newline="") as f:
@@ -75,7 +96,7 @@ def train_stability(eval_path):
     get = lambda k: int(float(last[k])) if last.get(k) not in ("", None) else 0
     # the events.jsonl beside it (runs from before that log have none): J > eps per task
     events = None
-    ev_path = os.path.join(os.path.dirname(eval_path), "events.jsonl")
+    ev_path = sibling(eval_path, "events", ".jsonl")
     if os.path.exists(ev_path):
         events = {}
         with open(ev_path) as f:
@@ -196,7 +217,7 @@ def svg_tasks(groups, tasks, path):
 
 def last_task_vectors(csv_path):
     """the task_vectors of the last eval.jsonl record that has them, with its env step, or None"""
-    path = os.path.join(os.path.dirname(csv_path), "eval.jsonl")
+    path = sibling(csv_path, "eval", ".jsonl")
     found = None
     if os.path.exists(path):
         with open(path) as f:
@@ -245,9 +266,20 @@ def main():
     ap.add_argument("--until", type=int, default=None,
                     help="ignore everything logged after this many env steps (compare runs of "
                          "different lengths at a common step)")
+    ap.add_argument("--label", action="append", default=[], metavar="FILE=PRESET,SEED",
+                    help="group an eval CSV (as given) under PRESET with SEED, for results "
+                         "committed without their config.json; repeatable")
     a = ap.parse_args()
     global UNTIL
     UNTIL = a.until
+    for lab in a.label:
+        file, eq, val = lab.partition("=")
+        preset, comma, seed = val.rpartition(",")
+        if not eq or not comma or not file or not preset or not seed:
+            sys.exit("summarize_eval: --label %s: expected FILE=PRESET,SEED" % lab)
+        if file not in a.csv:
+            sys.exit("summarize_eval: --label %s: %s is not among the eval CSVs given" % (lab, file))
+        LABELS[file] = (preset, int(seed) if seed.isdigit() else seed)
     runs = [load_run(p) for p in a.csv if os.path.exists(p)]
     runs = [r for r in runs if r["rows"]]
     if not runs:

@@ -55,6 +55,36 @@ for task in ("reach", "push", "pick-place", "door-open", "drawer-open", "drawer-
 print("summarize_eval.py: ok")
 EOF
 
+# results committed from several runs into one folder: eval_s7.csv reads config_s7.json (not the
+# folder's config.json), and an eval CSV without a config is grouped by --label
+mkdir -p "$tmp/committed"
+cp "$tmp/paco-s1/eval.csv" "$tmp/committed/eval_s7.csv"
+cp "$tmp/paco-s1/config.json" "$tmp/committed/config_s7.json"
+cp "$tmp/mt-sac-s1/config.json" "$tmp/committed/config.json"
+cp "$tmp/mt-sac-s2/eval.csv" "$tmp/committed/eval_nocfg.csv"
+"$py" "$root/run/summarize_eval.py" "$tmp/committed/eval_s7.csv" "$tmp/committed/eval_nocfg.csv" \
+  --label "$tmp/committed/eval_nocfg.csv=mt-sac/labelled,2" --out "$tmp/sum2" > /dev/null
+"$py" - "$tmp" <<'EOF2'
+import csv, json, sys
+tmp = sys.argv[1]
+s = json.load(open(f"{tmp}/sum2/summary.json"))
+assert set(s["presets"]) == {"paco/tiny", "mt-sac/labelled"}, s["presets"].keys()
+for preset, f in (("paco/tiny", "eval_s7.csv"), ("mt-sac/labelled", "eval_nocfg.csv")):
+    want = float(list(csv.DictReader(open(f"{tmp}/committed/{f}")))[-1]["success_mean"])
+    p = s["presets"][preset]
+    assert p["seeds"] == 1 and abs(p["success_mean"] - want) < 1e-12, (preset, p, want)
+print("summarize_eval.py --label and suffixed configs: ok")
+EOF2
+# a --label that names no given file, or has no seed: one line, non-zero exit
+for bad in "$tmp/other.csv=paco/x,1" "$tmp/committed/eval_nocfg.csv=paco-no-seed"; do
+  if "$py" "$root/run/summarize_eval.py" "$tmp/committed/eval_nocfg.csv" --label "$bad" \
+      --out "$tmp/sum3" > "$tmp/bad.log" 2>&1; then
+    echo "summarize_eval.py accepted --label $bad"
+    exit 1
+  fi
+  grep -q "^summarize_eval: --label" "$tmp/bad.log"
+done
+
 # eval_table.py: one row per file with the file's own mean success
 "$bin" eval --run "$tmp/paco-s1" --episodes 2 > /dev/null
 "$py" "$root/run/eval_table.py" "run1=$tmp/paco-s1/eval_final.json" --out "$tmp/table.md" \
