@@ -27,8 +27,8 @@
       <geom class="buttonbox_solid" pos="0.073 0.012 0" size="0.047 0.102 0.024"/>
       <geom class="buttonbox_solid" pos="-0.073 0.012 0" size="0.047 0.102 0.024"/>
       <!-- points the task code reads: the unpressed cap and the hole (the target) -->
-      <site name="buttonStart" pos="0 -0.1935 0" size="0.005" rgba="0 0.8 0 1"/>
-      <site name="hole" pos="0 -0.1 0" size="0.005" rgba="0 0.8 0 1"/>
+      <site name="buttonStart" pos="0 -0.1935 0" size="0.006" rgba="0.2 0.75 0.3 0.8" group="3"/>
+      <site name="hole" pos="0 -0.1 0" size="0.006" rgba="0.2 0.75 0.3 0.8" group="3"/>
 
       <!-- the button: its frame is the box's (turned -1.57 about x like Meta-World's), so its
            body quaternion (observed) is the same; in this frame local -y is world up -->
