@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "env/registry.h"
+#include "genuine_assets.h"
 
 namespace {
 
@@ -42,12 +43,7 @@ nlohmann::json run_json(const std::string& args, const std::string& path) {
   return j;
 }
 
-// the genuine Meta-World V2 scenes beside the checkout (reference data), or "" when absent
-std::string genuine_assets() {
-  const std::string dir = std::string(PACO_SOURCE_DIR) + "/../shared/metaworld_v2_assets";
-  std::ifstream probe(dir + "/sawyer_xyz/sawyer_reach_v2.xml");
-  return probe.good() ? dir : std::string();
-}
+using test_util::genuine_assets;
 
 }  // namespace
 

@@ -5,6 +5,7 @@
 // Meta-World is written into the project. Skipped when the genuine scenes are absent.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -16,17 +17,12 @@
 #include "env/registry.h"
 #include "env/sawyer.h"
 #include "env/task_vectors.h"
+#include "genuine_assets.h"
 #include "scratch.h"
 
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string genuine_assets() {
-  const std::string dir = std::string(PACO_SOURCE_DIR) + "/../shared/metaworld_v2_assets";
-  std::ifstream probe(dir + "/objects/assets/xyz_base.xml");
-  return probe.good() ? dir : std::string();
-}
 
 std::string read_file(const std::string& path) {
   std::ifstream f(path);
@@ -77,7 +73,7 @@ std::unique_ptr<env::SawyerEnv> make_env(int task, const std::string& path) {
 }  // namespace
 
 TEST_CASE("our scenes with the genuine arm keep the hand within 5 mm of the genuine scenes'") {
-  const std::string assets = genuine_assets();
+  const std::string assets = test_util::genuine_assets("objects/assets/xyz_base.xml");
   if (assets.empty()) {
     MESSAGE("skipped: the genuine Meta-World V2 scenes are absent");
     return;
