@@ -13,6 +13,11 @@ endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=native -DNDEBUG")
 set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g -march=native")
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# ccache, where installed, makes rebuilds of other checkouts of the project cheap
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
 
 #---- dependencies (all Debian packages, see third_party_notes/) ----
 find_package(OpenMP REQUIRED COMPONENTS CXX)

@@ -10,33 +10,105 @@ const char* const kMT10Names[kMT10Count] = {
 
 using Factory = std::unique_ptr<Task> (*)();
 
-// the tasks whose code exists, by MT10 index; add a line when a task lands
-static Factory factory_of(int index) {
-  switch (index) {
-    case 0: return make_reach_task;
-    case 1: return make_push_task;
-    case 2: return make_pick_place_task;
-    case 3: return make_door_open_task;
-    case 4: return make_drawer_open_task;
-    case 5: return make_drawer_close_task;
-    case 6: return make_button_press_topdown_task;
-    case 7: return make_peg_insert_side_task;
-    case 8: return make_window_open_task;
-    case 9: return make_window_close_task;
-    default: return nullptr;
-  }
+// the factories of the forty tasks beyond MT10, one block per part of the MT50 spec
+// (part 1)
+// (part 2)
+// (part 3)
+// (part 4)
+
+// every Meta-World V2 task in MT50 order with its factory (nullptr: not implemented yet)
+struct TaskRow {
+  const char* name;
+  Factory make;
+};
+static const TaskRow kMT50Table[kMT50Count] = {
+    {"assembly", nullptr},                   // 0  part 1
+    {"basketball", nullptr},                 // 1  part 1
+    {"bin-picking", nullptr},                // 2  part 1
+    {"box-close", nullptr},                  // 3  part 1
+    {"button-press-topdown", make_button_press_topdown_task},  // 4  MT10
+    {"button-press-topdown-wall", nullptr},  // 5  part 1
+    {"button-press", nullptr},               // 6  part 1
+    {"button-press-wall", nullptr},          // 7  part 1
+    {"coffee-button", nullptr},              // 8  part 1
+    {"coffee-pull", nullptr},                // 9  part 1
+    {"coffee-push", nullptr},                // 10 part 1
+
+    {"dial-turn", nullptr},                  // 11 part 2
+    {"disassemble", nullptr},                // 12 part 2
+    {"door-close", nullptr},                 // 13 part 2
+    {"door-lock", nullptr},                  // 14 part 2
+    {"door-open", make_door_open_task},      // 15 MT10
+    {"door-unlock", nullptr},                // 16 part 2
+    {"hand-insert", nullptr},                // 17 part 2
+    {"drawer-close", make_drawer_close_task},  // 18 MT10
+    {"drawer-open", make_drawer_open_task},  // 19 MT10
+    {"faucet-open", nullptr},                // 20 part 2
+    {"faucet-close", nullptr},               // 21 part 2
+    {"hammer", nullptr},                     // 22 part 2
+    {"handle-press-side", nullptr},          // 23 part 2
+
+    {"handle-press", nullptr},               // 24 part 3
+    {"handle-pull-side", nullptr},           // 25 part 3
+    {"handle-pull", nullptr},                // 26 part 3
+    {"lever-pull", nullptr},                 // 27 part 3
+    {"peg-insert-side", make_peg_insert_side_task},  // 28 MT10
+    {"pick-place-wall", nullptr},            // 29 part 3
+    {"pick-out-of-hole", nullptr},           // 30 part 3
+    {"reach", make_reach_task},              // 31 MT10
+    {"push-back", nullptr},                  // 32 part 3
+    {"push", make_push_task},                // 33 MT10
+    {"pick-place", make_pick_place_task},    // 34 MT10
+    {"plate-slide", nullptr},                // 35 part 3
+    {"plate-slide-side", nullptr},           // 36 part 3
+    {"plate-slide-back", nullptr},           // 37 part 3
+
+    {"plate-slide-back-side", nullptr},      // 38 part 4
+    {"peg-unplug-side", nullptr},            // 39 part 4
+    {"soccer", nullptr},                     // 40 part 4
+    {"stick-push", nullptr},                 // 41 part 4
+    {"stick-pull", nullptr},                 // 42 part 4
+    {"push-wall", nullptr},                  // 43 part 4
+    {"reach-wall", nullptr},                 // 44 part 4
+    {"shelf-place", nullptr},                // 45 part 4
+    {"sweep-into", nullptr},                 // 46 part 4
+    {"sweep", nullptr},                      // 47 part 4
+    {"window-open", make_window_open_task},  // 48 MT10
+    {"window-close", make_window_close_task},  // 49 MT10
+};
+
+// a name without Meta-World's "-v2" suffix
+static std::string strip_v2(const std::string& name) {
+  std::string n = name;
+  if (n.size() > 3 && n.compare(n.size() - 3, 3, "-v2") == 0) n.resize(n.size() - 3);
+  return n;
+}
+
+const char* mt50_name(int index) {
+  PACO_CHECK(index >= 0 && index < kMT50Count, "MT50 index out of range");
+  return kMT50Table[index].name;
+}
+
+int mt50_index(const std::string& name) {
+  const std::string n = strip_v2(name);
+  for (int i = 0; i < kMT50Count; ++i)
+    if (n == kMT50Table[i].name) return i;
+  return -1;
+}
+
+bool mt50_task_available(int index) {
+  return index >= 0 && index < kMT50Count && kMT50Table[index].make != nullptr;
 }
 
 int mt10_index(const std::string& name) {
-  std::string n = name;
-  if (n.size() > 3 && n.compare(n.size() - 3, 3, "-v2") == 0) n.resize(n.size() - 3);
+  const std::string n = strip_v2(name);
   for (int i = 0; i < kMT10Count; ++i)
     if (n == kMT10Names[i]) return i;
   return -1;
 }
 
 bool task_available(int index) {
-  return index >= 0 && index < kMT10Count && factory_of(index) != nullptr;
+  return index >= 0 && index < kMT10Count && mt50_task_available(mt50_index(kMT10Names[index]));
 }
 
 std::vector<int> available_tasks() {
@@ -48,15 +120,17 @@ std::vector<int> available_tasks() {
 
 std::unique_ptr<Task> make_task(int index) {
   if (index < 0 || index >= kMT10Count) util::fail("task index %d is not an MT10 task", index);
-  Factory f = factory_of(index);
-  if (!f) util::fail("task '%s' is not implemented in this build", kMT10Names[index]);
-  return f();
+  return make_task(std::string(kMT10Names[index]));
 }
 
 std::unique_ptr<Task> make_task(const std::string& name) {
-  int i = mt10_index(name);
-  if (i < 0) util::fail("unknown task '%s' (expected an MT10 name such as reach, push)", name.c_str());
-  return make_task(i);
+  const int i = mt50_index(name);
+  if (i < 0)
+    util::fail("unknown task '%s' (expected a Meta-World V2 name such as reach, push)",
+               name.c_str());
+  if (!kMT50Table[i].make)
+    util::fail("task '%s' is not implemented in this build", kMT50Table[i].name);
+  return kMT50Table[i].make();
 }
 
 }  // namespace env

@@ -1,5 +1,6 @@
-// The MT10 task table (MT10 order) with name -> index lookup and a factory per task.
-// Adding a task: implement its factory in task_<name>.cpp and add its line in registry.cpp.
+// The task tables: all fifty Meta-World V2 tasks in MT50 order (with a factory for each task
+// whose code exists) and the MT10 subset in MT10 order, with name -> index lookups.
+// Adding a task: implement its factory in task_<name>.cpp and fill its row in registry.cpp.
 #pragma once
 #include <memory>
 #include <string>
@@ -25,13 +26,22 @@ std::unique_ptr<Task> make_peg_insert_side_task();
 std::unique_ptr<Task> make_window_open_task();
 std::unique_ptr<Task> make_window_close_task();
 
+// every Meta-World V2 task in MT50 order (names without "-v2")
+constexpr int kMT50Count = 50;
+const char* mt50_name(int mt50_index);
+// MT50 index of a task name (0..49, "-v2" optional), -1 if it is not a Meta-World V2 name
+int mt50_index(const std::string& name);
+// whether the task's code is linked in (its row has a factory)
+bool mt50_task_available(int mt50_index);
+
 // MT10 index of a task name (0..9), -1 if it is not an MT10 name
 int mt10_index(const std::string& name);
 // whether the task's code is linked in (its line is in the table)
 bool task_available(int mt10_index);
 // the available tasks' MT10 indices, in MT10 order
 std::vector<int> available_tasks();
-// a new task object; an unknown or unavailable name throws util::Error
+// a new task object by Meta-World name (any MT50 task) or MT10 index; an unknown or
+// unimplemented task throws util::Error
 std::unique_ptr<Task> make_task(const std::string& name);
 std::unique_ptr<Task> make_task(int mt10_index);
 
