@@ -50,7 +50,8 @@ function(paco_module name)
   target_include_directories(paco_${name} PUBLIC ${CMAKE_SOURCE_DIR}/src)
 endfunction()
 
-foreach(m util env nn sac paco app)
+# the folders, lowest layer first: util <- config, env, nn <- sac <- paco <- run <- train <- bench <- cli
+foreach(m util config env nn sac paco run train bench cli)
   paco_module(${m})
 endforeach()
 
@@ -64,15 +65,22 @@ target_link_libraries(paco_util PUBLIC ${MUJOCO_LIBRARY} ${OPENBLAS_LIBRARY} Ope
                       Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_link_libraries(paco_env PUBLIC paco_util)
 target_link_libraries(paco_nn PUBLIC paco_util)
+target_link_libraries(paco_config PUBLIC paco_util PRIVATE paco_nn)
 target_link_libraries(paco_sac PUBLIC paco_nn)
 target_link_libraries(paco_paco PUBLIC paco_sac)
-target_link_libraries(paco_app PUBLIC paco_env paco_paco)
-add_dependencies(paco_app paco_git_commit)
-target_include_directories(paco_app PUBLIC ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(paco_run PUBLIC paco_util)
+target_link_libraries(paco_train PUBLIC paco_config paco_run paco_env paco_paco)
+target_link_libraries(paco_bench PUBLIC paco_train)
+target_link_libraries(paco_cli PUBLIC paco_bench paco_train)
+# the commit goes into config.json and the benchmarks' JSON
+foreach(m config bench)
+  add_dependencies(paco_${m} paco_git_commit)
+  target_include_directories(paco_${m} PRIVATE ${CMAKE_BINARY_DIR}/generated)
+endforeach()
 
 #---- the program: ./paco_mt10 at the repo root ----
-add_executable(paco_mt10 src/app/main.cpp)
-target_link_libraries(paco_mt10 PRIVATE paco_app)
+add_executable(paco_mt10 src/cli/main.cpp)
+target_link_libraries(paco_mt10 PRIVATE paco_cli)
 set_target_properties(paco_mt10 PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 #---- tests: one doctest binary per test/test_<module>.cpp, run through ctest ----
@@ -85,7 +93,16 @@ foreach(t ${test_srcs})
   get_filename_component(tname ${t} NAME_WE)
   add_executable(${tname} ${t} $<TARGET_OBJECTS:paco_doctest_main>)
   target_include_directories(${tname} PRIVATE ${DOCTEST_INCLUDE_DIR} ${CMAKE_SOURCE_DIR}/test)
-  target_link_libraries(${tname} PRIVATE paco_app)
+  # each suite links the folder it checks (test_<folder>[_subject].cpp); suites that run the
+  # program or span the application layers link the cli library
+  string(REGEX REPLACE "^test_([a-z]+).*$" "\\1" folder ${tname})
+  if(TARGET paco_${folder} AND NOT folder STREQUAL "nn")
+    target_link_libraries(${tname} PRIVATE paco_${folder})
+  elseif(folder STREQUAL "nn")
+    target_link_libraries(${tname} PRIVATE paco_nn paco_bench)
+  else()
+    target_link_libraries(${tname} PRIVATE paco_cli)
+  endif()
   target_compile_definitions(${tname} PRIVATE PACO_MAIN_BINARY="${CMAKE_BINARY_DIR}/paco_mt10")
   add_dependencies(${tname} paco_mt10)
   add_test(NAME ${tname} COMMAND ${tname} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})

@@ -8,7 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "app/logger.h"
+#include "run/logger.h"
+#include "util/fs.h"
 
 namespace test_util {
 
@@ -24,7 +25,7 @@ inline std::string scratch_dir(const std::string& prefix, const std::string& nam
   static ScratchDirs all;
   const std::string d = "/tmp/" + prefix + "_" + std::to_string(getpid()) + "_" + name;
   REQUIRE(std::system(("rm -rf '" + d + "'").c_str()) == 0);
-  app::make_dirs(d);
+  util::make_dirs(d);
   all.dirs.push_back(d);
   return d;
 }

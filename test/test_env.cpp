@@ -17,16 +17,12 @@
 #include "seed0_vectors.h"
 #include "util/error.h"
 #include "util/rng.h"
+#include "util/fs.h"
 
 namespace {
 
 const std::string kShared = std::string(PACO_SOURCE_DIR) + "/../shared";
 const std::string kAssets = kShared + "/metaworld_v2_assets";
-
-bool file_exists(const std::string& p) {
-  std::ifstream f(p);
-  return f.good();
-}
 
 // one instance of a task on our scene
 std::unique_ptr<env::SawyerEnv> make_env(const std::string& name, const std::string& assets = "") {
@@ -131,7 +127,7 @@ TEST_CASE("numpy legacy generator: first seed-0 double") {
 
 TEST_CASE("MT10(seed=0) vectors equal the spec's CSV") {
   std::string path = kShared + "/spec/mt10_seed0_task_vectors.csv";
-  if (!file_exists(path)) {
+  if (!util::file_exists(path)) {
     MESSAGE("skipped: " << path << " is absent");
     return;
   }
@@ -587,7 +583,7 @@ TEST_CASE("scripted experts succeed on our scenes (>= 0.8 over 10 episodes per t
 //---- genuine scenes ----
 
 TEST_CASE("genuine Meta-World V2 scenes load and run with the same task code") {
-  if (!file_exists(kAssets + "/sawyer_xyz/sawyer_reach_v2.xml")) {
+  if (!util::file_exists(kAssets + "/sawyer_xyz/sawyer_reach_v2.xml")) {
     MESSAGE("skipped: " << kAssets << " is absent");
     return;
   }

@@ -15,6 +15,7 @@
 
 #include "env/registry.h"
 #include "genuine_assets.h"
+#include "util/stats.h"
 
 namespace {
 

@@ -13,7 +13,7 @@
 #include "alloc_counter.h"
 #include "bf16_gemm_cases.h"
 #include "nn/adam.h"
-#include "nn/bench.h"
+#include "bench/nn_kernels.h"
 #include "nn/bf16_gemm.h"
 #include "nn/comp_linear.h"
 #include "nn/gemm.h"

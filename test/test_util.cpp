@@ -1,4 +1,4 @@
-// Tests of src/util: random streams and the MuJoCo handlers.
+// Tests of src/util: random streams, the MuJoCo handlers, CRC-32C, median.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -7,9 +7,11 @@
 #include <vector>
 
 #include "util/aligned.h"
+#include "util/crc32c.h"
 #include "util/error.h"
 #include "util/memory.h"
 #include "util/rng.h"
+#include "util/stats.h"
 
 TEST_CASE("rng streams: same seed and name give the same sequence, others differ") {
   util::Rng a = util::Rng::stream(7, "env", 3), b = util::Rng::stream(7, "env", 3);
@@ -98,4 +100,24 @@ TEST_CASE("memory budget: aligned buffers and charges count exactly, over budget
   CHECK(util::memory_charged() == base + 1000 * sizeof(float));
   util::set_memory_budget(0);  // the machine's again
   CHECK(util::memory_budget() > ((size_t)256 << 20));
+}
+
+TEST_CASE("crc32c: known vectors, fast path equals the reference") {
+  // the RFC 3720 check value of "123456789"
+  CHECK(util::crc32c("123456789", 9) == 0xE3069283u);
+  CHECK(util::crc32c_reference("123456789", 9) == 0xE3069283u);
+  std::string s;
+  for (int i = 0; i < 1000; ++i) s.push_back((char)(i * 37 + 11));
+  for (size_t n : {0, 1, 7, 8, 9, 63, 1000})
+    CHECK(util::crc32c(s.data(), n) == util::crc32c_reference(s.data(), n));
+  // chaining two halves equals one call
+  CHECK(util::crc32c(s.data() + 500, 500, util::crc32c(s.data(), 500)) ==
+        util::crc32c(s.data(), 1000));
+}
+
+TEST_CASE("median: odd and even counts, unsorted input, none") {
+  CHECK(util::median({0.03, 0.01, 0.02}) == 0.02);
+  CHECK(util::median({0.04, 0.01, 0.03, 0.02}) == doctest::Approx(0.025).epsilon(1e-15));
+  CHECK(util::median({5.0}) == 5.0);
+  CHECK(util::median({}) == 0.0);
 }

@@ -1,0 +1,315 @@
+// bench update: updates/s of the PaCo-SAC update on the paper's MT10 shapes (10 tasks x 128 rows,
+// 3 x 400 hidden, K = 5 AC-shared) and of the MT-SAC preset, at each thread count, with the time
+// per phase, achieved GEMM GFLOP/s, peak RSS, and a bare sgemm probe of the same shapes measured
+// in the same run (what the GEMM work could reach).
+#include <omp.h>
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <cxxopts.hpp>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "run/checkpoint.h"
+#include "cli/commands.h"
+#include "bench/nn_kernels.h"
+#include "nn/bf16_gemm.h"
+#include "nn/gemm.h"
+#include "nn/tile_gemm.h"
+#include "paco/agent.h"
+#include "paco/config.h"
+#include "paco_git_commit.h"  // generated at build time
+#include "sac/replay.h"
+#include "util/error.h"
+#include "util/fs.h"
+#include "util/stats.h"
+#include "util/clock.h"
+
+namespace app {
+
+namespace {
+
+std::vector<std::string> split_list(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+struct Result {
+  std::string preset, precision;
+  int threads = 1;
+  double updates_per_s = 0, ms_per_update = 0, gemm_gflop = 0, achieved = 0, probe = 0, rss = 0;
+  double fma_peak = 0;   // GFLOP/s, the FMA-peak probe on the same threads
+  double bf16_peak = 0;  // GFLOP/s, the bf16 dot-product peak (bf16 runs only)
+  double ms_min = 0, ms_max = 0;
+  paco::PhaseTimes phases;  // mean per update
+  double sample_ms = 0;     // replay sampling (not part of update())
+};
+
+Result run_one(const std::string& preset, const std::string& precision, int threads, int updates,
+               int warmup, uint64_t seed) {
+  omp_set_num_threads(threads);
+  paco::Config cfg;
+  paco::apply_preset(preset, &cfg);
+  cfg.seed = seed;
+  cfg.precision = precision;
+  paco::Agent agent(cfg);
+  // a small replay of random transitions (sampling is timed as its own phase)
+  sac::Replay replay(cfg.num_tasks, cfg.obs_dim, cfg.act_dim, 20000, seed);
+  {
+    util::Rng r = util::Rng::stream(seed, "bench-data");
+    std::vector<float> o(cfg.obs_dim), a(cfg.act_dim), o2(cfg.obs_dim);
+    for (int t = 0; t < cfg.num_tasks; ++t)
+      for (int i = 0; i < 2000; ++i) {
+        for (auto& x : o) x = (float)r.normal();
+        for (auto& x : o2) x = (float)r.normal();
+        for (auto& x : a) x = (float)r.uniform(-1, 1);
+        replay.add(t, o.data(), a.data(), (float)r.uniform(0, 10), o2.data(), false);
+      }
+  }
+  sac::Batch batch;
+  batch.resize(cfg.num_tasks, cfg.batch_per_task, cfg.obs_dim, cfg.act_dim);
+  for (int i = 0; i < warmup; ++i) {
+    replay.sample(&batch);
+    agent.update(batch);
+  }
+  Result res;
+  res.preset = preset;
+  res.precision = precision;
+  res.threads = threads;
+  std::vector<double> per;
+  paco::PhaseTimes sum;
+  double sample_sum = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < updates; ++i) {
+    const auto s0 = std::chrono::steady_clock::now();
+    replay.sample(&batch);
+    sample_sum +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - s0).count();
+    agent.update(batch);
+    const paco::PhaseTimes& p = agent.last_phase_times();
+    sum.compose += p.compose;
+    sum.critic += p.critic;
+    sum.actor += p.actor;
+    sum.alpha += p.alpha;
+    sum.target += p.target;
+    sum.reset += p.reset;
+    sum.total += p.total;
+    per.push_back(p.total);
+  }
+  const double wall_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  // updates/s over the update() calls alone (sampling reported separately)
+  res.ms_per_update = sum.total / updates;
+  res.updates_per_s = 1000.0 / res.ms_per_update;
+  std::sort(per.begin(), per.end());
+  res.ms_min = per.front();
+  res.ms_max = per.back();
+  res.phases.compose = sum.compose / updates;
+  res.phases.critic = sum.critic / updates;
+  res.phases.actor = sum.actor / updates;
+  res.phases.alpha = sum.alpha / updates;
+  res.phases.target = sum.target / updates;
+  res.phases.reset = sum.reset / updates;
+  res.phases.total = sum.total / updates;
+  res.sample_ms = sample_sum / updates;
+  (void)wall_ms;
+  res.gemm_gflop = agent.gemm_flops_per_update() / 1e9;
+  res.achieved = res.gemm_gflop * res.updates_per_s;
+  // the bare sgemm probe on this preset's shapes, same thread count
+  nn::BenchShapes sh;
+  sh.T = cfg.num_tasks;
+  sh.rows = cfg.batch_per_task;
+  sh.K = cfg.K;
+  sh.hidden = cfg.hidden;
+  sh.layers = cfg.hidden_layers;
+  sh.actor_in = agent.actor().layer_shape(0).in;
+  sh.actor_out = 2 * cfg.act_dim;
+  sh.critic_in = agent.critic(0).layer_shape(0).in;
+  sh.critic_out = 1;
+  res.probe = nn::sgemm_probe_gflops(sh, 10);
+  res.fma_peak = nn::fma_peak_gflops();
+  if (precision == "bf16") res.bf16_peak = nn::bf16_dot_peak_gflops();
+  res.rss = util::peak_rss_mb();
+  return res;
+}
+
+// run the PyTorch peer (../shared/peers/torch_paco_update.py) for a preset with one torch thread
+// (and blas_threads BLAS threads: 2 is its best on two cores) in the documented environment and
+// return its median updates/s (0 when it fails or has no counterpart)
+double run_peer(const std::string& script, const std::string& preset, int repeats,
+                int blas_threads) {
+  std::string algo;
+  if (preset == "paco") algo = "--algo paco --layer compose";
+  if (preset == "mt-sac") algo = "--algo mtsac";
+  if (algo.empty()) return 0;
+  const std::string cmd =
+      std::string(std::getenv("PACO_OMP_WAIT_DEFAULTED") ? "env -u OMP_WAIT_POLICY " : "") +
+      "env -u OPENBLAS_CORETYPE MALLOC_MMAP_THRESHOLD_=4294967296 "
+      "MALLOC_TRIM_THRESHOLD_=4294967296 MALLOC_TOP_PAD_=536870912 CPUGUARD=0 /usr/bin/python3 '" +
+      script + "' " + algo + " --threads 1 --blas-threads " + std::to_string(blas_threads) +
+      " --repeats " + std::to_string(repeats) + " 2>&1";
+  FILE* f = popen(cmd.c_str(), "r");
+  if (!f) return 0;
+  char line[4096];
+  double ups = 0;
+  while (std::fgets(line, sizeof(line), f)) {
+    const char* key = std::strstr(line, "median_updates/s=");
+    if (std::strncmp(line, "RESULT", 6) == 0 && key) ups = std::atof(key + 17);
+  }
+  pclose(f);
+  return ups;
+}
+
+}  // namespace
+
+int bench_update(int argc, char** argv) {
+  cxxopts::Options opts("paco_mt10 bench update",
+                        "updates/s of the PaCo-SAC update on the paper's MT10 shapes");
+  opts.add_options()("json", "write the results as JSON to FILE", cxxopts::value<std::string>())(
+      "presets", "comma-separated presets",
+      cxxopts::value<std::string>()->default_value("paco,mt-sac"))(
+      "precision",
+      "comma-separated GEMM precisions: fp32 (the paper's), bf16 (opt-in, needs AVX-512 BF16 "
+      "to be fast)",
+      cxxopts::value<std::string>()->default_value("fp32"))(
+      "threads", "comma-separated OpenMP thread counts",
+      cxxopts::value<std::string>()->default_value("1,2"))(
+      "updates", "timed updates per configuration", cxxopts::value<int>()->default_value("30"))(
+      "warmup", "untimed updates first", cxxopts::value<int>()->default_value("3"))(
+      "seed", "seed", cxxopts::value<uint64_t>()->default_value("1"))(
+      "peer",
+      "also run the PyTorch peer script at PATH right after ours (1 torch thread; + 2 BLAS "
+      "threads against our 2-thread run) and report the ratio",
+      cxxopts::value<std::string>())("peer-repeats", "repeats of the peer",
+                                     cxxopts::value<int>()->default_value("3"))("h,help",
+                                                                                "this help");
+  cxxopts::ParseResult a;
+  try {
+    a = opts.parse(argc, argv);
+  } catch (const std::exception& e) {
+    util::fail("bench update: %s", e.what());
+  }
+  if (a.count("help")) {
+    std::printf("%s\n", opts.help().c_str());
+    return 0;
+  }
+  if (!a.unmatched().empty())
+    util::fail("bench update: unexpected argument '%s'", a.unmatched()[0].c_str());
+  // a bad --json path fails now, not after the measurement
+  if (a.count("json")) util::check_output_path(a["json"].as<std::string>(), "bench update");
+  const int updates = a["updates"].as<int>(), warmup = a["warmup"].as<int>();
+  if (updates < 1 || warmup < 0) util::fail("bench update: --updates must be >= 1, --warmup >= 0");
+  std::vector<int> threads;
+  for (const auto& s : split_list(a["threads"].as<std::string>())) {
+    int t = 0;
+    try {
+      t = std::stoi(s);
+    } catch (...) {
+      util::fail("bench update: --threads '%s' is not a list of integers", s.c_str());
+    }
+    if (t < 1 || t > 256) util::fail("bench update: thread count %d out of range [1, 256]", t);
+    threads.push_back(t);
+  }
+  const auto presets = split_list(a["presets"].as<std::string>());
+  for (const auto& p : presets) {
+    paco::Config probe;
+    paco::apply_preset(p, &probe);  // unknown names fail before any timing
+  }
+  const auto precisions = split_list(a["precision"].as<std::string>());
+  for (const auto& p : precisions)
+    if (p != "fp32" && p != "bf16")
+      util::fail("bench update: --precision '%s' is not fp32 or bf16", p.c_str());
+
+  std::printf(
+      "# bench update: %d timed updates (+%d warm-up) per configuration; batch 10 x 128, "
+      "3 x 400 hidden; numbers are noisy on a shared machine\n",
+      updates, warmup);
+  std::printf("%-16s %4s %3s %9s %8s %8s %9s %9s %7s %8s | %7s %7s %7s %6s %6s %6s %6s\n", "preset",
+              "prec", "thr", "upd/s", "ms/upd", "GFLOP/u", "GFLOP/s", "probe", "FMApeak", "rss_MB",
+              "compose", "critic", "actor", "alpha", "target", "reset", "sample");
+  nlohmann::json out;
+  out["git_commit"] = PACO_GIT_COMMIT;
+  out["kernels"] = nn::tile_gemm_isa();                  // the layers' own GEMM kernels
+  out["sgemm_probe_backend"] = nn::gemm_backend_name();  // what the bare-sgemm probe ran on
+  const char* wait = std::getenv("OMP_WAIT_POLICY");
+  out["omp_wait_policy"] = wait ? wait : "runtime default";
+  out["bf16_native"] = nn::bf16_native();
+  out["results"] = nlohmann::json::array();
+  for (const auto& p : presets)
+    for (int t : threads) {
+      double peer = 0;  // measured once per preset and thread count, after the first precision
+      for (size_t pi = 0; pi < precisions.size(); ++pi) {
+        const Result r = run_one(p, precisions[pi], t, updates, warmup, a["seed"].as<uint64_t>());
+        std::printf(
+            "%-16s %4s %3d %9.2f %8.2f %8.3f %9.1f %9.1f %7.0f %8.0f | %7.2f %7.2f %7.2f %6.3f "
+            "%6.2f "
+            "%6.3f %6.2f\n",
+            r.preset.c_str(), r.precision.c_str(), r.threads, r.updates_per_s, r.ms_per_update,
+            r.gemm_gflop, r.achieved, r.probe, r.fma_peak, r.rss, r.phases.compose, r.phases.critic,
+            r.phases.actor, r.phases.alpha, r.phases.target, r.phases.reset, r.sample_ms);
+        std::fflush(stdout);
+        nlohmann::json j;
+        j["preset"] = r.preset;
+        j["precision"] = r.precision;
+        j["threads"] = r.threads;
+        j["updates_per_s"] = r.updates_per_s;
+        j["ms_per_update"] = r.ms_per_update;
+        j["ms_per_update_min"] = r.ms_min;
+        j["ms_per_update_max"] = r.ms_max;
+        j["gemm_gflop_per_update"] = r.gemm_gflop;
+        j["achieved_gflops"] = r.achieved;
+        j["sgemm_probe_gflops"] = r.probe;
+        // the machine's FMA peak on these threads, measured in this run: the bound on GEMM work
+        j["fma_peak_gflops"] = r.fma_peak;
+        j["fraction_of_fma_peak"] = r.achieved / r.fma_peak;
+        j["updates_per_s_bound_at_fma_peak"] = r.fma_peak / r.gemm_gflop;
+        // bf16: the dot-product peak bounds the bf16 GEMMs (most, not all, of the work: input
+        // layers and heads stay fp32)
+        if (r.precision == "bf16") {
+          j["bf16_dot_peak_gflops"] = r.bf16_peak;
+          j["fraction_of_bf16_dot_peak"] = r.achieved / r.bf16_peak;
+        }
+        j["peak_rss_mb"] = r.rss;
+        j["phases_ms"] = {{"compose", r.phases.compose}, {"critic", r.phases.critic},
+                          {"actor", r.phases.actor},     {"alpha", r.phases.alpha},
+                          {"target", r.phases.target},   {"reset", r.phases.reset},
+                          {"replay_sample", r.sample_ms}};
+        // the peer right after our run of the same preset (same machine state): against our
+        // 1-thread run one torch thread, against our 2-thread run one torch thread + 2 BLAS threads
+        if (a.count("peer") && (t == 1 || t == 2)) {
+          if (pi == 0)
+            peer = run_peer(a["peer"].as<std::string>(), p, a["peer-repeats"].as<int>(), t);
+          if (peer > 0) {
+            const char* how = t == 1 ? "1 thread" : "1 thread + BLAS 2";
+            j["peer_setting"] = how;
+            j["peer_updates_per_s"] = peer;
+            j["ratio_vs_peer"] = r.updates_per_s / peer;
+            std::printf("%-16s peer (PyTorch, %s) %.2f upd/s -> ours / peer = %.2f\n", p.c_str(),
+                        how, peer, r.updates_per_s / peer);
+          } else {
+            std::printf("%-16s peer: no result (script missing or failed)\n", p.c_str());
+          }
+          std::fflush(stdout);
+        }
+        out["results"].push_back(j);
+      }
+    }
+  if (a.count("json")) {
+    const std::string path = a["json"].as<std::string>(), text = out.dump(2) + "\n";
+    util::write_file_atomic(path, text.data(), text.size());
+    std::printf("# wrote %s\n", path.c_str());
+  }
+  return 0;
+}
+
+}  // namespace app

@@ -1,0 +1,68 @@
+// ./paco_mt10 [SUBCOMMAND] [FLAGS]: with no subcommand it trains PaCo on MT10-rand (paper settings).
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <string>
+
+#include "cli/commands.h"
+#include "util/error.h"
+#include "util/mujoco_handlers.h"
+
+static void usage() {
+  std::printf(
+      "usage: paco_mt10 [train] [flags]      train (default: PaCo, MT10-rand, paper settings)\n"
+      "       paco_mt10 eval --run DIR       evaluate a run's latest checkpoint\n"
+      "       paco_mt10 scripted [flags]     scripted experts on MT10\n"
+      "       paco_mt10 bench env|update|train [flags]\n"
+      "       paco_mt10 SUBCOMMAND --help    flags of a subcommand\n");
+}
+
+// OpenMP threads spin while they wait by default. With another job on the cores (a second seed, an
+// eval) that makes a 2-thread update 3.3x slower: two 2-thread PaCo updates side by side ran at
+// 3.4 upd/s each spinning, 11.1 each waiting passively; alone, passive costs about 1.5 %.
+// libgomp reads OMP_WAIT_POLICY before main, so unless the user chose a policy the program
+// re-executes itself once with "passive" (PACO_OMP_WAIT_DEFAULTED marks that it did).
+static void default_to_passive_wait(char** argv) {
+  if (std::getenv("OMP_WAIT_POLICY")) return;
+  setenv("OMP_WAIT_POLICY", "passive", 1);
+  setenv("PACO_OMP_WAIT_DEFAULTED", "1", 1);
+  execv("/proc/self/exe", argv);
+  // exec failed: carry on with the runtime's default (nothing else depends on it)
+}
+
+int main(int argc, char** argv) {
+  default_to_passive_wait(argv);
+  util::install_mujoco_handlers();
+  try {
+    // no subcommand, or a flag first: train
+    if (argc < 2 || argv[1][0] == '-') {
+      if (argc >= 2 && (!std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "--help")) ) {
+        usage();
+        return 0;
+      }
+      char train_name[] = "train";
+      argv[0] = train_name;
+      return app::cmd_train(argc, argv);
+    }
+    std::string cmd = argv[1];
+    if (cmd == "train") return app::cmd_train(argc - 1, argv + 1);
+    if (cmd == "eval") return app::cmd_eval(argc - 1, argv + 1);
+    if (cmd == "scripted") return app::cmd_scripted(argc - 1, argv + 1);
+    if (cmd == "bench") return app::cmd_bench(argc - 1, argv + 1);
+    if (cmd == "help") {
+      usage();
+      return 0;
+    }
+    std::fprintf(stderr, "paco_mt10: error: unknown subcommand '%s' (try --help)\n", cmd.c_str());
+    return 2;
+  } catch (const util::Error& e) {
+    std::fprintf(stderr, "paco_mt10: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "paco_mt10: error: %s\n", e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,290 @@
+// The toy backend: a family of 10 point-reaching tasks and a linear policy-gradient learner with a
+// per-task replay. Not a benchmark: it exists so the trainer (loop, logs, eval, checkpoints,
+// resume) is tested in milliseconds, with the same interfaces the MT10 backend implements.
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "train/backend.h"
+#include "util/error.h"
+#include "util/rng.h"
+#include "util/bytes.h"
+
+namespace app {
+namespace {
+
+constexpr int kTasks = 10, kObs = 8, kAct = 4;
+
+// the toy task t: move a point in 3-d from a random start to the task's goal
+class ToyEnvs : public TaskEnvs {
+ public:
+  ToyEnvs(uint64_t seed, const std::string& stream, uint64_t index, Backend::Copies copies,
+          int episode_len, bool rand_goals)
+      : n_(kTasks * copies.count), len_(episode_len), rand_(rand_goals) {
+    task_.resize(n_);
+    rng_.resize(n_);
+    pos_.assign(n_ * 3, 0);
+    goal_.assign(n_ * 3, 0);
+    t_.assign(n_, 0);
+    obs_.assign(n_ * kObs, 0);
+    next_.assign(n_ * kObs, 0);
+    rew_.assign(n_, 0);
+    succ_.assign(n_, 0);
+    term_.assign(n_, 0);
+    trunc_.assign(n_, 0);
+    for (int i = 0; i < n_; ++i) {
+      task_[i] = i / copies.count;
+      const uint64_t id = (uint64_t)task_[i] * copies.total + copies.first + i % copies.count;
+      rng_[i] = util::Rng::stream(seed, (stream + "/toy_env").c_str(), index * 100000 + id);
+      reset(i);
+      write_obs(i, obs_.data() + i * kObs);
+    }
+  }
+  int size() const override { return n_; }
+  int obs_dim() const override { return kObs; }
+  int act_dim() const override { return kAct; }
+  const int32_t* task() const override { return task_.data(); }
+  const float* obs() const override { return obs_.data(); }
+  const float* next_obs() const override { return next_.data(); }
+  const float* reward() const override { return rew_.data(); }
+  const uint8_t* success() const override { return succ_.data(); }
+  const uint8_t* terminated() const override { return term_.data(); }
+  const uint8_t* truncated() const override { return trunc_.data(); }
+
+  void step(const float* a) override {
+    for (int i = 0; i < n_; ++i) {
+      double d2 = 0;
+      for (int k = 0; k < 3; ++k) {
+        double ak = std::max(-1.0, std::min(1.0, (double)a[i * kAct + k]));
+        pos_[i * 3 + k] += 0.05 * ak;
+        double e = pos_[i * 3 + k] - goal_[i * 3 + k];
+        d2 += e * e;
+      }
+      double d = std::sqrt(d2);
+      rew_[i] = (float)(1.0 - d);
+      succ_[i] = d < 0.1;
+      term_[i] = 0;
+      trunc_[i] = ++t_[i] >= len_;
+      write_obs(i, next_.data() + i * kObs);
+      if (trunc_[i]) reset(i);
+      write_obs(i, obs_.data() + i * kObs);
+    }
+  }
+
+  void save(util::ByteWriter& w) const override {
+    w.put_vector(pos_);
+    w.put_vector(goal_);
+    w.put_vector(t_);
+    for (auto& r : rng_) w.put(r);
+  }
+  void load(util::ByteReader& r) override {
+    r.get_array(pos_.data(), pos_.size());
+    r.get_array(goal_.data(), goal_.size());
+    r.get_array(t_.data(), t_.size());
+    for (auto& g : rng_) g = r.get<util::Rng>();
+    for (int i = 0; i < n_; ++i) write_obs(i, obs_.data() + i * kObs);
+  }
+
+ private:
+  void reset(int i) {
+    t_[i] = 0;
+    for (int k = 0; k < 3; ++k) {
+      pos_[i * 3 + k] = rng_[i].uniform(-0.3, 0.3);
+      double base = 0.3 * std::sin(1.7 * task_[i] + 2.1 * k);
+      goal_[i * 3 + k] = base + (rand_ ? rng_[i].uniform(-0.05, 0.05) : 0.0);
+    }
+  }
+  void write_obs(int i, float* o) const {
+    for (int k = 0; k < 3; ++k) {
+      o[k] = (float)pos_[i * 3 + k];
+      o[3 + k] = (float)goal_[i * 3 + k];
+    }
+    o[6] = (float)t_[i] / len_;
+    o[7] = 1.0f;
+  }
+  int n_, len_;
+  bool rand_;
+  std::vector<int32_t> task_;
+  std::vector<util::Rng> rng_;
+  std::vector<double> pos_, goal_;  // (N, 3)
+  std::vector<int32_t> t_;          // (N) steps into the episode
+  std::vector<float> obs_, next_;   // (N, kObs)
+  std::vector<float> rew_;          // (N)
+  std::vector<uint8_t> succ_, term_, trunc_;  // (N)
+};
+
+struct ToyConfig {
+  int32_t batch_per_task = 16;
+  int64_t replay_per_task = 5000;
+  double lr = 0.05;
+  double noise = 0.3;
+};
+
+// a linear Gaussian policy per task improved by reward-weighted regression on replayed data
+class ToyLearner : public Learner {
+ public:
+  ToyLearner(const ToyConfig& c, uint64_t seed) : c_(c) {
+    w_.assign(kTasks * kAct * kObs, 0.0f);
+    baseline_.assign(kTasks, 0.0f);
+    noise_ = util::Rng::stream(seed, "toy/actor_noise");
+    sample_ = util::Rng::stream(seed, "toy/replay_sample");
+    size_t cap = (size_t)c_.replay_per_task;
+    obs_.assign(kTasks * cap * kObs, 0);
+    act_.assign(kTasks * cap * kAct, 0);
+    rew_.assign(kTasks * cap, 0);
+    head_.assign(kTasks, 0);
+    count_.assign(kTasks, 0);
+  }
+  int num_tasks() const override { return kTasks; }
+
+  void act(const float* obs, const int32_t* task, int n, bool deterministic,
+           float* actions) override {
+    for (int i = 0; i < n; ++i) {
+      const float* w = w_.data() + task[i] * kAct * kObs;
+      for (int a = 0; a < kAct; ++a) {
+        float m = 0;
+        for (int k = 0; k < kObs; ++k) m += w[a * kObs + k] * obs[i * kObs + k];
+        if (!deterministic) m += (float)(c_.noise * noise_.normal());
+        actions[i * kAct + a] = std::tanh(m);
+      }
+    }
+  }
+
+  void store(const float* obs, const float* actions, const float* reward, const float* next_obs,
+             const uint8_t* terminal, const int32_t* task, int n) override {
+    size_t cap = (size_t)c_.replay_per_task;
+    for (int i = 0; i < n; ++i) {
+      int t = task[i];
+      size_t slot = t * cap + head_[t];
+      std::memcpy(&obs_[slot * kObs], obs + i * kObs, kObs * sizeof(float));
+      std::memcpy(&act_[slot * kAct], actions + i * kAct, kAct * sizeof(float));
+      rew_[slot] = reward[i];
+      head_[t] = (head_[t] + 1) % cap;
+      count_[t] = std::min<int64_t>(count_[t] + 1, cap);
+    }
+  }
+  bool can_update() const override {
+    for (auto c : count_)
+      if (c < 1) return false;
+    return true;
+  }
+
+  void update(UpdateStats& s) override {
+    size_t cap = (size_t)c_.replay_per_task;
+    s.alpha.assign(kTasks, 0);
+    s.task_loss.assign(kTasks, 0);
+    double loss = 0;
+    for (int t = 0; t < kTasks; ++t) {
+      float* w = w_.data() + t * kAct * kObs;
+      double rsum = 0;
+      for (int b = 0; b < c_.batch_per_task; ++b) {
+        size_t slot = t * cap + sample_.below(count_[t]);
+        const float* o = &obs_[slot * kObs];
+        float adv = rew_[slot] - baseline_[t];
+        rsum += rew_[slot];
+        // move the mean toward the replayed action where it did better than the baseline
+        for (int a = 0; a < kAct; ++a) {
+          float m = 0;
+          for (int k = 0; k < kObs; ++k) m += w[a * kObs + k] * o[k];
+          float err = std::atanh(std::max(-0.999f, std::min(0.999f, act_[slot * kAct + a]))) - m;
+          for (int k = 0; k < kObs; ++k)
+            w[a * kObs + k] += (float)(c_.lr / c_.batch_per_task) * adv * err * o[k];
+          s.task_loss[t] += err * err / c_.batch_per_task;
+        }
+      }
+      baseline_[t] = 0.9f * baseline_[t] + 0.1f * (float)(rsum / c_.batch_per_task);
+      s.alpha[t] = (float)c_.noise;
+      loss += s.task_loss[t] / kTasks;
+    }
+    s.critic_loss = loss;
+    s.actor_loss = -loss;
+    s.entropy = 0;
+    ++updates_;
+  }
+
+  void save(CheckpointWriter& w, bool with_replay) const override {
+    w.add("toy_learner", state_bytes());
+    if (with_replay) {
+      auto& r = w.section("toy_replay");
+      r.put_vector(obs_);
+      r.put_vector(act_);
+      r.put_vector(rew_);
+      r.put_vector(head_);
+      r.put_vector(count_);
+    }
+  }
+  void load(const CheckpointReader& cr, bool with_replay) override {
+    util::ByteReader r = cr.section("toy_learner");
+    r.get_array(w_.data(), w_.size());
+    r.get_array(baseline_.data(), baseline_.size());
+    noise_ = r.get<util::Rng>();
+    sample_ = r.get<util::Rng>();
+    updates_ = r.get<int64_t>();
+    r.expect_done();
+    if (with_replay) {
+      util::ByteReader q = cr.section("toy_replay");
+      q.get_array(obs_.data(), obs_.size());
+      q.get_array(act_.data(), act_.size());
+      q.get_array(rew_.data(), rew_.size());
+      q.get_array(head_.data(), head_.size());
+      q.get_array(count_.data(), count_.size());
+      q.expect_done();
+    }
+  }
+  std::vector<uint8_t> state_bytes() const override {
+    util::ByteWriter b;
+    b.put_vector(w_);
+    b.put_vector(baseline_);
+    b.put(noise_);
+    b.put(sample_);
+    b.put(updates_);
+    return b.bytes();
+  }
+  size_t replay_size() const override {
+    size_t n = 0;
+    for (auto c : count_) n += (size_t)c;
+    return n;
+  }
+
+ private:
+  ToyConfig c_;
+  std::vector<float> w_;         // (T, A, O)
+  std::vector<float> baseline_;  // (T)
+  util::Rng noise_, sample_;
+  int64_t updates_ = 0;
+  std::vector<float> obs_, act_, rew_;  // (T, cap, O), (T, cap, A), (T, cap)
+  std::vector<int64_t> head_, count_;   // (T)
+};
+
+class ToyBackend : public Backend {
+ public:
+  void add_fields(ConfigTable& t) override {
+    t.add_int("toy.batch_per_task", &c_.batch_per_task, 1, 1e6, "toy: rows per task per update");
+    t.add_int("toy.replay_per_task", &c_.replay_per_task, 1, 1e8, "toy: replay rows per task");
+    t.add_float("toy.lr", &c_.lr, 0, 10, "toy: step size");
+    t.add_float("toy.noise", &c_.noise, 0, 10, "toy: action noise");
+  }
+  void apply_preset(const std::string& preset, const std::string& profile) override {}
+  std::vector<std::string> task_names() const override {
+    std::vector<std::string> n;
+    for (int i = 0; i < kTasks; ++i) n.push_back(util::fmt("toy%d", i));
+    return n;
+  }
+  std::unique_ptr<TaskEnvs> make_envs(const TrainConfig& c, const std::string& stream,
+                                      uint64_t index, Copies copies) override {
+    return std::make_unique<ToyEnvs>((uint64_t)c.seed, stream, index, copies, c.episode_length,
+                                     c.variation == "rand");
+  }
+  std::unique_ptr<Learner> make_learner(const TrainConfig& c) override {
+    return std::make_unique<ToyLearner>(c_, (uint64_t)c.seed);
+  }
+
+ private:
+  ToyConfig c_;
+};
+
+}  // namespace
+
+std::unique_ptr<Backend> make_toy_backend() { return std::make_unique<ToyBackend>(); }
+
+}  // namespace app

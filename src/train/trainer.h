@@ -1,0 +1,112 @@
+// The training loop: collect one vector step on every task (task-grouped batch), store it, run one
+// update per vector step after the warm-up, log, evaluate, checkpoint; resumable bit-identically.
+#pragma once
+#include <csignal>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "train/backend.h"
+#include "config/config.h"
+#include "run/logger.h"
+#include "util/rng.h"
+#include "util/bytes.h"
+
+namespace app {
+
+// a resolved configuration: the trainer's keys, the backend (with its keys) and the table
+struct Setup {
+  TrainConfig train;
+  std::unique_ptr<Backend> backend;
+  ConfigTable table;
+  // config.json content: every key plus a "build" object (commit, flags, seed, threads, ...)
+  nlohmann::json resolved() const;
+};
+// defaults of `backend_name` ("mt10" | "toy"), then preset and profile
+std::unique_ptr<Setup> make_setup(const std::string& backend_name, const std::string& preset,
+                                  const std::string& profile);
+// the setup a run folder was started with (RUN/config.json)
+std::unique_ptr<Setup> load_run_setup(const std::string& run_dir);
+
+// set by SIGINT/SIGTERM; the loop checkpoints at the next vector step and exits
+extern volatile std::sig_atomic_t g_stop_signal;
+void install_stop_handlers();
+
+// what the loop carries between vector steps (checkpointed)
+struct TrainerState {
+  int64_t env_steps = 0, vec_steps = 0, updates = 0, episodes = 0, evals = 0;
+  int64_t next_log = 0, next_eval = 0, next_ckpt = 0;
+  util::Rng rng;                          // trainer's stream (uniform warm-up actions)
+  std::vector<double> ep_return;          // (N) return of each instance's running episode
+  std::vector<uint8_t> ep_success;        // (N) success so far in the running episode
+  // window since the last train.csv row
+  std::vector<double> win_success, win_return, win_episodes;  // (T)
+  std::vector<double> win_alpha, win_task_loss;               // (T) sums over updates
+  double win_critic = 0, win_actor = 0, win_entropy = 0;
+  int64_t win_updates = 0, win_masked = 0, win_resets = 0;
+  int64_t total_masked = 0, total_resets = 0;
+  double last_eval_success = -1;
+  int64_t last_eval_step = -1;         // env step of the last evaluation
+  void save(util::ByteWriter& w) const;
+  void load(util::ByteReader& r);
+};
+
+class Trainer {
+ public:
+  // resume: continue from `from_ckpt` (a path; "" = the run's latest checkpoint)
+  Trainer(Setup& s, bool resume, const std::string& from_ckpt);
+  // run to env_steps (or stop_after / a signal); returns the exit code
+  int run();
+
+  // the columns of train.csv and eval.csv
+  std::vector<std::string> train_columns() const;
+  std::vector<std::string> eval_columns() const;
+
+ private:
+  void collect_step();
+  void log_row(double env_rate, double upd_rate);
+  void run_eval();
+  void write_checkpoint();
+  // events.jsonl lines for the last update's tasks above the maskout threshold
+  void log_events();
+  // the summed lines of the events beyond events_per_window in this log window; then a new window
+  void close_event_window();
+  // fail (one line) if the learner state has a non-finite value; `when` says where it was found
+  void require_finite_learner(const char* when) const;
+  void load_checkpoint(const std::string& path);
+  void dump_params() const;
+  void reset_window();
+
+  Setup& s_;
+  TrainConfig& c_;
+  std::string run_dir_, ckpt_dir_;
+  std::vector<std::string> task_names_;
+  std::unique_ptr<TaskEnvs> envs_;
+  std::unique_ptr<Learner> learner_;
+  RunLogs logs_;
+  TrainerState st_;
+  std::vector<float> actions_;  // (N, A)
+  std::vector<float> obs_copy_;  // (N, O) the observations acted on (step() overwrites obs())
+  UpdateStats upd_;
+  // events.jsonl in the current log window, per task (T): lines written, and the events past
+  // events_per_window (summed into one line at the window's end); checkpointed
+  struct EventWindow {
+    std::vector<int64_t> lines, extra, extra_masked, extra_reset;  // (T)
+    std::vector<float> extra_J_max;                                 // (T)
+    // an empty window for T tasks
+    void clear(size_t T) {
+      for (auto* v : {&lines, &extra, &extra_masked, &extra_reset}) v->assign(T, 0);
+      extra_J_max.assign(T, 0.f);
+    }
+  } evw_;
+  // an events.jsonl line for task t: env steps, update, task, and the task's w now (fetched
+  // into w / K on first use within one update)
+  nlohmann::json event_line(size_t t, std::vector<float>& w, int& K) const;
+  // phase timers (seconds, this process only)
+  double t_act_ = 0, t_env_ = 0, t_store_ = 0, t_update_ = 0, t_eval_ = 0, t_ckpt_ = 0;
+};
+
+}  // namespace app
