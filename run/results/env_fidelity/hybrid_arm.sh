@@ -4,7 +4,7 @@
 # replayed against the genuine scenes. Nothing of Meta-World is copied into the project: the
 # hybrid is composed in a scratch clone at run time, by MJCF includes of the user's own files.
 #
-#   bash run/results/env_2026-12-18b/hybrid_arm.sh [ASSETS_DIR] [EPISODES] [OUT_JSON]
+#   bash run/results/env_fidelity/hybrid_arm.sh [ASSETS_DIR] [EPISODES] [OUT_JSON]
 #
 # ASSETS_DIR: a Meta-World V2 assets folder (sawyer_xyz/, objects/assets/xyz_base*.xml, meshes);
 # default ../shared/metaworld_v2_assets. Builds the binary in the scratch clone (~3 min, 2 cores).
