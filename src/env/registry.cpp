@@ -13,6 +13,15 @@ using Factory = std::unique_ptr<Task> (*)();
 // the factories of the forty tasks beyond MT10, one block per part of the MT50 spec
 // (part 1)
 // (part 2)
+std::unique_ptr<Task> make_dial_turn_task();
+std::unique_ptr<Task> make_door_close_task();
+std::unique_ptr<Task> make_door_lock_task();
+std::unique_ptr<Task> make_door_unlock_task();
+std::unique_ptr<Task> make_faucet_open_task();
+std::unique_ptr<Task> make_faucet_close_task();
+std::unique_ptr<Task> make_hammer_task();
+std::unique_ptr<Task> make_hand_insert_task();
+std::unique_ptr<Task> make_handle_press_side_task();
 // (part 3)
 // (part 4)
 
@@ -34,19 +43,19 @@ static const TaskRow kMT50Table[kMT50Count] = {
     {"coffee-pull", nullptr},                // 9  part 1
     {"coffee-push", nullptr},                // 10 part 1
 
-    {"dial-turn", nullptr},                  // 11 part 2
+    {"dial-turn", make_dial_turn_task},      // 11 part 2
     {"disassemble", nullptr},                // 12 part 2
-    {"door-close", nullptr},                 // 13 part 2
-    {"door-lock", nullptr},                  // 14 part 2
+    {"door-close", make_door_close_task},    // 13 part 2
+    {"door-lock", make_door_lock_task},      // 14 part 2
     {"door-open", make_door_open_task},      // 15 MT10
-    {"door-unlock", nullptr},                // 16 part 2
-    {"hand-insert", nullptr},                // 17 part 2
+    {"door-unlock", make_door_unlock_task},  // 16 part 2
+    {"hand-insert", make_hand_insert_task},  // 17 part 2
     {"drawer-close", make_drawer_close_task},  // 18 MT10
     {"drawer-open", make_drawer_open_task},  // 19 MT10
-    {"faucet-open", nullptr},                // 20 part 2
-    {"faucet-close", nullptr},               // 21 part 2
-    {"hammer", nullptr},                     // 22 part 2
-    {"handle-press-side", nullptr},          // 23 part 2
+    {"faucet-open", make_faucet_open_task},  // 20 part 2
+    {"faucet-close", make_faucet_close_task},  // 21 part 2
+    {"hammer", make_hammer_task},            // 22 part 2
+    {"handle-press-side", make_handle_press_side_task},  // 23 part 2
 
     {"handle-press", nullptr},               // 24 part 3
     {"handle-pull-side", nullptr},           // 25 part 3

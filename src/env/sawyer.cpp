@@ -210,10 +210,12 @@ void SawyerEnv::apply_action(const double act[4]) {
   mjData* d = sim_.d;
   double* mp = d->mocap_pos + 3 * sim_.ids.mocap;
   double* mq = d->mocap_quat + 4 * sim_.ids.mocap;
-  // move the mocap by the clipped action inside the workspace
+  // move the mocap by the clipped action inside the task's workspace
+  const double* lo = task_->spec().mocap_low;
+  const double* hi = task_->spec().mocap_high;
   for (int k = 0; k < 3; ++k) {
     double a = std::min(1.0, std::max(-1.0, act[k]));
-    mp[k] = std::min(kMocapHigh[k], std::max(kMocapLow[k], mp[k] + a * kActionScale));
+    mp[k] = std::min(hi[k], std::max(lo[k], mp[k] + a * kActionScale));
   }
   mq[0] = 1, mq[1] = 0, mq[2] = 1, mq[3] = 0;
   // gripper: r_close <- a3, l_close <- -a3 (the ctrlrange clamps)
@@ -237,7 +239,7 @@ void SawyerEnv::observe(double obs[39]) const {
   obs[0] = h[0], obs[1] = h[1], obs[2] = h[2];
   obs[3] = sim_.openness();
   task_->object_obs(sim_, obs + 4, obs + 7);
-  for (int k = 11; k < 18; ++k) obs[k] = 0;
+  task_->object2_obs(sim_, obs + 11, obs + 14);
   for (int k = 0; k < 18; ++k) obs[18 + k] = prev_frame_[k];
   const double* g = task_->target();
   obs[36] = g[0], obs[37] = g[1], obs[38] = g[2];

@@ -83,7 +83,7 @@ struct Sim {
 // one task on one scene: step/reset and the observation (spec §1.3-§1.6)
 class SawyerEnv {
  public:
-  // mocap workspace bounds (spec §1.4)
+  // the MT10 mocap workspace bounds (spec §1.4; each task's own are in its TaskSpec)
   static constexpr double kMocapLow[3] = {-0.5, 0.40, 0.05};
   static constexpr double kMocapHigh[3] = {0.5, 1.0, 0.5};
   static constexpr double kActionScale = 0.01;

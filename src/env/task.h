@@ -24,6 +24,9 @@ struct TaskSpec {
   double reject_min_xy;      // redraw while |v[0:2] - v[3:5]| < this (0 = no rejection)
   double goal_low[3];        // goal_space (observation bounds of obs[36:39])
   double goal_high[3];
+  // mocap (= hand) bounds, spec §1.4; some MT50 tasks lower z to -0.15 (MT50 spec P2.0.1)
+  double mocap_low[3] = {-0.5, 0.40, 0.05};
+  double mocap_high[3] = {0.5, 1.0, 0.5};
 };
 
 // what a step reports besides the observation (Meta-World's info keys, spec §1.7)
@@ -57,6 +60,13 @@ class Task {
   virtual void reset(Sim& sim, const double* vec) = 0;
   // obs[4:7] (the task's object point) and obs[7:11] (its quaternion convention, spec §1.6)
   virtual void object_obs(const Sim& sim, double pos[3], double quat[4]) const = 0;
+  // obs[11:14] and obs[14:18]: a second object's position and quaternion (zeros unless the
+  // task has one, MT10 spec §1.6)
+  virtual void object2_obs(const Sim& sim, double pos[3], double quat[4]) const {
+    (void)sim;
+    for (int k = 0; k < 3; ++k) pos[k] = 0;
+    for (int k = 0; k < 4; ++k) quat[k] = 0;
+  }
   // reward, per-step success and info after a step; obs is the observation just built
   virtual StepInfo evaluate(const Sim& sim, const double act[4], const double obs[39]) = 0;
   // scripted expert (stateless, spec §5): action from the observation; components may exceed

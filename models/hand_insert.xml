@@ -1,0 +1,20 @@
+<!-- hand-insert-v2: carry a small block into the table's hole (MT50 spec P2.6). Names read by
+     task code follow Meta-World: obj, objjoint, objGeom, goal. -->
+<mujoco model="paco_hand_insert">
+  <include file="common/physics.xml"/>
+  <worldbody>
+    <include file="common/table_with_hole.xml"/>
+    <include file="common/gripper.xml"/>
+    <!-- the block: 10 g, an inertia so large it practically cannot turn -->
+    <body name="obj" pos="0 0.6 0.02">
+      <joint name="objjoint" type="free" damping="0" armature="0"/>
+      <inertial pos="0 0 0" mass="0.01" diaginertia="100000 100000 100000"/>
+      <geom name="objGeom" type="box" size="0.02 0.02 0.02" group="0" contype="1"
+            conaffinity="1" condim="4" friction="1 0.1 0.002" solimp="0.99 0.99 0.01"
+            solref="0.01 1" rgba="0.2 0.5 0.9 1"/>
+    </body>
+    <!-- goal marker (cosmetic) -->
+    <site name="goal" pos="0 0.84 -0.02" size="0.02" rgba="0.9 0.1 0.1 0.5"/>
+  </worldbody>
+  <include file="common/gripper_control.xml"/>
+</mujoco>
