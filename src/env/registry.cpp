@@ -14,6 +14,7 @@ using Factory = std::unique_ptr<Task> (*)();
 // (part 1)
 // (part 2)
 std::unique_ptr<Task> make_dial_turn_task();
+std::unique_ptr<Task> make_disassemble_task();
 std::unique_ptr<Task> make_door_close_task();
 std::unique_ptr<Task> make_door_lock_task();
 std::unique_ptr<Task> make_door_unlock_task();
@@ -44,7 +45,7 @@ static const TaskRow kMT50Table[kMT50Count] = {
     {"coffee-push", nullptr},                // 10 part 1
 
     {"dial-turn", make_dial_turn_task},      // 11 part 2
-    {"disassemble", nullptr},                // 12 part 2
+    {"disassemble", make_disassemble_task},  // 12 part 2
     {"door-close", make_door_close_task},    // 13 part 2
     {"door-lock", make_door_lock_task},      // 14 part 2
     {"door-open", make_door_open_task},      // 15 MT10
