@@ -2,14 +2,17 @@
 // placement from a task vector, success thresholds, V2 reward values at hand-set states (the
 // formulas written out again here from the spec, independently of reward_utils), and the scripted
 // experts on our scenes and on the genuine Meta-World scenes (skipped when those are absent).
-// PACO_P2_EPISODES=N runs N expert episodes per task instead of 10 (the report's 50-episode
-// numbers) and prints the rates.
+// The experts run on the MT50(seed=0) vectors of ../shared/spec/mt50_seed0_task_vectors.csv
+// (fresh draws in the task's bounds when it is absent). PACO_P2_EPISODES=N runs N expert episodes
+// per task instead of 10 (the report's 50-episode numbers) and prints the rates.
 #include <doctest/doctest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -77,6 +80,32 @@ int episodes() {
 
 // task vectors of a task: fresh draws in its bounds (with its rejection rule) from numpy's
 // legacy generator seeded with `seed`
+std::vector<double> vectors(const std::string& name, int n, uint32_t seed);
+
+// the task's MT50(seed=0) vectors from the CSV beside the spec (index 0..n-1, 6 numbers each,
+// empty slots 0), or fresh draws (seed 0) when the CSV is absent
+std::vector<double> mt50_vectors(const std::string& name, int n) {
+  std::ifstream f(std::string(PACO_SOURCE_DIR) + "/../shared/spec/mt50_seed0_task_vectors.csv");
+  if (!f.good()) return vectors(name, n, 0);
+  std::vector<double> out((size_t)n * 6, 0.0);
+  int found = 0;
+  std::string line;
+  const std::string key = name + "-v2,";
+  while (std::getline(f, line)) {
+    if (line.compare(0, key.size(), key) != 0) continue;
+    std::stringstream row(line.substr(key.size()));
+    std::string cell;
+    std::getline(row, cell, ',');
+    int index = std::stoi(cell);
+    if (index >= n) continue;
+    for (int k = 0; k < 6 && std::getline(row, cell, ','); ++k)
+      out[(size_t)index * 6 + k] = cell.empty() ? 0.0 : std::stod(cell);
+    ++found;
+  }
+  REQUIRE(found == std::min(n, kGoalsPerTask));
+  return out;
+}
+
 std::vector<double> vectors(const std::string& name, int n, uint32_t seed) {
   auto task = make_task(name);
   NumpyLegacyRng rng(seed);
@@ -86,9 +115,10 @@ std::vector<double> vectors(const std::string& name, int n, uint32_t seed) {
   return out;
 }
 
-// share of expert episodes that succeed within 150 steps (one task instance, resets in a row)
+// share of expert episodes that succeed within 150 steps (one task instance, resets in a row;
+// the MT50(seed=0) vectors up to 50 episodes, fresh draws beyond)
 double expert_rate(const std::string& name, const std::string& assets, int n) {
-  auto vecs = vectors(name, n, 0);
+  auto vecs = n <= kGoalsPerTask ? mt50_vectors(name, n) : vectors(name, n, 0);
   auto e = make_env(name, assets);
   int wins = 0;
   for (int ep = 0; ep < n; ++ep) {
@@ -589,6 +619,61 @@ TEST_CASE("disassemble: wrench and peg, reversed x bounds, placement, success an
     CHECK(info.in_place_reward == doctest::Approx(in_place));
     CHECK(info.reward ==
           doctest::Approx(info.success ? 10.0 : (2 * info.grasp_reward + 6 * in_place) * quat));
+  }
+}
+
+//---- our scenes against the genuine ones ----
+
+TEST_CASE("part-2 observed points, quaternions and targets agree with the genuine scenes") {
+  const std::string assets = genuine();
+  if (assets.empty()) {
+    MESSAGE("skipped: the genuine Meta-World V2 scenes are absent");
+    return;
+  }
+  // the task's joint set to a few values (none for the free objects): the observation follows
+  struct Case {
+    const char* name;
+    const char* body;  // the body whose (first) joint is set, or nullptr
+    double q[2];
+  } cases[] = {{"dial-turn", "dial", {0.7, -1.4}},
+               {"disassemble", nullptr, {0, 0}},
+               {"door-close", "door_link", {-0.9, -0.1}},
+               {"door-lock", "lock_link", {0.6, 1.3}},
+               {"door-unlock", "lock_link", {1.0, 0.2}},
+               {"hand-insert", nullptr, {0, 0}},
+               {"faucet-open", "faucet_link2", {0.8, 1.45}},
+               {"faucet-close", "faucet_link2", {-0.8, -1.3}},
+               {"hammer", "nail_link", {0.04, 0.095}},
+               {"handle-press-side", "handle_link", {-0.05, -0.09}}};
+  for (const Case& c : cases) {
+    auto vecs = mt50_vectors(c.name, 3);
+    auto ours = make_env(c.name);
+    auto gen = make_env(c.name, assets);
+    for (int i = 0; i < 3; ++i) {
+      double oo[39], og[39];
+      ours->reset(vecs.data() + 6 * i, oo);
+      gen->reset(vecs.data() + 6 * i, og);
+      for (int step = 0; step < (c.body ? 3 : 1); ++step) {
+        if (step > 0) {
+          for (SawyerEnv* e : {ours.get(), gen.get()}) {
+            Sim& s = e->sim();
+            int b = s.body(c.body);
+            // the dial's hinge is on its child body
+            int j = s.m->body_jntadr[b] >= 0 ? s.m->body_jntadr[b]
+                                              : s.m->body_jntadr[b + 1];
+            s.set_joint_qpos(j, c.q[step - 1]);
+            s.forward();
+          }
+          ours->observe(oo);
+          gen->observe(og);
+        }
+        INFO(c.name << " vector " << i << " setting " << step);
+        for (int k = 4; k < 7; ++k) CHECK(std::fabs(oo[k] - og[k]) < 2e-3);
+        for (int k = 7; k < 11; ++k) CHECK(std::fabs(oo[k] - og[k]) < 5e-3);
+        for (int k = 11; k < 18; ++k) CHECK(std::fabs(oo[k] - og[k]) < 1e-6);
+        for (int k = 36; k < 39; ++k) CHECK(std::fabs(oo[k] - og[k]) < 1e-6);
+      }
+    }
   }
 }
 
