@@ -87,7 +87,12 @@ class DoorLockTask : public DoorLockBase {
 
   void reset(Sim& sim, const double* vec) override {
     // the door at D, then 5 raw physics steps with the hand still held open at hand_init (V2
-    // does exactly this; it also brings the positions up to date). The lock stays at 0
+    // does exactly this; it also brings the positions up to date). The lock stays at 0. For
+    // D.y below about 0.814 and D.x in about (-0.10, 0.03) the open left finger overlaps the
+    // lock arm when the door appears, and these steps push the hand back a few mm, as in V2.
+    // One difference on purpose: V2's hand hold runs with the previous episode's door in place
+    // (body_pos survives mj_resetData); ours reuses the hold of the first reset (the scene's
+    // door at y 0.85, clear of the hand), so a previous overlapping layout never disturbs it
     place_door(sim, vec);
     for (int s = 0; s < 5; ++s) mj_step(sim.m, sim.d);
     const double* L = sim.body_pos(lock_body_);
