@@ -12,6 +12,16 @@ using Factory = std::unique_ptr<Task> (*)();
 
 // the factories of the forty tasks beyond MT10, one block per part of the MT50 spec
 // (part 1)
+std::unique_ptr<Task> make_assembly_task();
+std::unique_ptr<Task> make_basketball_task();
+std::unique_ptr<Task> make_bin_picking_task();
+std::unique_ptr<Task> make_box_close_task();
+std::unique_ptr<Task> make_button_press_topdown_wall_task();
+std::unique_ptr<Task> make_button_press_task();
+std::unique_ptr<Task> make_button_press_wall_task();
+std::unique_ptr<Task> make_coffee_button_task();
+std::unique_ptr<Task> make_coffee_pull_task();
+std::unique_ptr<Task> make_coffee_push_task();
 // (part 2)
 std::unique_ptr<Task> make_dial_turn_task();
 std::unique_ptr<Task> make_disassemble_task();
@@ -37,9 +47,9 @@ static const TaskRow kMT50Table[kMT50Count] = {
     {"bin-picking", nullptr},                // 2  part 1
     {"box-close", nullptr},                  // 3  part 1
     {"button-press-topdown", make_button_press_topdown_task},  // 4  MT10
-    {"button-press-topdown-wall", nullptr},  // 5  part 1
-    {"button-press", nullptr},               // 6  part 1
-    {"button-press-wall", nullptr},          // 7  part 1
+    {"button-press-topdown-wall", make_button_press_topdown_wall_task},  // 5  part 1
+    {"button-press", make_button_press_task},  // 6  part 1
+    {"button-press-wall", make_button_press_wall_task},  // 7  part 1
     {"coffee-button", nullptr},              // 8  part 1
     {"coffee-pull", nullptr},                // 9  part 1
     {"coffee-push", nullptr},                // 10 part 1

@@ -1,0 +1,255 @@
+// The MT50 button-box tasks beyond MT10's button-press-topdown (MT50 spec P1.5-P1.7):
+// button-press-topdown-wall (the topdown box behind a low wall), button-press and
+// button-press-wall (the unturned box, the button pushed along +y). All three need the button
+// pushed past its 6 cm joint range, through MuJoCo's soft limit, as in Meta-World V2.
+#include <cmath>
+
+#include "env/registry.h"
+#include "env/reward_utils.h"
+
+namespace env {
+
+namespace {
+
+// the observed point sits this far from the button body origin along the press axis
+constexpr double kCapOffset = 0.193;
+
+// hand_init_pos of the three tasks is float32 (0, 0.4, 0.2) in V2 (spec P1.0.1)
+const TaskSpec kTopdownWallSpec = {
+    "button-press-topdown-wall", "button_press_topdown_wall.xml",
+    "sawyer_button_press_topdown_wall.xml", {0, 0.4f, 0.2f}, 3,
+    {-0.1f, 0.8f, 0.115f, 0, 0, 0}, {0.1f, 0.9f, 0.115f, 0, 0, 0},
+    0, {-0.5, 0.40, 0.05}, {0.5, 1.0, 0.5}};
+const TaskSpec kPressSpec = {
+    "button-press", "button_press.xml", "sawyer_button_press.xml", {0, 0.4f, 0.2f}, 3,
+    {-0.1f, 0.85f, 0.115f, 0, 0, 0}, {0.1f, 0.9f, 0.115f, 0, 0, 0},
+    0, {-0.5, 0.40, 0.05}, {0.5, 1.0, 0.5}};
+const TaskSpec kPressWallSpec = {
+    "button-press-wall", "button_press_wall.xml", "sawyer_button_press_wall.xml",
+    {0, 0.4f, 0.2f}, 3, {-0.05f, 0.85f, 0.1149f, 0, 0, 0}, {0.05f, 0.9f, 0.1151f, 0, 0, 0},
+    0, {-0.5, 0.40, 0.05}, {0.5, 1.0, 0.5}};
+
+// what the three share: the box and button names, the observed point, the episode state
+class ButtonBoxTask : public Task {
+ public:
+  void bind(const Sim& sim) override {
+    box_body_ = sim.body("box");
+    button_body_ = sim.body("button");
+    button_joint_ = sim.joint("btnbox_joint");
+    hole_site_ = sim.site("hole");
+    start_site_ = sim.site("buttonStart");
+  }
+
+  void object_obs(const Sim& sim, double pos[3], double quat[4]) const override {
+    // button origin + 0.193 along the outward axis (up for topdown, -y for the unturned box);
+    // the body quaternion as MuJoCo stores it (w, x, y, z)
+    const double* b = sim.body_pos(button_body_);
+    pos[0] = b[0], pos[1] = b[1], pos[2] = b[2];
+    pos[axis_] += axis_sign_ * kCapOffset;
+    const double* q = sim.d->xquat + 4 * button_body_;
+    for (int k = 0; k < 4; ++k) quat[k] = q[k];
+  }
+
+  EpisodeState episode_state() override {
+    return {reinterpret_cast<double*>(&ep_), (int)(sizeof(ep_) / sizeof(double))};
+  }
+
+ protected:
+  // world axis of the press (2: z for topdown, 1: y) and the sign of "outward" along it
+  ButtonBoxTask(int axis, double axis_sign) : axis_(axis), axis_sign_(axis_sign) {}
+
+  // box at B, then target = hole site and the initial hole-to-start gap along the axis
+  void place_fresh(Sim& sim, const double* vec) {
+    for (int k = 0; k < 3; ++k) {
+      sim.m->body_pos[3 * box_body_ + k] = vec[k];
+      ep_.obj_init[k] = vec[k];
+    }
+    // the task's own one-joint helper puts the button out and calls mj_forward (fresh reads)
+    sim.set_joint_qpos(button_joint_, 0);
+    sim.forward();
+    read_target(sim);
+  }
+
+  void read_target(const Sim& sim) {
+    const double* hole = sim.site_pos(hole_site_);
+    for (int k = 0; k < 3; ++k) target_[k] = hole[k];
+    ep_.obj_to_target_init = std::fabs(hole[axis_] - sim.site_pos(start_site_)[axis_]);
+  }
+
+  struct Episode {
+    double obj_init[3];         // obj_init_pos: the box position B
+    double obj_to_target_init;  // |hole - buttonStart| along the press axis (0.0935)
+  } ep_{};
+  int axis_;
+  double axis_sign_;
+  int box_body_ = -1, button_body_ = -1, button_joint_ = -1, hole_site_ = -1, start_site_ = -1;
+};
+
+//---- button-press-topdown-wall (P1.5) ----
+
+class ButtonPressTopdownWallTask : public ButtonBoxTask {
+ public:
+  ButtonPressTopdownWallTask() : ButtonBoxTask(2, +1) {}
+  const TaskSpec& spec() const override { return kTopdownWallSpec; }
+
+  void reset(Sim& sim, const double* vec) override {
+    // V2 quirk kept on purpose (spec P1.5): the box moves to B with no mj_forward, so the target
+    // (the hole site) and the first observation come from the previous layout B' (the scene's
+    // (0, 0.85, 0.12) on a fresh env: target z 0.22, later 0.215, x/y the last episode's). The
+    // model still holds B' here; forward once in it (our reset may start from a cached hold
+    // whose positions are the first layout's), read, then move the box and leave d stale.
+    sim.forward();
+    read_target(sim);
+    for (int k = 0; k < 3; ++k) {
+      sim.m->body_pos[3 * box_body_ + k] = vec[k];
+      ep_.obj_init[k] = vec[k];
+    }
+  }
+
+  // the code of button-press-topdown (MT10 spec §2.7)
+  StepInfo evaluate(const Sim& sim, const double act[4], const double obs[39]) override {
+    (void)act;
+    const double* p = obs + 4;
+    double tcp[3];
+    sim.tcp_center(tcp);
+    double tcp_to_obj = dist3(p, tcp);
+    double obj_to_target = std::fabs(target_[2] - p[2]);
+    double near = tolerance(tcp_to_obj, 0, 0.01, dist3(p, sim.init_tcp), Sigmoid::long_tail);
+    double pressed =
+        tolerance(obj_to_target, 0, 0.005, ep_.obj_to_target_init, Sigmoid::long_tail);
+    StepInfo info;
+    info.reward = 5 * hamacher(1 - obs[3], near);
+    if (tcp_to_obj <= 0.03) info.reward += 5 * pressed;
+    info.success = obj_to_target <= 0.02;
+    info.near_object = tcp_to_obj <= 0.05;
+    info.grasp_success = obs[3] > 0;
+    info.grasp_reward = near;
+    info.in_place_reward = pressed;
+    info.obj_to_target = obj_to_target;
+    return info;
+  }
+
+  void expert(const double obs[39], double act[4]) const override {
+    const double* hand = obs;
+    // aim 6 cm in front of the button axis: the open +y finger comes down on the cap's near
+    // half and keeps pressing as the aim sinks with the button
+    double b[3] = {obs[4], obs[5] - 0.06, obs[6]};
+    double to[3] = {b[0], b[1], b[2]};
+    if (std::hypot(hand[0] - b[0], hand[1] - b[1]) > 0.04) to[2] += 0.1;
+    for (int k = 0; k < 3; ++k) act[k] = 25 * (to[k] - hand[k]);
+    act[3] = -1;  // open
+  }
+};
+
+//---- button-press (P1.6) ----
+
+class ButtonPressTask : public ButtonBoxTask {
+ public:
+  ButtonPressTask() : ButtonBoxTask(1, -1) {}
+  const TaskSpec& spec() const override { return kPressSpec; }
+
+  void reset(Sim& sim, const double* vec) override { place_fresh(sim, vec); }
+
+  StepInfo evaluate(const Sim& sim, const double act[4], const double obs[39]) override {
+    (void)act;
+    const double* p = obs + 4;
+    double tcp[3];
+    sim.tcp_center(tcp);
+    double tcp_to_obj = dist3(p, tcp);
+    double obj_to_target = std::fabs(target_[1] - p[1]);
+    double near = tolerance(tcp_to_obj, 0, 0.05, dist3(p, sim.init_tcp), Sigmoid::long_tail);
+    double pressed =
+        tolerance(obj_to_target, 0, 0.005, ep_.obj_to_target_init, Sigmoid::long_tail);
+    StepInfo info;
+    // V2 calls the first factor "closed" but feeds it the openness: an open gripper earns more
+    info.reward = 2 * hamacher(std::max(obs[3], 0.0), near);
+    if (tcp_to_obj <= 0.05) info.reward += 8 * pressed;
+    info.success = obj_to_target <= 0.02;
+    info.near_object = tcp_to_obj <= 0.05;
+    info.grasp_success = obs[3] > 0;
+    info.grasp_reward = near;
+    info.in_place_reward = pressed;
+    info.obj_to_target = obj_to_target;
+    return info;
+  }
+
+  void expert(const double obs[39], double act[4]) const override {
+    const double* hand = obs;
+    // the hand 7 cm below the button centre: the gripper base and the +y finger meet the cap
+    double b[3] = {obs[4], obs[5], obs[6] - 0.07};
+    // numpy isclose(atol 0.02, rtol 1e-5) in x and z
+    bool aligned = std::fabs(hand[0] - b[0]) <= 0.02 + 1e-5 * std::fabs(b[0]) &&
+                   std::fabs(hand[2] - b[2]) <= 0.02 + 1e-5 * std::fabs(b[2]);
+    // line up in x and z while backing off in y, then push; the aim recedes with the button
+    double to[3] = {b[0], aligned ? b[1] + 0.02 : hand[1] - 0.1, b[2]};
+    for (int k = 0; k < 3; ++k) act[k] = 25 * (to[k] - hand[k]);
+    act[3] = 0;
+  }
+};
+
+//---- button-press-wall (P1.7) ----
+
+class ButtonPressWallTask : public ButtonBoxTask {
+ public:
+  ButtonPressWallTask() : ButtonBoxTask(1, -1) {}
+  const TaskSpec& spec() const override { return kPressWallSpec; }
+
+  void reset(Sim& sim, const double* vec) override { place_fresh(sim, vec); }
+
+  StepInfo evaluate(const Sim& sim, const double act[4], const double obs[39]) override {
+    (void)act;
+    const double* p = obs + 4;
+    double tcp[3];
+    sim.tcp_center(tcp);
+    double tcp_to_obj = dist3(p, tcp);
+    double obj_to_target = std::fabs(target_[1] - p[1]);
+    double near = tolerance(tcp_to_obj, 0, 0.01, dist3(p, sim.init_tcp), Sigmoid::long_tail);
+    double pressed =
+        tolerance(obj_to_target, 0, 0.005, ep_.obj_to_target_init, Sigmoid::long_tail);
+    StepInfo info;
+    // far: a closed gripper is favoured; near: an open one (the reward jumps at 7 cm)
+    if (tcp_to_obj > 0.07)
+      info.reward = 2 * hamacher((1 - obs[3]) / 2, near);
+    else
+      info.reward = 2 + 2 * (1 + obs[3]) + 4 * pressed * pressed;
+    info.success = obj_to_target <= 0.03;
+    info.near_object = tcp_to_obj <= 0.05;
+    info.grasp_success = obs[3] > 0;
+    info.grasp_reward = near;
+    info.in_place_reward = pressed;
+    info.obj_to_target = obj_to_target;
+    return info;
+  }
+
+  void expert(const double obs[39], double act[4]) const override {
+    const double* hand = obs;
+    double b[3] = {obs[4], obs[5], obs[6] + 0.04};
+    // line up in x up high, go over the wall, come down in front of the button, push
+    double to[3];
+    bool approach = true;
+    if (std::fabs(hand[0] - b[0]) > 0.02) {
+      to[0] = b[0], to[1] = hand[1], to[2] = 0.3;
+    } else if (b[1] - hand[1] > 0.09) {
+      to[0] = b[0], to[1] = b[1], to[2] = 0.3;
+    } else if (std::fabs(hand[2] - b[2]) > 0.02) {
+      to[0] = b[0], to[1] = b[1] - 0.05, to[2] = b[2];
+    } else {
+      to[0] = b[0], to[1] = b[1] - 0.02, to[2] = b[2];
+      approach = false;
+    }
+    for (int k = 0; k < 3; ++k) act[k] = 15 * (to[k] - hand[k]);
+    act[3] = approach ? 1 : -1;
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Task> make_button_press_topdown_wall_task() {
+  return std::make_unique<ButtonPressTopdownWallTask>();
+}
+std::unique_ptr<Task> make_button_press_task() { return std::make_unique<ButtonPressTask>(); }
+std::unique_ptr<Task> make_button_press_wall_task() {
+  return std::make_unique<ButtonPressWallTask>();
+}
+
+}  // namespace env

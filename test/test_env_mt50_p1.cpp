@@ -1,0 +1,408 @@
+// Tests of the ten MT50 tasks of the spec's part 1 (assembly, basketball, bin-picking, box-close,
+// button-press-topdown-wall, button-press, button-press-wall, coffee-button, coffee-pull,
+// coffee-push): scene facts, reset placement from MT50(seed=0) vectors, observation layout, V2
+// rewards at hand-placed states against formulas written out here (independently of
+// reward_utils), success thresholds, and the scripted experts on our scenes and on the genuine
+// ones (skipped when ../shared/metaworld_v2_assets is absent).
+//
+// Expert episodes per task: 10 by default (fast); PACO_EXPERT_EPISODES=50 gives the report's
+// 50-episode numbers (printed per task).
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "env/registry.h"
+#include "env/reward_utils.h"
+#include "env/sawyer.h"
+#include "env/task_vectors.h"
+#include "genuine_assets.h"
+
+using namespace env;
+
+namespace {
+
+const std::string kVectorsCsv =
+    std::string(PACO_SOURCE_DIR) + "/../shared/spec/mt50_seed0_task_vectors.csv";
+
+std::unique_ptr<SawyerEnv> make_env(const std::string& name, const std::string& assets = "") {
+  auto task = make_task(name);
+  std::string path = scene_path(*task, assets);
+  return std::make_unique<SawyerEnv>(std::move(task), load_model(path), path);
+}
+
+// the 50 MT50(seed=0) vectors of a task from the shared CSV, or (without it) 50 draws in the
+// task's bounds from a numpy-legacy stream seeded 0
+std::vector<std::vector<double>> task_vectors(const std::string& name) {
+  std::vector<std::vector<double>> out;
+  std::ifstream f(kVectorsCsv);
+  std::string line;
+  const std::string key = name + "-v2,";
+  while (std::getline(f, line)) {
+    if (line.compare(0, key.size(), key) != 0) continue;
+    std::stringstream ss(line);
+    std::string cell;
+    std::getline(ss, cell, ',');  // env
+    std::getline(ss, cell, ',');  // index
+    std::vector<double> v;
+    while (std::getline(ss, cell, ',')) v.push_back(cell.empty() ? 0.0 : std::stod(cell));
+    v.resize(6, 0.0);
+    out.push_back(v);
+  }
+  if (!out.empty()) return out;
+  auto task = make_task(name);
+  NumpyLegacyRng rng(0);
+  for (int i = 0; i < kGoalsPerTask; ++i) {
+    std::vector<double> v(6, 0.0);
+    draw_task_vector(task->spec(), [&] { return rng.next_double(); }, v.data());
+    out.push_back(v);
+  }
+  return out;
+}
+
+//---- the reward formulas of MT10 spec §1.9, written out again for the checks ----
+
+double ref_tol(double x, double lo, double hi, double margin) {
+  if (x >= lo && x <= hi) return 1.0;
+  if (margin == 0) return 0.0;
+  double d = (x < lo ? lo - x : x - hi) / margin;
+  return 1.0 / (1.0 + 9.0 * d * d);  // long_tail
+}
+
+double ref_ham(double a, double b) {
+  double den = a + b - a * b;
+  return den > 0 ? a * b / den : 0.0;
+}
+
+double ref_dist(const double* a, const double* b) {
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                   (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+void ref_tcp(const Sim& s, double out[3]) {
+  const double* r = s.site_pos(s.site("rightEndEffector"));
+  const double* l = s.site_pos(s.site("leftEndEffector"));
+  for (int k = 0; k < 3; ++k) out[k] = (r[k] + l[k]) / 2;
+}
+
+// the base caging reward C(a, p; r, s, rho, xi, e) of spec §1.9 / P1.0.2, current pads
+double ref_caging(const Sim& s, double a3, const double* p, const double* o0, double r,
+                  double pad_s, double rho, double xi, double effort, bool high, bool medium) {
+  const double* lp = s.body_pos(s.body("leftpad"));
+  const double* rp = s.body_pos(s.body("rightpad"));
+  double cl = ref_tol(std::fabs(lp[1] - p[1]), r, pad_s, std::fabs(std::fabs(lp[1] - o0[1]) - pad_s));
+  double cr = ref_tol(std::fabs(rp[1] - p[1]), r, pad_s, std::fabs(std::fabs(rp[1] - o0[1]) - pad_s));
+  double tcp[3];
+  ref_tcp(s, tcp);
+  double xz = std::hypot(tcp[0] - p[0], tcp[2] - p[2]);
+  double xz_margin = std::hypot(o0[0] - s.init_tcp[0], o0[2] - s.init_tcp[2]) - xi;
+  double caging = ref_ham(ref_ham(cl, cr), ref_tol(xz, 0, xi, xz_margin));
+  double closed = std::min(std::max(0.0, a3), effort) / effort;
+  double gripping = caging > 0.97 ? closed : 0.0;
+  double out = ref_ham(caging, gripping);
+  if (high) out = (out + caging) / 2;
+  if (medium) {
+    double margin = std::fabs(ref_dist(o0, s.init_tcp) - rho);
+    out = (out + ref_tol(ref_dist(p, tcp), 0, rho, margin)) / 2;
+  }
+  return out;
+}
+
+// put our free-floating hand (and the mocap) at a position, fingers as they are, and recompute
+void place_hand(SawyerEnv& env, double x, double y, double z) {
+  Sim& s = env.sim();
+  int j = s.joint("hand_free");
+  double* q = s.d->qpos + s.m->jnt_qposadr[j];
+  q[0] = x, q[1] = y, q[2] = z;
+  q[3] = std::sqrt(0.5), q[4] = 0, q[5] = std::sqrt(0.5), q[6] = 0;
+  for (int k = 0; k < 6; ++k) s.d->qvel[s.m->jnt_dofadr[j] + k] = 0;
+  double* mp = s.d->mocap_pos + 3 * s.ids.mocap;
+  mp[0] = x, mp[1] = y, mp[2] = z;
+  s.forward();
+}
+
+// close (+1) or open (-1) the fingers fully, then recompute
+void set_fingers(SawyerEnv& env, double closed) {
+  Sim& s = env.sim();
+  s.d->qpos[s.m->jnt_qposadr[s.ids.r_close]] = closed > 0 ? 0.04 : 0.0;
+  s.d->qpos[s.m->jnt_qposadr[s.ids.l_close]] = closed > 0 ? -0.03 : 0.0;
+  s.forward();
+}
+
+// observation and evaluation of the current (hand-placed) state
+StepInfo observe_and_evaluate(SawyerEnv& env, const double act[4], double obs[39]) {
+  env.observe(obs);
+  return env.task().evaluate(env.sim(), act, obs);
+}
+
+// share of episodes (MT50 seed-0 vectors 0..n-1) whose expert succeeds within 150 steps
+double expert_rate(const std::string& name, const std::string& assets, int episodes,
+                   double* mean_first = nullptr) {
+  auto env = make_env(name, assets);
+  std::vector<std::vector<double>> vecs = task_vectors(name);
+  int wins = 0;
+  double first_sum = 0;
+  for (int ep = 0; ep < episodes; ++ep) {
+    double obs[39], act[4];
+    StepInfo info;
+    env->reset(vecs[ep % vecs.size()].data(), obs);
+    for (int t = 0; t < 150; ++t) {
+      env->task().expert(obs, act);
+      env->step(act, obs, &info);
+      REQUIRE(info.reward >= 0.0);
+      REQUIRE(info.reward <= 10.0);
+      if (info.success) {
+        ++wins;
+        first_sum += t + 1;
+        break;
+      }
+    }
+  }
+  if (mean_first) *mean_first = wins ? first_sum / wins : -1;
+  return (double)wins / episodes;
+}
+
+int expert_episodes() {
+  const char* e = std::getenv("PACO_EXPERT_EPISODES");
+  int n = e ? std::atoi(e) : 10;
+  return n > 0 ? n : 10;
+}
+
+// the expert's success on our scene (>= ours_min) and on the genuine one (>= genuine_min)
+void check_expert(const std::string& name, double ours_min, double genuine_min) {
+  const int n = expert_episodes();
+  double first = 0;
+  double ours = expert_rate(name, "", n, &first);
+  std::printf("expert %-26s ours    %3d episodes: success %.2f, mean first step %.0f\n",
+              name.c_str(), n, ours, first);
+  CHECK(ours >= ours_min);
+  const std::string genuine = test_util::genuine_assets();
+  if (genuine.empty()) {
+    MESSAGE("genuine scenes absent (../shared/metaworld_v2_assets): skipped for " << name);
+    return;
+  }
+  double gen = expert_rate(name, genuine, n, &first);
+  std::printf("expert %-26s genuine %3d episodes: success %.2f, mean first step %.0f\n",
+              name.c_str(), n, gen, first);
+  CHECK(gen >= genuine_min);
+}
+
+}  // namespace
+
+//---- the registry rows ----
+
+TEST_CASE("mt50 part 1: the implemented tasks are in the MT50 table with their specs") {
+  const char* names[] = {"button-press-topdown-wall", "button-press", "button-press-wall"};
+  for (const char* n : names) {
+    CAPTURE(n);
+    int i = mt50_index(n);
+    REQUIRE(i >= 0);
+    CHECK(mt50_task_available(i));
+    auto t = make_task(n);
+    CHECK(std::string(t->spec().name) == n);
+    // the MT50 seed-0 vectors lie inside the spec's float32 bounds
+    for (const auto& v : task_vectors(n))
+      for (int k = 0; k < t->spec().vec_dim; ++k) {
+        CHECK(v[k] >= (double)t->spec().vec_low[k]);
+        CHECK(v[k] <= (double)t->spec().vec_high[k]);
+      }
+  }
+}
+
+//---- button-press-topdown-wall ----
+
+TEST_CASE("button-press-topdown-wall: stale target and first observation, V2 reward, expert") {
+  auto env = make_env("button-press-topdown-wall");
+  Sim& s = env->sim();
+  auto vecs = task_vectors("button-press-topdown-wall");
+  double obs[39];
+  // first reset: target and observed point from the scene's layout (0, 0.85, 0.12)
+  env->reset(vecs[0].data(), obs);
+  // the wall: a static board x 0..0.2, y 0.69..0.71, z 0..0.15
+  int wall = s.geom("wall_board");
+  CHECK(s.geom_pos(wall)[0] == doctest::Approx(0.1));
+  CHECK(s.geom_pos(wall)[1] == doctest::Approx(0.7));
+  CHECK(s.geom_pos(wall)[2] == doctest::Approx(0.075));
+  CHECK(s.m->geom_size[3 * wall + 0] == 0.1);
+  CHECK(s.m->geom_size[3 * wall + 1] == 0.01);
+  CHECK(s.m->geom_size[3 * wall + 2] == 0.075);
+  CHECK(s.m->geom_contype[wall] == 0);
+  CHECK(s.m->geom_conaffinity[wall] == 1);
+  const double* g = env->task().target();
+  CHECK(std::fabs(g[0]) < 1e-9);
+  CHECK(g[1] == doctest::Approx(0.8499).epsilon(1e-4));
+  CHECK(g[2] == doctest::Approx(0.22).epsilon(1e-6));
+  CHECK(obs[5] == doctest::Approx(0.85).epsilon(1e-3));
+  CHECK(obs[6] == doctest::Approx(0.3135).epsilon(1e-3));
+  for (int k = 0; k < 3; ++k) CHECK(obs[36 + k] == g[k]);
+  // one step later the point is at the new box
+  double act0[4] = {0, 0, 0, -1};
+  StepInfo info;
+  env->step(act0, obs, &info);
+  CHECK(std::fabs(obs[4] - vecs[0][0]) < 1e-3);
+  CHECK(std::fabs(obs[5] - vecs[0][1]) < 1e-3);
+  // second reset: the target is the first vector's hole, at z 0.215
+  env->reset(vecs[1].data(), obs);
+  CHECK(g[0] == doctest::Approx(vecs[0][0]).epsilon(1e-6));
+  // the hole 0.1 along the box's local -y, turned -1.57 (not -pi/2) about x
+  CHECK(g[1] == doctest::Approx(vecs[0][1] - 0.1 * std::cos(-1.57)).epsilon(1e-12));
+  CHECK(g[2] == doctest::Approx(0.215).epsilon(1e-6));
+  CHECK(std::fabs(obs[4] - vecs[0][0]) < 1e-3);
+
+  // the topdown reward at hand-placed states (box at vecs[1] after a forward)
+  s.forward();
+  int btn = s.joint("btnbox_joint");
+  EpisodeState ep = env->task().episode_state();
+  REQUIRE(ep.n == 4);
+  CHECK(ep.data[3] == doctest::Approx(0.0935).epsilon(1e-4));
+  struct State { double q, hx, hy, hz; double grip; };
+  const State states[] = {{0.0, 0.05, -0.2, 0.2, -1.0}, {0.0, 0.0, 0.0, 0.045, 1.0},
+                          {-0.075, 0.0, -0.01, 0.05, -1.0}};
+  for (const State& st : states) {
+    s.set_joint_qpos(btn, st.q);
+    s.forward();
+    const double* bb = s.body_pos(s.body("button"));
+    double p[3] = {bb[0], bb[1], bb[2] + 0.193};
+    place_hand(*env, p[0] + st.hx, p[1] + st.hy, p[2] + st.hz);
+    set_fingers(*env, st.grip);
+    double act[4] = {0, 0, 0, st.grip};
+    info = observe_and_evaluate(*env, act, obs);
+    double tcp[3];
+    ref_tcp(s, tcp);
+    double d = ref_dist(p, tcp), dz = std::fabs(g[2] - p[2]);
+    double near = ref_tol(d, 0, 0.01, ref_dist(p, s.init_tcp));
+    double pressed = ref_tol(dz, 0, 0.005, ep.data[3]);
+    double r = 5 * ref_ham(1 - obs[3], near) + (d <= 0.03 ? 5 * pressed : 0);
+    CAPTURE(st.q);
+    CHECK(info.reward == doctest::Approx(r).epsilon(1e-9));
+    CHECK(info.success == (dz <= 0.02));
+    CHECK(info.obj_to_target == doctest::Approx(dz).epsilon(1e-9));
+  }
+  // success at the point 2 cm above the target, give or take 1 mm
+  s.set_joint_qpos(btn, 0);
+  s.forward();
+  const double rest_z = s.body_pos(s.body("button"))[2] + 0.193;
+  for (double side : {-0.001, 0.001}) {
+    double q = g[2] + 0.02 + side - rest_z;
+    s.set_joint_qpos(btn, q);
+    s.forward();
+    double act[4] = {0, 0, 0, -1};
+    CHECK(observe_and_evaluate(*env, act, obs).success == (side < 0));
+  }
+  check_expert("button-press-topdown-wall", 0.9, 0.9);
+}
+
+//---- button-press and button-press-wall ----
+
+TEST_CASE("button-press: unturned box, fresh target, V2 reward (openness factor), expert") {
+  auto env = make_env("button-press");
+  Sim& s = env->sim();
+  auto vecs = task_vectors("button-press");
+  double obs[39];
+  env->reset(vecs[2].data(), obs);
+  const double* v = vecs[2].data();
+  const double* g = env->task().target();
+  // target = hole = B + (0, -0.1, 0); point = button + (0, -0.193, 0); quaternion identity
+  CHECK(g[0] == doctest::Approx(v[0]).epsilon(1e-12));
+  CHECK(g[1] == doctest::Approx(v[1] - 0.1).epsilon(1e-12));
+  CHECK(g[2] == doctest::Approx(v[2]).epsilon(1e-12));
+  CHECK(obs[4] == doctest::Approx(v[0]).epsilon(1e-9));
+  CHECK(obs[5] == doctest::Approx(v[1] - 0.193).epsilon(1e-9));
+  CHECK(obs[6] == doctest::Approx(v[2]).epsilon(1e-9));
+  CHECK(obs[7] == 1.0);
+  for (int k = 8; k < 18; ++k) CHECK(obs[k] == 0.0);
+  EpisodeState ep = env->task().episode_state();
+  CHECK(ep.data[3] == doctest::Approx(0.0935).epsilon(1e-9));
+
+  int btn = s.joint("btnbox_joint");
+  struct State { double q, hx, hy, hz, grip; };
+  const State states[] = {{0.0, 0.0, -0.2, 0.05, -1}, {0.0, 0.0, -0.01, -0.07, -1},
+                          {-0.05, 0.01, -0.02, -0.06, 1}, {-0.08, 0.0, -0.005, -0.07, -1}};
+  for (const State& st : states) {
+    s.set_joint_qpos(btn, st.q);
+    s.forward();
+    const double* bb = s.body_pos(s.body("button"));
+    double p[3] = {bb[0], bb[1] - 0.193, bb[2]};
+    place_hand(*env, p[0] + st.hx, p[1] + st.hy, p[2] + st.hz);
+    set_fingers(*env, st.grip);
+    double act[4] = {0, 0, 0, st.grip};
+    StepInfo info = observe_and_evaluate(*env, act, obs);
+    double tcp[3];
+    ref_tcp(s, tcp);
+    double d = ref_dist(p, tcp), dy = std::fabs(g[1] - p[1]);
+    double near = ref_tol(d, 0, 0.05, ref_dist(p, s.init_tcp));
+    double pressed = ref_tol(dy, 0, 0.005, 0.0935);
+    double r = 2 * ref_ham(std::max(obs[3], 0.0), near) + (d <= 0.05 ? 8 * pressed : 0);
+    CAPTURE(st.q);
+    CHECK(obs[5] == doctest::Approx(p[1]).epsilon(1e-12));
+    CHECK(info.reward == doctest::Approx(r).epsilon(1e-9));
+    CHECK(info.grasp_reward == doctest::Approx(near).epsilon(1e-9));
+    CHECK(info.in_place_reward == doctest::Approx(pressed).epsilon(1e-9));
+    CHECK(info.success == (dy <= 0.02));
+  }
+  // success: q <= -0.073 (|0.093 + q| <= 0.02), give or take 1 mm
+  for (double q : {-0.072, -0.074}) {
+    s.set_joint_qpos(btn, q);
+    s.forward();
+    double act[4] = {0, 0, 0, 0};
+    CHECK(observe_and_evaluate(*env, act, obs).success == (q < -0.073));
+  }
+  check_expert("button-press", 0.9, 0.9);
+}
+
+TEST_CASE("button-press-wall: the wall on the path, the two-regime V2 reward, expert") {
+  auto env = make_env("button-press-wall");
+  Sim& s = env->sim();
+  auto vecs = task_vectors("button-press-wall");
+  double obs[39];
+  env->reset(vecs[4].data(), obs);
+  int wall = s.geom("wall_board");
+  CHECK(s.geom_pos(wall)[0] == doctest::Approx(0.1));
+  CHECK(s.geom_pos(wall)[1] == doctest::Approx(0.6));
+  const double* v = vecs[4].data();
+  const double* g = env->task().target();
+  CHECK(g[1] == doctest::Approx(v[1] - 0.1).epsilon(1e-12));
+  CHECK(g[2] == doctest::Approx(v[2]).epsilon(1e-12));
+
+  int btn = s.joint("btnbox_joint");
+  struct State { double q, hx, hy, hz, grip; };
+  const State states[] = {{0.0, 0.0, -0.2, 0.05, 1}, {0.0, 0.0, -0.2, 0.05, -1},
+                          {-0.03, 0.0, -0.01, -0.045, -1}, {-0.065, 0.005, -0.01, -0.045, 1}};
+  for (const State& st : states) {
+    s.set_joint_qpos(btn, st.q);
+    s.forward();
+    const double* bb = s.body_pos(s.body("button"));
+    double p[3] = {bb[0], bb[1] - 0.193, bb[2]};
+    place_hand(*env, p[0] + st.hx, p[1] + st.hy, p[2] + st.hz);
+    set_fingers(*env, st.grip);
+    double act[4] = {0, 0, 0, st.grip};
+    StepInfo info = observe_and_evaluate(*env, act, obs);
+    double tcp[3];
+    ref_tcp(s, tcp);
+    double d = ref_dist(p, tcp), dy = std::fabs(g[1] - p[1]);
+    double near = ref_tol(d, 0, 0.01, ref_dist(p, s.init_tcp));
+    double pressed = ref_tol(dy, 0, 0.005, 0.0935);
+    double r = d > 0.07 ? 2 * ref_ham((1 - obs[3]) / 2, near)
+                        : 2 + 2 * (1 + obs[3]) + 4 * pressed * pressed;
+    CAPTURE(st.q);
+    CAPTURE(d);
+    CHECK(info.reward == doctest::Approx(r).epsilon(1e-9));
+    CHECK(info.success == (dy <= 0.03));
+  }
+  // success: q <= -0.063, give or take 1 mm
+  for (double q : {-0.062, -0.064}) {
+    s.set_joint_qpos(btn, q);
+    s.forward();
+    double act[4] = {0, 0, 0, 0};
+    CHECK(observe_and_evaluate(*env, act, obs).success == (q < -0.063));
+  }
+  check_expert("button-press-wall", 0.9, 0.8);
+}
