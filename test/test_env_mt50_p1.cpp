@@ -160,6 +160,7 @@ double expert_rate(const std::string& name, const std::string& assets, int episo
       REQUIRE(info.reward >= 0.0);
       REQUIRE(info.reward <= 10.0);
       if (info.success) {
+        if (std::getenv("DBG_LIST")) std::printf("  ep %d ok at %d\n", ep, t + 1);
         ++wins;
         first_sum += t + 1;
         break;
@@ -200,7 +201,8 @@ void check_expert(const std::string& name, double ours_min, double genuine_min) 
 //---- the registry rows ----
 
 TEST_CASE("mt50 part 1: the implemented tasks are in the MT50 table with their specs") {
-  const char* names[] = {"button-press-topdown-wall", "button-press", "button-press-wall"};
+  const char* names[] = {"button-press-topdown-wall", "button-press", "button-press-wall",
+                         "coffee-button", "coffee-pull", "coffee-push"};
   for (const char* n : names) {
     CAPTURE(n);
     int i = mt50_index(n);
@@ -405,4 +407,191 @@ TEST_CASE("button-press-wall: the wall on the path, the two-regime V2 reward, ex
     CHECK(observe_and_evaluate(*env, act, obs).success == (q < -0.063));
   }
   check_expert("button-press-wall", 0.9, 0.8);
+}
+
+//---- the coffee machine: coffee-button, coffee-pull, coffee-push ----
+
+TEST_CASE("coffee-button: machine at M, mug under the spout, pushed-in target, V2 reward") {
+  auto env = make_env("coffee-button");
+  Sim& s = env->sim();
+  auto vecs = task_vectors("coffee-button");
+  const double* v = vecs[6].data();
+  double obs[39];
+  env->reset(v, obs);
+  const double* g = env->task().target();
+  // machine at M; the mug's bottom centre under the spout (M + (0, -0.22, 0)); target = the
+  // button face pushed in by 0.03: M + (0, -0.19, 0.3)
+  const double* M = s.body_pos(s.body("coffee_machine"));
+  for (int k = 0; k < 3; ++k) CHECK(M[k] == doctest::Approx(v[k]).epsilon(1e-12));
+  const double* mug = s.body_pos(s.body("obj"));
+  CHECK(mug[0] == doctest::Approx(v[0]).epsilon(1e-9));
+  CHECK(mug[1] == doctest::Approx(v[1] - 0.22).epsilon(1e-9));
+  CHECK(g[0] == doctest::Approx(v[0]).epsilon(1e-9));
+  CHECK(g[1] == doctest::Approx(v[1] - 0.19).epsilon(1e-9));
+  CHECK(g[2] == doctest::Approx(v[2] + 0.3).epsilon(1e-9));
+  // observed point: buttonStart = M + (0, -0.22 + q, 0.3); quaternion the constant (1, 0, 0, 0)
+  CHECK(obs[5] == doctest::Approx(v[1] - 0.22).epsilon(1e-9));
+  CHECK(obs[6] == doctest::Approx(v[2] + 0.3).epsilon(1e-9));
+  CHECK(obs[7] == 1.0);
+  for (int k = 8; k < 18; ++k) CHECK(obs[k] == 0.0);
+  // goal inside goal_space
+  for (int k = 0; k < 3; ++k) {
+    CHECK(g[k] >= env->task().spec().goal_low[k]);
+    CHECK(g[k] <= env->task().spec().goal_high[k]);
+  }
+  // the button: a +y slide over [0, 0.03], no spring
+  int btn = s.joint("goal_slidey");
+  CHECK(s.m->jnt_range[2 * btn + 1] == 0.03);
+  CHECK(s.m->jnt_stiffness[btn] == 0.0);
+  CHECK(s.m->body_mass[s.body("cmbutton")] == doctest::Approx(0.1));
+
+  struct State { double q, hx, hy, hz, grip; };
+  const State states[] = {{0.0, 0.0, -0.25, -0.05, -1}, {0.0, 0.0, -0.02, -0.07, -1},
+                          {0.012, 0.0, -0.01, -0.07, 1}, {0.028, 0.005, -0.005, -0.07, -1}};
+  for (const State& st : states) {
+    s.set_joint_qpos(btn, st.q);
+    s.forward();
+    const double* b = s.site_pos(s.site("buttonStart"));
+    double p[3] = {b[0], b[1], b[2]};
+    place_hand(*env, p[0] + st.hx, p[1] + st.hy, p[2] + st.hz);
+    set_fingers(*env, st.grip);
+    double act[4] = {0, 0, 0, st.grip};
+    StepInfo info = observe_and_evaluate(*env, act, obs);
+    double tcp[3];
+    ref_tcp(s, tcp);
+    double d = ref_dist(p, tcp), dy = std::fabs(g[1] - p[1]);
+    double near = ref_tol(d, 0, 0.05, ref_dist(p, s.init_tcp));
+    double pressed = ref_tol(dy, 0, 0.005, 0.03);
+    double r = 2 * ref_ham(std::max(obs[3], 0.0), near) + (d <= 0.05 ? 8 * pressed : 0);
+    CAPTURE(st.q);
+    CHECK(obs[5] == doctest::Approx(v[1] - 0.22 + st.q).epsilon(1e-9));
+    CHECK(info.reward == doctest::Approx(r).epsilon(1e-9));
+    CHECK(info.in_place_reward == doctest::Approx(pressed).epsilon(1e-9));
+    CHECK(info.success == (dy <= 0.02));
+  }
+  // success from q >= 0.01 (a third of the travel), give or take 1 mm
+  for (double q : {0.009, 0.011}) {
+    s.set_joint_qpos(btn, q);
+    s.forward();
+    double act[4] = {0, 0, 0, -1};
+    CHECK(observe_and_evaluate(*env, act, obs).success == (q > 0.01));
+  }
+  check_expert("coffee-button", 0.9, 0.9);
+}
+
+// the mug reward of coffee-pull and coffee-push (P1.9) at hand-placed states
+void check_mug_task(const std::string& name, int vec_index, bool machine_at_mug) {
+  CAPTURE(name);
+  auto env = make_env(name);
+  Sim& s = env->sim();
+  auto vecs = task_vectors(name);
+  const double* v = vecs[vec_index].data();
+  double obs[39];
+  env->reset(v, obs);
+  const double* g = env->task().target();
+  for (int k = 0; k < 3; ++k) CHECK(g[k] == v[3 + k]);
+  // the vectors keep the two points 0.15 apart in xy
+  CHECK(std::hypot(v[0] - v[3], v[1] - v[4]) >= 0.15);
+  // mug at v[0:3] (its bottom centre), upright: the `mug` geom reads (0, 0, 0.7071, 0.7071)
+  for (int k = 0; k < 3; ++k) CHECK(obs[4 + k] == doctest::Approx(v[k]).epsilon(1e-9));
+  CHECK(std::fabs(obs[9] - std::sqrt(0.5)) < 0.01);
+  CHECK(std::fabs(obs[10] - std::sqrt(0.5)) < 0.01);
+  // the machine: its spout over the mug (pull) or over the goal (push)
+  const double* at = machine_at_mug ? v : v + 3;
+  const double* M = s.m->body_pos + 3 * s.body("coffee_machine");
+  CHECK(M[0] == at[0]);
+  CHECK(M[1] == doctest::Approx(at[1] + 0.22).epsilon(1e-12));
+  // one step later the coffee_goal site is where the machine puts it
+  double act0[4] = {0, 0, 0, -1};
+  StepInfo info;
+  env->step(act0, obs, &info);
+  const double* spot = s.site_pos(s.site("coffee_goal"));
+  CHECK(spot[1] == doctest::Approx(at[1]).epsilon(1e-9));
+  // the mug settles on the table (origin a few mm below z 0 at most)
+  for (int t = 0; t < 20; ++t) env->step(act0, obs, &info);
+  CHECK(obs[6] < 0.002);
+  CHECK(obs[6] > -0.006);
+
+  const double o0[3] = {v[0], v[1], v[2]};
+  auto scaled = [](const double* a, const double* b) {
+    return std::sqrt(4 * (a[0] - b[0]) * (a[0] - b[0]) + 4 * (a[1] - b[1]) * (a[1] - b[1]) +
+                     (a[2] - b[2]) * (a[2] - b[2]));
+  };
+  int mug_joint = s.m->body_jntadr[s.body("obj")];
+  struct State { double mx, my, hx, hy, hz, grip; };
+  // mug at the start or near the goal; the hand away, around it (open, closed, half effort)
+  const State states[] = {{v[0], v[1], 0.0, -0.15, 0.15, -1}, {v[0], v[1], 0, 0.0, 0.05, 1},
+                          {v[0], v[1], 0, 0.003, 0.045, 0.5},
+                          {g[0] + 0.02, g[1] + 0.015, 0, 0.0, 0.05, 0.7},
+                          {g[0] + 0.05, g[1], 0, 0.0, 0.05, 1}};
+  for (const State& st : states) {
+    double mp[3] = {st.mx, st.my, obs[6]};
+    s.set_free_joint_pos(mug_joint, mp);
+    s.forward();
+    const double* p = s.body_pos(s.body("obj"));
+    place_hand(*env, p[0] + st.hx, p[1] + st.hy, p[2] + st.hz);
+    set_fingers(*env, st.grip);
+    double act[4] = {0.1, -0.2, 0.3, st.grip};
+    info = observe_and_evaluate(*env, act, obs);
+    double tcp[3];
+    ref_tcp(s, tcp);
+    double d = scaled(p, g);
+    double in_place = ref_tol(d, 0, 0.05, scaled(o0, g));
+    double og = ref_caging(s, st.grip, p, o0, 0.02, 0.05, 0.04, 0.05, 0.7, false, true);
+    double r = ref_ham(og, in_place);
+    double tcp_to_obj = ref_dist(p, tcp);
+    if (tcp_to_obj < 0.04 && obs[3] > 0) r += 1 + 5 * in_place;
+    if (d < 0.05) r = 10;
+    CAPTURE(st.mx);
+    CAPTURE(st.grip);
+    CHECK(info.reward == doctest::Approx(r).epsilon(1e-9));
+    CHECK(info.grasp_reward == doctest::Approx(og).epsilon(1e-9));
+    CHECK(info.in_place_reward == doctest::Approx(in_place).epsilon(1e-9));
+    CHECK(info.obj_to_target == doctest::Approx(ref_dist(p, g)).epsilon(1e-9));
+    CHECK(info.success == (ref_dist(p, g) <= 0.07));
+    CHECK(info.grasp_success == (obs[3] > 0));
+  }
+  // success on the plain distance (0.07), the reward's 10 on the scaled one (0.05): 0.05 off
+  // in x succeeds without the 10
+  double mp[3] = {g[0] + 0.05, g[1], g[2]};
+  s.set_free_joint_pos(mug_joint, mp);
+  s.forward();
+  double act[4] = {0, 0, 0, -1};
+  info = observe_and_evaluate(*env, act, obs);
+  CHECK(info.success);
+  CHECK(info.reward < 10);
+  mp[0] = g[0] + 0.071;
+  s.set_free_joint_pos(mug_joint, mp);
+  s.forward();
+  CHECK_FALSE(observe_and_evaluate(*env, act, obs).success);
+}
+
+TEST_CASE("coffee-pull: mug under the spout, dragged to the goal; V2 reward (effort 0.7)") {
+  check_mug_task("coffee-pull", 7, true);
+  check_expert("coffee-pull", 0.9, 0.9);
+}
+
+TEST_CASE("coffee-push: mug pushed under the spout; V2 reward (effort 0.7)") {
+  check_mug_task("coffee-push", 9, false);
+  check_expert("coffee-push", 0.9, 0.9);
+}
+
+TEST_CASE("zz debug trace") {
+  const char* n = std::getenv("DBG_TASK");
+  if (!n) return;
+  const char* a = std::getenv("DBG_ASSETS");
+  auto env = make_env(n, a ? test_util::genuine_assets() : "");
+  auto vecs = task_vectors(n);
+  int ep = std::getenv("DBG_EP") ? std::atoi(std::getenv("DBG_EP")) : 0;
+  double obs[39], act[4];
+  StepInfo info;
+  env->reset(vecs[ep].data(), obs);
+  std::printf("vec %.3f %.3f %.3f %.3f %.3f %.3f\n", vecs[ep][0], vecs[ep][1], vecs[ep][2], vecs[ep][3], vecs[ep][4], vecs[ep][5]);
+  for (int t = 0; t < 150; ++t) {
+    env->task().expert(obs, act);
+    env->step(act, obs, &info);
+    if (t % 5 == 0 || info.success)
+      std::printf("%3d hand %.3f %.3f %.3f open %.2f obj %.3f %.3f %.3f q %.2f %.2f %.2f %.2f act %.2f %.2f %.2f %.2f r %.2f s %d\n", t, obs[0], obs[1], obs[2], obs[3], obs[4], obs[5], obs[6], obs[7], obs[8], obs[9], obs[10], act[0], act[1], act[2], act[3], info.reward, (int)info.success);
+    if (info.success) break;
+  }
 }

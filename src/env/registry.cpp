@@ -50,9 +50,9 @@ static const TaskRow kMT50Table[kMT50Count] = {
     {"button-press-topdown-wall", make_button_press_topdown_wall_task},  // 5  part 1
     {"button-press", make_button_press_task},  // 6  part 1
     {"button-press-wall", make_button_press_wall_task},  // 7  part 1
-    {"coffee-button", nullptr},              // 8  part 1
-    {"coffee-pull", nullptr},                // 9  part 1
-    {"coffee-push", nullptr},                // 10 part 1
+    {"coffee-button", make_coffee_button_task},  // 8  part 1
+    {"coffee-pull", make_coffee_pull_task},  // 9  part 1
+    {"coffee-push", make_coffee_push_task},  // 10 part 1
 
     {"dial-turn", make_dial_turn_task},      // 11 part 2
     {"disassemble", make_disassemble_task},  // 12 part 2

@@ -69,7 +69,7 @@ double gripper_caging(const Sim& sim, const double act[4], const double obj_pos[
       tolerance(dist_xz(tcp, obj_pos), 0, p.xz_thresh, xz_margin, Sigmoid::long_tail);
 
   // gripping counts only once the object is caged
-  double closed = std::min(std::max(0.0, act[3]), 1.0);
+  double closed = std::min(std::max(0.0, act[3]), p.desired_effort) / p.desired_effort;
   double caging = hamacher(caging_y, caging_xz);
   double gripping = caging > 0.97 ? closed : 0.0;
   double out = hamacher(caging, gripping);

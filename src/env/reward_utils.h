@@ -18,7 +18,7 @@ double hamacher(double a, double b);
 // (inclusive), else 1
 double rect_prism_tol(const double c[3], const double zero[3], const double one[3]);
 
-// parameters of the base caging reward C(a, p; r, s, rho, xi, high, medium)
+// parameters of the base caging reward C(a, p; r, s, rho, xi, high, medium, e)
 struct CagingParams {
   double obj_radius;          // r
   double pad_success_thresh;  // s
@@ -26,6 +26,8 @@ struct CagingParams {
   double xz_thresh;           // xi
   bool high_density = false;
   bool medium_density = false;
+  // desired gripper effort e: closed = min(max(0, a3), e) / e (MT50 spec P1.0.2; 1 in MT10)
+  double desired_effort = 1.0;
 };
 
 // base gripper caging reward (spec §1.9 steps 1-8); obj_init = o0, sim.init_tcp = t0
