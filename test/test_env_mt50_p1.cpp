@@ -202,7 +202,7 @@ void check_expert(const std::string& name, double ours_min, double genuine_min) 
 
 TEST_CASE("mt50 part 1: the implemented tasks are in the MT50 table with their specs") {
   const char* names[] = {"button-press-topdown-wall", "button-press", "button-press-wall",
-                         "coffee-button", "coffee-pull", "coffee-push"};
+                         "coffee-button", "coffee-pull", "coffee-push", "bin-picking"};
   for (const char* n : names) {
     CAPTURE(n);
     int i = mt50_index(n);
@@ -576,6 +576,96 @@ TEST_CASE("coffee-push: mug pushed under the spout; V2 reward (effort 0.7)") {
   check_expert("coffee-push", 0.9, 0.9);
 }
 
+//---- bin-picking ----
+
+TEST_CASE("bin-picking: two bins, cube placement, mocap floor 0.07, V2 reward, expert") {
+  auto env = make_env("bin-picking");
+  Sim& s = env->sim();
+  auto vecs = task_vectors("bin-picking");
+  const double* v = vecs[3].data();
+  double obs[39];
+  env->reset(v, obs);
+  const double* g = env->task().target();
+  // target = bin B's origin (0.12, 0.7, 0); the goal half of the vector is unused
+  CHECK(g[0] == doctest::Approx(0.12));
+  CHECK(g[1] == doctest::Approx(0.7));
+  CHECK(g[2] == 0.0);
+  // the cube at (v0, v1, its height after dropping onto bin A's floor during the hand reset)
+  EpisodeState ep = env->task().episode_state();
+  REQUIRE(ep.n == 4);
+  CHECK(ep.data[0] == v[0]);
+  CHECK(ep.data[1] == v[1]);
+  CHECK(std::fabs(ep.data[2] - 0.030) < 0.001);
+  CHECK(ep.data[3] < 0);  // the in-place margin waits for the first evaluation
+  CHECK(obs[4] == doctest::Approx(v[0]).epsilon(1e-9));
+  CHECK(obs[5] == doctest::Approx(v[1]).epsilon(1e-9));
+  CHECK(obs[7] == doctest::Approx(1.0).epsilon(1e-6));
+  // the mocap floor is 2 cm higher than elsewhere
+  CHECK(env->task().spec().mocap_low[2] == 0.07);
+  double down[4] = {0, 0, -1, -1};
+  StepInfo info;
+  for (int t = 0; t < 30; ++t) env->step(down, obs, &info);
+  CHECK(s.d->mocap_pos[3 * s.ids.mocap + 2] == doctest::Approx(0.07));
+  // the first evaluation fixed the margin at that step's distance
+  ep = env->task().episode_state();
+  CHECK(ep.data[3] > 0.1);
+  const double margin = ep.data[3];
+  const double o0[3] = {ep.data[0], ep.data[1], ep.data[2]};
+
+  int cube = s.m->body_jntadr[s.body("obj")];
+  auto funnel = [](double r) { return r > 0.03 ? 0.02 * std::log(r - 0.03) + 0.2 : 0.0; };
+  int grasped_states = 0;
+  struct State { double cx, cy, cz, hx, hy, hz, grip; };
+  // the cube in bin A, lifted in the hand, over bin B; the hand low between the funnels
+  const State states[] = {{v[0], v[1], 0.03, 0.0, 0.0, 0.15, -1},
+                          {v[0], v[1], 0.03, 0.0, 0.0, 0.033, 1},
+                          {-0.05, 0.7, 0.09, 0.0, 0.0, 0.033, 1},
+                          {0.0, 0.7, 0.12, 0.0, 0.0, 0.033, 0.6},
+                          {0.0, 0.7, 0.12, 0.0, 0.0, 0.033, -1},
+                          {0.0, 0.7, 0.12, 0.03, 0.0, -0.08, 0.6},
+                          {0.12, 0.71, 0.06, 0.0, 0.0, 0.033, 1}};
+  for (const State& st : states) {
+    double cp[3] = {st.cx, st.cy, st.cz};
+    s.set_free_joint_pos(cube, cp);
+    s.forward();
+    place_hand(*env, st.cx + st.hx, st.cy + st.hy, st.cz + st.hz);
+    set_fingers(*env, st.grip);
+    double act[4] = {0, 0, 0, st.grip};
+    info = observe_and_evaluate(*env, act, obs);
+    const double* h = obs;
+    const double* p = obs + 4;
+    double d = ref_dist(p, g);
+    double in_place = ref_tol(d, 0, 0.05, margin);
+    double fl = std::min(funnel(std::hypot(h[0] - o0[0], h[1] - o0[1])),
+                         funnel(std::hypot(h[0] - g[0], h[1] - g[1])));
+    double above = h[2] >= fl ? 1.0 : ref_tol(std::max(fl - h[2], 0.0), 0, 0.01, 0.05);
+    double og = ref_caging(s, st.grip, p, o0, 0.015, 0.05, 0.01, 0.01, 0.7, true, false);
+    double r = ref_ham(og, in_place);
+    bool grasped = ref_dist(p, h) < 0.04 && p[2] - 0.02 > o0[2] && obs[3] >= 0.43;
+    if (grasped) r += 1 + 5 * ref_ham(above, in_place);
+    if (d < 0.05) r = 10;
+    CAPTURE(st.cx);
+    CAPTURE(st.cz);
+    CHECK(info.reward == doctest::Approx(r).epsilon(1e-9));
+    CHECK(info.grasp_reward == doctest::Approx(og).epsilon(1e-9));
+    CHECK(info.grasp_success == grasped);
+    CHECK(info.near_object == (ref_dist(p, h) < 0.04));
+    CHECK(info.success == (d <= 0.05));
+    if (grasped) ++grasped_states;
+  }
+  CHECK(grasped_states > 0);  // the lifted bonus was exercised
+  // success within 0.05 of bin B's origin, give or take 1 mm
+  for (double side : {-0.001, 0.001}) {
+    double cp[3] = {0.12 + 0.04, 0.7, 0.03};
+    cp[0] = 0.12 + std::sqrt(0.05 * 0.05 - 0.03 * 0.03) + side;
+    s.set_free_joint_pos(cube, cp);
+    s.forward();
+    double act[4] = {0, 0, 0, -1};
+    CHECK(observe_and_evaluate(*env, act, obs).success == (side < 0));
+  }
+  check_expert("bin-picking", 0.9, 0.8);
+}
+
 TEST_CASE("zz debug trace") {
   const char* n = std::getenv("DBG_TASK");
   if (!n) return;
@@ -594,4 +684,9 @@ TEST_CASE("zz debug trace") {
       std::printf("%3d hand %.3f %.3f %.3f open %.2f obj %.3f %.3f %.3f q %.2f %.2f %.2f %.2f act %.2f %.2f %.2f %.2f r %.2f s %d\n", t, obs[0], obs[1], obs[2], obs[3], obs[4], obs[5], obs[6], obs[7], obs[8], obs[9], obs[10], act[0], act[1], act[2], act[3], info.reward, (int)info.success);
     if (info.success) break;
   }
+}
+
+TEST_CASE("zz expert") {
+  const char* n = std::getenv("DBG_EXPERT");
+  if (n) check_expert(n, 0, 0);
 }
