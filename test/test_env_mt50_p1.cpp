@@ -202,7 +202,8 @@ void check_expert(const std::string& name, double ours_min, double genuine_min) 
 
 TEST_CASE("mt50 part 1: the implemented tasks are in the MT50 table with their specs") {
   const char* names[] = {"button-press-topdown-wall", "button-press", "button-press-wall",
-                         "coffee-button", "coffee-pull", "coffee-push", "bin-picking"};
+                         "coffee-button", "coffee-pull", "coffee-push", "bin-picking",
+                         "basketball"};
   for (const char* n : names) {
     CAPTURE(n);
     int i = mt50_index(n);
@@ -666,6 +667,119 @@ TEST_CASE("bin-picking: two bins, cube placement, mocap floor 0.07, V2 reward, e
   check_expert("bin-picking", 0.9, 0.8);
 }
 
+//---- basketball ----
+
+TEST_CASE("basketball: V2's wrong-index placement (ball never moved, hand displaced), reward") {
+  auto env = make_env("basketball");
+  Sim& s = env->sim();
+  auto vecs = task_vectors("basketball");
+  const double* v = vecs[5].data();
+  double obs[39];
+  env->reset(v, obs);
+  const double* g = env->task().target();
+  // the basket at v[3:6]; the target is its goal site B + (0, -0.083, 0.25)
+  CHECK(g[0] == doctest::Approx(v[3]).epsilon(1e-12));
+  CHECK(g[1] == doctest::Approx(v[4] - 0.083).epsilon(1e-12));
+  CHECK(g[2] == doctest::Approx(0.25).epsilon(1e-12));
+  for (int k = 0; k < 3; ++k) {
+    CHECK(g[k] >= env->task().spec().goal_low[k]);
+    CHECK(g[k] <= env->task().spec().goal_high[k]);
+  }
+  // the ball stays at its XML place; o0 = (v0, v1, float32 0.03)
+  CHECK(std::fabs(obs[4]) < 1e-3);
+  CHECK(std::fabs(obs[5] - 0.6) < 1e-3);
+  CHECK(std::fabs(obs[6] - 0.03) < 1e-3);
+  EpisodeState ep = env->task().episode_state();
+  REQUIRE(ep.n == 3);
+  CHECK(ep.data[0] == v[0]);
+  CHECK(ep.data[1] == v[1]);
+  CHECK(ep.data[2] == (double)0.03f);
+  // the hand starts where the genuine arm's lands (x -0.39..-0.49, y 0.81..0.86, z 0.27..0.33)
+  CHECK(obs[0] < -0.37);
+  CHECK(obs[0] > -0.5);
+  CHECK(obs[1] > 0.80);
+  CHECK(obs[1] < 0.87);
+  CHECK(obs[2] > 0.26);
+  CHECK(obs[2] < 0.34);
+  // and the weld pulls it back to (0, 0.6, 0.2) within about 40 steps, past the ball
+  double still[4] = {0, 0, 0, -1};
+  StepInfo info;
+  for (int t = 0; t < 40; ++t) env->step(still, obs, &info);
+  CHECK(std::fabs(obs[0]) < 0.01);
+  CHECK(std::fabs(obs[1] - 0.6) < 0.01);
+  CHECK(std::fabs(obs[5] - 0.6) < 1e-3);
+  // the genuine scene: the same write hits right_j2..j4, the ball stays too
+  const std::string genuine = test_util::genuine_assets();
+  if (!genuine.empty()) {
+    auto gen = make_env("basketball", genuine);
+    double gobs[39];
+    gen->reset(v, gobs);
+    const mjModel* gm = gen->sim().m;
+    int j2 = mj_name2id(gm, mjOBJ_JOINT, "right_j2");
+    REQUIRE(j2 >= 0);
+    CHECK(gm->jnt_qposadr[j2] == 9);
+    CHECK(gen->sim().d->qpos[9] == v[0]);
+    CHECK(gen->sim().d->qpos[10] == v[1]);
+    CHECK(std::fabs(gobs[5] - 0.6) < 1e-3);
+    // our displaced hand within 5 mm of the genuine one
+    env->reset(v, obs);
+    CHECK(ref_dist(obs, gobs) < 0.005);
+  }
+
+  // the reward at placed states: the ball on the table, held low, held high near the hoop
+  int ball = s.m->body_jntadr[s.body("bsktball")];
+  const double* o0 = ep.data;
+  auto scaled = [&](const double* a) {
+    return std::sqrt((a[0] - g[0]) * (a[0] - g[0]) + (a[1] - g[1]) * (a[1] - g[1]) +
+                     4 * (a[2] - 0.3) * (a[2] - 0.3));
+  };
+  int lifted_states = 0;
+  struct State { double bx, by, bz, hz, grip; };
+  const State states[] = {{0.0, 0.6, 0.03, 0.2, -1}, {0.0, 0.6, 0.03, 0.035, 1},
+                          {0.0, 0.6, 0.1, 0.033, -1}, {g[0], g[1] - 0.1, 0.31, 0.033, -1},
+                          {g[0], g[1] - 0.05, 0.31, 0.033, 1}, {g[0] + 0.1, g[1], 0.2, 0.1, 1}};
+  for (const State& st : states) {
+    double bp[3] = {st.bx, st.by, st.bz};
+    s.set_free_joint_pos(ball, bp);
+    s.forward();
+    place_hand(*env, st.bx, st.by, st.bz + st.hz);
+    set_fingers(*env, st.grip);
+    double act[4] = {0, 0, 0, st.grip};
+    info = observe_and_evaluate(*env, act, obs);
+    const double* p = obs + 4;
+    double tcp[3];
+    ref_tcp(s, tcp);
+    double d = scaled(p);
+    double in_place = ref_tol(d, 0, 0.08, scaled(o0));
+    double og = ref_caging(s, st.grip, p, o0, 0.025, 0.06, 0.01, 0.005, 1.0, true, false);
+    bool lifted = ref_dist(p, tcp) < 0.035 && obs[3] > 0 && p[2] - 0.01 > o0[2];
+    if (lifted) og = 1, ++lifted_states;
+    double r = ref_ham(og, in_place) + (lifted ? 1 + 5 * in_place : 0);
+    if (d < 0.08) r = 10;
+    CAPTURE(st.bz);
+    CHECK(info.reward == doctest::Approx(r).epsilon(1e-9));
+    CHECK(info.grasp_reward == doctest::Approx(og).epsilon(1e-9));
+    CHECK(info.obj_to_target == doctest::Approx(d).epsilon(1e-9));
+    CHECK(info.success == (d <= 0.08));
+    CHECK(info.grasp_success == (obs[3] > 0 && p[2] - 0.03 > o0[2]));
+  }
+  CHECK(lifted_states > 0);
+  // success: the ellipsoid of 8 cm horizontal, 4 cm vertical semi-axes around (g.x, g.y, 0.3)
+  for (double side : {-0.001, 0.001}) {
+    double bp[3] = {g[0], g[1], 0.3 + 0.04 + side};
+    s.set_free_joint_pos(ball, bp);
+    s.forward();
+    place_hand(*env, 0.2, 0.5, 0.3);
+    double act[4] = {0, 0, 0, -1};
+    CHECK(observe_and_evaluate(*env, act, obs).success == (side < 0));
+    bp[2] = 0.3, bp[1] = g[1] - 0.08 - side;
+    s.set_free_joint_pos(ball, bp);
+    s.forward();
+    CHECK(observe_and_evaluate(*env, act, obs).success == (side < 0));
+  }
+  check_expert("basketball", 0.9, 0.9);
+}
+
 TEST_CASE("zz debug trace") {
   const char* n = std::getenv("DBG_TASK");
   if (!n) return;
@@ -689,4 +803,16 @@ TEST_CASE("zz debug trace") {
 TEST_CASE("zz expert") {
   const char* n = std::getenv("DBG_EXPERT");
   if (n) check_expert(n, 0, 0);
+}
+
+TEST_CASE("zz first obs") {
+  const char* n = std::getenv("DBG_FIRST");
+  if (!n) return;
+  auto env = make_env(n, test_util::genuine_assets());
+  auto vecs = task_vectors(n);
+  double obs[39];
+  for (auto& v : vecs) {
+    env->reset(v.data(), obs);
+    std::printf("F %.6f %.6f %.6f %.6f %.6f\n", v[0], v[1], obs[0], obs[1], obs[2]);
+  }
 }

@@ -43,7 +43,7 @@ struct TaskRow {
 };
 static const TaskRow kMT50Table[kMT50Count] = {
     {"assembly", nullptr},                   // 0  part 1
-    {"basketball", nullptr},                 // 1  part 1
+    {"basketball", make_basketball_task},    // 1  part 1
     {"bin-picking", make_bin_picking_task},  // 2  part 1
     {"box-close", nullptr},                  // 3  part 1
     {"button-press-topdown", make_button_press_topdown_task},  // 4  MT10
