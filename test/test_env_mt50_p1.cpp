@@ -203,7 +203,7 @@ void check_expert(const std::string& name, double ours_min, double genuine_min) 
 TEST_CASE("mt50 part 1: the implemented tasks are in the MT50 table with their specs") {
   const char* names[] = {"button-press-topdown-wall", "button-press", "button-press-wall",
                          "coffee-button", "coffee-pull", "coffee-push", "bin-picking",
-                         "basketball"};
+                         "basketball", "assembly"};
   for (const char* n : names) {
     CAPTURE(n);
     int i = mt50_index(n);
@@ -778,6 +778,95 @@ TEST_CASE("basketball: V2's wrong-index placement (ball never moved, hand displa
     CHECK(observe_and_evaluate(*env, act, obs).success == (side < 0));
   }
   check_expert("basketball", 0.9, 0.9);
+}
+
+//---- assembly ----
+
+TEST_CASE("assembly: wrench at the fixed start, peg top at the goal, V2 reward, expert") {
+  auto env = make_env("assembly");
+  Sim& s = env->sim();
+  auto vecs = task_vectors("assembly");
+  const double* v = vecs[8].data();
+  double obs[39];
+  env->reset(v, obs);
+  const double* g = env->task().target();
+  for (int k = 0; k < 3; ++k) CHECK(g[k] == v[3 + k]);
+  CHECK(g[2] == doctest::Approx(0.1).epsilon(1e-7));
+  // the wrench's ring centre at v[0:3] = (0, 0.6, 0.02); the handle 0.13 toward +x (observed)
+  const double* ring = s.site_pos(s.site("RoundNut"));
+  CHECK(ring[0] == doctest::Approx(v[0]).epsilon(1e-9));
+  CHECK(ring[1] == doctest::Approx(v[1]).epsilon(1e-9));
+  CHECK(obs[4] == doctest::Approx(v[0] + 0.13).epsilon(1e-3));
+  CHECK(obs[5] == doctest::Approx(v[1]).epsilon(1e-3));
+  CHECK(std::fabs(obs[7] - std::sqrt(0.5)) < 1e-3);
+  CHECK(std::fabs(obs[10] - std::sqrt(0.5)) < 1e-3);
+  CHECK(s.m->body_mass[s.body("asmbly_peg")] == doctest::Approx(0.22));
+  // the peg body 5 cm below the target: its top is the target (physics sees it from the step)
+  const double* peg = s.m->body_pos + 3 * s.body("peg");
+  CHECK(peg[0] == g[0]);
+  CHECK(peg[1] == g[1]);
+  CHECK(peg[2] == doctest::Approx(g[2] - 0.05).epsilon(1e-12));
+
+  int nut = s.m->body_jntadr[s.body("RoundNut")];
+  const double o0[3] = {v[0], v[1], v[2]};
+  // the wrench's pose from its ring centre (yaw +90 deg kept) and a tilt about x
+  auto place_wrench = [&](double x, double y, double z, double tilt) {
+    double* q = s.d->qpos + s.m->jnt_qposadr[nut];
+    q[0] = x, q[1] = y, q[2] = z;
+    double yaw[4] = {std::sqrt(0.5), 0, 0, std::sqrt(0.5)};
+    double t[4] = {std::cos(tilt / 2), std::sin(tilt / 2), 0, 0};
+    mju_mulQuat(q + 3, t, yaw);
+    for (int k = 0; k < 6; ++k) s.d->qvel[s.m->jnt_dofadr[nut] + k] = 0;
+    s.forward();
+  };
+  struct State { double cx, cy, cz, tilt, hdx, hz, grip; };
+  // at rest, held by the handle, lifted over the peg, tilted, threaded
+  const State states[] = {{v[0], v[1], 0.02, 0, 0.0, 0.2, -1},
+                          {v[0], v[1], 0.02, 0, -0.02, 0.045, 1},
+                          {v[0], v[1], 0.05, 0.3, 0.005, 0.045, 1},
+                          {g[0] + 0.01, g[1], 0.2, 0, 0.0, 0.045, 0.6},
+                          {g[0] + 0.05, g[1] + 0.02, 0.15, 0, 0.0, 0.045, 0.6},
+                          {g[0] + 0.005, g[1], 0.05, 0, 0.0, 0.2, -1}};
+  for (const State& st : states) {
+    place_wrench(st.cx, st.cy, st.cz, st.tilt);
+    const double* hs = s.site_pos(s.site("RoundNut-8"));
+    place_hand(*env, hs[0] + st.hdx, hs[1], hs[2] + st.hz);
+    set_fingers(*env, st.grip);
+    double act[4] = {0, 0, 0, st.grip};
+    StepInfo info = observe_and_evaluate(*env, act, obs);
+    const double* h = obs;
+    const double* c = s.site_pos(s.site("RoundNut"));
+    double e[3] = {g[0] - c[0], g[1] - c[1], g[2] - c[2]};
+    double rho = std::hypot(e[0], e[1]);
+    bool ok = rho < 0.02 && e[2] > 0;
+    double w[3] = {obs[4], obs[5], obs[6]};
+    if (std::fabs(w[0] - h[0]) < 0.01) w[0] = h[0];
+    double qn = std::sqrt((obs[7] - 0.707) * (obs[7] - 0.707) + obs[8] * obs[8] +
+                          obs[9] * obs[9] + (obs[10] - 0.707) * (obs[10] - 0.707));
+    double quat = std::max(1 - qn / 0.4, 0.0);
+    double grab = ref_caging(s, st.grip, w, o0, 0.015, 0.02, 0.01, 0.01, 1.0, false, true);
+    double tau = ok ? 0.02 : 0.01;
+    double zs = rho <= tau ? 0 : 0.02 * std::log(rho - tau) + 0.2;
+    double d = std::sqrt(e[0] * e[0] + e[1] * e[1] + 9 * (zs - c[2]) * (zs - c[2]));
+    double in_place = 0.1 * ((c[2] > 0.02 || rho < tau) ? 1 : 0) + 0.9 * ref_tol(d, 0, 0.02, 0.4);
+    double r = ok ? 10 : (2 * grab + 6 * in_place) * quat;
+    CAPTURE(st.cz);
+    CAPTURE(st.tilt);
+    CHECK(info.reward == doctest::Approx(r).epsilon(1e-9));
+    CHECK(info.near_object == doctest::Approx(quat).epsilon(1e-12));
+    CHECK(info.grasp_reward == doctest::Approx(grab).epsilon(1e-9));
+    CHECK(info.in_place_reward == doctest::Approx(in_place).epsilon(1e-9));
+    CHECK(info.success == ok);
+  }
+  // success: the ring centre within 2 cm of the peg axis and below its top
+  for (double side : {-0.001, 0.001}) {
+    place_wrench(g[0] + 0.02 + side, g[1], 0.05, 0);
+    double act[4] = {0, 0, 0, -1};
+    CHECK(observe_and_evaluate(*env, act, obs).success == (side < 0));
+    place_wrench(g[0], g[1], g[2] + side, 0);
+    CHECK(observe_and_evaluate(*env, act, obs).success == (side < 0));
+  }
+  check_expert("assembly", 0.9, 0.9);
 }
 
 TEST_CASE("zz debug trace") {

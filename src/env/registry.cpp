@@ -42,7 +42,7 @@ struct TaskRow {
   Factory make;
 };
 static const TaskRow kMT50Table[kMT50Count] = {
-    {"assembly", nullptr},                   // 0  part 1
+    {"assembly", make_assembly_task},        // 0  part 1
     {"basketball", make_basketball_task},    // 1  part 1
     {"bin-picking", make_bin_picking_task},  // 2  part 1
     {"box-close", nullptr},                  // 3  part 1
