@@ -203,7 +203,7 @@ void check_expert(const std::string& name, double ours_min, double genuine_min) 
 TEST_CASE("mt50 part 1: the implemented tasks are in the MT50 table with their specs") {
   const char* names[] = {"button-press-topdown-wall", "button-press", "button-press-wall",
                          "coffee-button", "coffee-pull", "coffee-push", "bin-picking",
-                         "basketball", "assembly"};
+                         "basketball", "assembly", "box-close"};
   for (const char* n : names) {
     CAPTURE(n);
     int i = mt50_index(n);
@@ -867,6 +867,96 @@ TEST_CASE("assembly: wrench at the fixed start, peg top at the goal, V2 reward, 
     CHECK(observe_and_evaluate(*env, act, obs).success == (side < 0));
   }
   check_expert("assembly", 0.9, 0.9);
+}
+
+//---- box-close ----
+
+TEST_CASE("box-close: box at the goal, the lid dropped at the start, V2 reward, expert") {
+  auto env = make_env("box-close");
+  Sim& s = env->sim();
+  auto vecs = task_vectors("box-close");
+  const double* v = vecs[4].data();
+  double obs[39];
+  env->reset(v, obs);
+  const double* g = env->task().target();
+  for (int k = 0; k < 3; ++k) CHECK(g[k] == v[3 + k]);
+  CHECK(std::hypot(v[0] - v[3], v[1] - v[4]) >= 0.25);
+  // the box under the goal on the table; the lid at (v0, v1, 0.02): top_link 7.5 cm above
+  const double* box = s.body_pos(s.body("boxbody"));
+  CHECK(box[0] == g[0]);
+  CHECK(box[1] == g[1]);
+  CHECK(box[2] == 0.0);
+  CHECK(obs[4] == doctest::Approx(v[0]).epsilon(1e-9));
+  CHECK(obs[5] == doctest::Approx(v[1]).epsilon(1e-9));
+  CHECK(obs[6] == doctest::Approx((double)0.02f + 0.075).epsilon(1e-9));
+  CHECK(std::fabs(obs[7] - std::sqrt(0.5)) < 0.01);
+  CHECK(std::fabs(obs[10] - std::sqrt(0.5)) < 0.01);
+  CHECK(s.m->body_mass[s.body("top_link")] == doctest::Approx(0.25));
+  // it drops onto the table: top_link at rest about z 0.016
+  double still[4] = {0, 0, 0, -1};
+  StepInfo info;
+  for (int t = 0; t < 40; ++t) env->step(still, obs, &info);
+  CHECK(std::fabs(obs[6] - 0.016) < 0.002);
+
+  int lid = s.m->body_jntadr[s.body("boxbodytop")];
+  // the lid from its top_link position, turned +90 deg about z and tilted about x
+  auto place_lid = [&](double x, double y, double z, double tilt) {
+    double* q = s.d->qpos + s.m->jnt_qposadr[lid];
+    q[0] = x, q[1] = y, q[2] = z - 0.075;
+    double yaw[4] = {std::sqrt(0.5), 0, 0, std::sqrt(0.5)};
+    double t[4] = {std::cos(tilt / 2), std::sin(tilt / 2), 0, 0};
+    mju_mulQuat(q + 3, t, yaw);
+    for (int k = 0; k < 6; ++k) s.d->qvel[s.m->jnt_dofadr[lid] + k] = 0;
+    s.forward();
+  };
+  struct State { double lx, ly, lz, tilt, hdz, hdy, a3; };
+  // on the table with the hand high / at the bar; lifted, tilted, near and on the box
+  const State states[] = {{v[0], v[1], 0.016, 0, 0.2, 0, -1}, {v[0], v[1], 0.016, 0, 0.03, 0, 1},
+                          {v[0], v[1], 0.06, 0.1, 0.06, 0.01, 0.5},
+                          {g[0], g[1] - 0.1, 0.09, 0, 0.065, 0, 1},
+                          {g[0] + 0.03, g[1], 0.0756, 0.05, 0.2, 0.05, -0.3}};
+  for (const State& st : states) {
+    place_lid(st.lx, st.ly, st.lz, st.tilt);
+    place_hand(*env, st.lx, st.ly + st.hdy, st.lz + st.hdz);
+    double act[4] = {0, 0, 0, st.a3};
+    info = observe_and_evaluate(*env, act, obs);
+    const double* h = obs;
+    double l[3] = {obs[4], obs[5], obs[6] + 0.02};
+    double grab = (std::min(std::max(st.a3, -1.0), 1.0) + 1) / 2;
+    double qn = std::sqrt((obs[7] - 0.707) * (obs[7] - 0.707) + obs[8] * obs[8] +
+                          obs[9] * obs[9] + (obs[10] - 0.707) * (obs[10] - 0.707));
+    double quat = std::max(1 - qn / 0.2, 0.0);
+    double rho = std::hypot(h[0] - l[0], h[1] - l[1]);
+    double fl = rho <= 0.02 ? 0 : 0.04 * std::log(rho - 0.02) + 0.4;
+    double above = h[2] >= fl ? 1 : ref_tol(fl - h[2], 0, 0.01, fl / 2);
+    double ready = ref_ham(above, ref_tol(ref_dist(h, l), 0, 0.02, 0.5));
+    double e = std::sqrt((g[0] - l[0]) * (g[0] - l[0]) + (g[1] - l[1]) * (g[1] - l[1]) +
+                         9 * (g[2] - l[2]) * (g[2] - l[2]));
+    double placed = 0.2 * (l[2] > 0.04 ? 1 : 0) + 0.8 * ref_tol(e, 0, 0.05, 0.25);
+    bool ok = ref_dist(obs + 4, g) < 0.08;
+    double r = (ok ? 10 : 2 * ref_ham(grab, ready) + 8 * placed) * quat;
+    CAPTURE(st.lz);
+    CAPTURE(st.tilt);
+    CHECK(info.reward == doctest::Approx(r).epsilon(1e-9));
+    CHECK(info.near_object == doctest::Approx(ready).epsilon(1e-9));
+    CHECK(info.in_place_reward == doctest::Approx(placed).epsilon(1e-9));
+    CHECK(info.grasp_success == (st.a3 >= 0));
+    CHECK(info.success == ok);
+  }
+  // success under 0.08 from the goal (strict): the lid resting on the box succeeds, and a
+  // tilted lid earns less than 10 even then
+  place_lid(g[0], g[1], 0.0756, 0.0);
+  place_hand(*env, 0.2, 0.5, 0.3);
+  double act[4] = {0, 0, 0, -1};
+  info = observe_and_evaluate(*env, act, obs);
+  CHECK(info.success);
+  place_lid(g[0] + 0.05, g[1], 0.0756, 0.1);
+  info = observe_and_evaluate(*env, act, obs);
+  CHECK(info.success);
+  CHECK(info.reward < 10);
+  place_lid(g[0] + 0.058, g[1], 0.0756, 0.0);
+  CHECK_FALSE(observe_and_evaluate(*env, act, obs).success);
+  check_expert("box-close", 0.9, 0.9);
 }
 
 TEST_CASE("zz debug trace") {

@@ -45,7 +45,7 @@ static const TaskRow kMT50Table[kMT50Count] = {
     {"assembly", make_assembly_task},        // 0  part 1
     {"basketball", make_basketball_task},    // 1  part 1
     {"bin-picking", make_bin_picking_task},  // 2  part 1
-    {"box-close", nullptr},                  // 3  part 1
+    {"box-close", make_box_close_task},      // 3  part 1
     {"button-press-topdown", make_button_press_topdown_task},  // 4  MT10
     {"button-press-topdown-wall", make_button_press_topdown_wall_task},  // 5  part 1
     {"button-press", make_button_press_task},  // 6  part 1
