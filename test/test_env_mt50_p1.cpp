@@ -160,7 +160,6 @@ double expert_rate(const std::string& name, const std::string& assets, int episo
       REQUIRE(info.reward >= 0.0);
       REQUIRE(info.reward <= 10.0);
       if (info.success) {
-        if (std::getenv("DBG_LIST")) std::printf("  ep %d ok at %d\n", ep, t + 1);
         ++wins;
         first_sum += t + 1;
         break;
@@ -957,41 +956,4 @@ TEST_CASE("box-close: box at the goal, the lid dropped at the start, V2 reward, 
   place_lid(g[0] + 0.058, g[1], 0.0756, 0.0);
   CHECK_FALSE(observe_and_evaluate(*env, act, obs).success);
   check_expert("box-close", 0.9, 0.9);
-}
-
-TEST_CASE("zz debug trace") {
-  const char* n = std::getenv("DBG_TASK");
-  if (!n) return;
-  const char* a = std::getenv("DBG_ASSETS");
-  auto env = make_env(n, a ? test_util::genuine_assets() : "");
-  auto vecs = task_vectors(n);
-  int ep = std::getenv("DBG_EP") ? std::atoi(std::getenv("DBG_EP")) : 0;
-  double obs[39], act[4];
-  StepInfo info;
-  env->reset(vecs[ep].data(), obs);
-  std::printf("vec %.3f %.3f %.3f %.3f %.3f %.3f\n", vecs[ep][0], vecs[ep][1], vecs[ep][2], vecs[ep][3], vecs[ep][4], vecs[ep][5]);
-  for (int t = 0; t < 150; ++t) {
-    env->task().expert(obs, act);
-    env->step(act, obs, &info);
-    if (t % 5 == 0 || info.success)
-      std::printf("%3d hand %.3f %.3f %.3f open %.2f obj %.3f %.3f %.3f q %.2f %.2f %.2f %.2f act %.2f %.2f %.2f %.2f r %.2f s %d\n", t, obs[0], obs[1], obs[2], obs[3], obs[4], obs[5], obs[6], obs[7], obs[8], obs[9], obs[10], act[0], act[1], act[2], act[3], info.reward, (int)info.success);
-    if (info.success) break;
-  }
-}
-
-TEST_CASE("zz expert") {
-  const char* n = std::getenv("DBG_EXPERT");
-  if (n) check_expert(n, 0, 0);
-}
-
-TEST_CASE("zz first obs") {
-  const char* n = std::getenv("DBG_FIRST");
-  if (!n) return;
-  auto env = make_env(n, test_util::genuine_assets());
-  auto vecs = task_vectors(n);
-  double obs[39];
-  for (auto& v : vecs) {
-    env->reset(v.data(), obs);
-    std::printf("F %.6f %.6f %.6f %.6f %.6f\n", v[0], v[1], obs[0], obs[1], obs[2]);
-  }
 }

@@ -2,6 +2,7 @@
 // button-press-topdown-wall (the topdown box behind a low wall), button-press and
 // button-press-wall (the unturned box, the button pushed along +y). All three need the button
 // pushed past its 6 cm joint range, through MuJoCo's soft limit, as in Meta-World V2.
+#include <algorithm>
 #include <cmath>
 
 #include "env/registry.h"
@@ -13,6 +14,8 @@ namespace {
 
 // the observed point sits this far from the button body origin along the press axis
 constexpr double kCapOffset = 0.193;
+// button-press-wall's expert: the smallest hand y at which the closed fingers clear the wall
+constexpr double kBeyondWallY = 0.632;
 
 // hand_init_pos of the three tasks is float32 (0, 0.4, 0.2) in V2 (spec P1.0.1)
 const TaskSpec kTopdownWallSpec = {
@@ -232,7 +235,10 @@ class ButtonPressWallTask : public ButtonBoxTask {
     } else if (b[1] - hand[1] > 0.09) {
       to[0] = b[0], to[1] = b[1], to[2] = 0.3;
     } else if (std::fabs(hand[2] - b[2]) > 0.02) {
-      to[0] = b[0], to[1] = b[1] - 0.05, to[2] = b[2];
+      // Meta-World's policy comes down at b.y - 0.05, which for B.y near 0.85 is over the
+      // wall (y 0.59-0.61): the closed fingers land on its top (3 of 50 episodes, spec P1.7).
+      // Come down beyond the wall instead; the closed fingers still clear the cap there
+      to[0] = b[0], to[1] = std::max(b[1] - 0.05, kBeyondWallY), to[2] = b[2];
     } else {
       to[0] = b[0], to[1] = b[1] - 0.02, to[2] = b[2];
       approach = false;
