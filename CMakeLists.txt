@@ -50,8 +50,9 @@ function(paco_module name)
   target_include_directories(paco_${name} PUBLIC ${CMAKE_SOURCE_DIR}/src)
 endfunction()
 
-# the folders, lowest layer first: util <- config, env, nn <- sac <- paco <- run <- train <- bench <- cli
-foreach(m util config env nn sac paco run train bench cli)
+# the folders, lowest layer first: util <- config, env, nn <- sac <- paco <- run <- train <- bench,
+# analyse <- cli
+foreach(m util config env nn sac paco run train bench analyse cli)
   paco_module(${m})
 endforeach()
 
@@ -71,7 +72,8 @@ target_link_libraries(paco_paco PUBLIC paco_sac)
 target_link_libraries(paco_run PUBLIC paco_util)
 target_link_libraries(paco_train PUBLIC paco_config paco_run paco_env paco_paco)
 target_link_libraries(paco_bench PUBLIC paco_train)
-target_link_libraries(paco_cli PUBLIC paco_bench paco_train)
+target_link_libraries(paco_analyse PUBLIC paco_util)
+target_link_libraries(paco_cli PUBLIC paco_bench paco_train paco_analyse)
 # the commit goes into config.json and the benchmarks' JSON
 foreach(m config bench)
   add_dependencies(paco_${m} paco_git_commit)

@@ -1,4 +1,4 @@
-// The subcommands of ./paco_mt10. Each lives in its own file src/app/cmd_<name>.cpp and parses its
+// The subcommands of ./paco_mt10. Each lives in its own file src/cli/cmd_<name>.cpp and parses its
 // own flags (cxxopts). argv[0] is the subcommand name. Return value = process exit code.
 #pragma once
 
@@ -8,8 +8,10 @@ int cmd_train(int argc, char** argv);     // train (the default with no argument
 int cmd_eval(int argc, char** argv);      // eval --run DIR | --ckpt FILE
 int cmd_scripted(int argc, char** argv);  // scripted experts on MT10
 int cmd_bench(int argc, char** argv);     // bench env | update | train
+int cmd_analyse(int argc, char** argv);   // analyse --run DIR | --ckpt FILE | --eval-json F
+int cmd_export(int argc, char** argv);    // export --ckpt FILE --out actor.safetensors
 
-// bench subcommands (src/app/bench_<what>.cpp); argv[0] is "env" / "update" / "train"
+// bench subcommands (src/bench/bench_<what>.cpp); argv[0] is "env" / "update" / "train"
 int bench_env(int argc, char** argv);
 int bench_update(int argc, char** argv);
 int bench_train(int argc, char** argv);

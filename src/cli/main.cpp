@@ -17,6 +17,8 @@ static void usage() {
       "       paco_mt10 eval --run DIR       evaluate a run's latest checkpoint\n"
       "       paco_mt10 scripted [flags]     scripted experts on MT10\n"
       "       paco_mt10 bench env|update|train [flags]\n"
+      "       paco_mt10 analyse --run DIR    the w-space figures of a PaCo run\n"
+      "       paco_mt10 export --ckpt FILE --out F.safetensors   the actor for other programs\n"
       "       paco_mt10 SUBCOMMAND --help    flags of a subcommand\n");
 }
 
@@ -52,6 +54,8 @@ int main(int argc, char** argv) {
     if (cmd == "eval") return app::cmd_eval(argc - 1, argv + 1);
     if (cmd == "scripted") return app::cmd_scripted(argc - 1, argv + 1);
     if (cmd == "bench") return app::cmd_bench(argc - 1, argv + 1);
+    if (cmd == "analyse" || cmd == "analyze") return app::cmd_analyse(argc - 1, argv + 1);
+    if (cmd == "export") return app::cmd_export(argc - 1, argv + 1);
     if (cmd == "help") {
       usage();
       return 0;

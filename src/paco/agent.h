@@ -127,6 +127,7 @@ class Agent {
 
   // the nets and parameters (for tests, the trainer's logs and checkpoints)
   nn::Mlp& actor() { return actor_; }
+  const nn::Mlp& actor() const { return actor_; }
   nn::Mlp& critic(int i) { return critic_[i]; }
   nn::Mlp& target(int i) { return target_[i]; }
   bool has_w() const { return K_w_ > 0; }

@@ -12,6 +12,10 @@
 #include "run/checkpoint.h"
 #include "config/config.h"
 
+namespace paco {
+class Agent;
+}
+
 namespace app {
 
 // N instances, grouped by task (instance i runs task task_of(i), non-decreasing in i)
@@ -81,6 +85,8 @@ class Learner {
   virtual size_t replay_size() const = 0;
   // the learned compositional vectors w (T, K) row by row, and K; K = 0 (and no values) for
   // methods without a w (MT-SAC, MH-SAC, single-task SAC)
+  // the PaCo-SAC agent behind this learner (export, render); null for other learners
+  virtual const paco::Agent* paco_agent() const { return nullptr; }
   virtual std::vector<float> task_vectors(int* K) const {
     *K = 0;
     return {};

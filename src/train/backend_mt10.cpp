@@ -191,6 +191,7 @@ class Mt10Learner : public Learner {
   }
   size_t replay_size() const override { return (size_t)replay_.total_size(); }
   paco::Agent& agent() { return agent_; }
+  const paco::Agent* paco_agent() const override { return &agent_; }
 
  private:
   template <typename F>

@@ -77,6 +77,7 @@ nlohmann::json task_vectors_json(const Learner& l, const std::vector<std::string
   if (K <= 0 || (int)w.size() != T * K) return nullptr;
   nlohmann::json j;
   j["K"] = K;
+  j["tasks"] = names;  // the tasks' order (JSON objects below are keyed by name)
   for (int t = 0; t < T; ++t) j["w"][names[t]] = std::vector<float>(&w[t * K], &w[t * K] + K);
   // cosine similarity between the tasks' vectors (0 when either vector is zero)
   for (int a = 0; a < T; ++a)
