@@ -138,10 +138,25 @@ std::string pca_svg(const std::vector<std::string>& tasks, const Pca& p, const s
   }
   const Frame f = frame_of(xy, left, top, size);
   draw_axes(svg, f, axis_label(p, 0), p.dims > 1 ? axis_label(p, 1) : "(K = 1: one component)");
+  // labels right of their dots, pushed down below any earlier label they would overlap
+  std::vector<std::pair<double, double>> placed;  // (x, y) of the labels drawn so far
   for (int t = 0; t < p.rows; ++t) {
     const double x = f.px(xy[2 * t]), y = f.py(xy[2 * t + 1]);
     svg.circle(x, y, 6, category_colour(t), "#333");
-    svg.text(x + 9, y + 4, tasks[t], 12);
+    double ly = y + 4;
+    // each pass moves the label below one it overlaps, so T passes are enough
+    bool moved = true;
+    for (size_t pass = 0; moved && pass <= placed.size(); ++pass) {
+      moved = false;
+      for (const auto& q : placed)
+        if (std::fabs(q.first - (x + 9)) < 110 && std::fabs(q.second - ly) < 13) {
+          ly = q.second + 13;
+          moved = true;
+        }
+    }
+    if (ly != y + 4) svg.line(x + 4, y + 2, x + 9, ly - 4, "#999", 0.8);
+    svg.text(x + 9, ly, tasks[t], 12);
+    placed.push_back({x + 9, ly});
   }
   return svg.str();
 }
