@@ -1,6 +1,7 @@
 #include "env/registry.h"
 
 #include "util/error.h"
+#include "util/text.h"
 
 namespace env {
 
@@ -145,9 +146,13 @@ std::unique_ptr<Task> make_task(int index) {
 
 std::unique_ptr<Task> make_task(const std::string& name) {
   const int i = mt50_index(name);
-  if (i < 0)
-    util::fail("unknown task '%s' (expected a Meta-World V2 name such as reach, push)",
-               name.c_str());
+  if (i < 0) {
+    std::vector<std::string> names(kMT50Count);
+    for (int k = 0; k < kMT50Count; ++k) names[k] = kMT50Table[k].name;
+    const std::string near = util::did_you_mean(strip_v2(name), names);
+    util::fail("unknown task '%s'%s", name.c_str(),
+               near.empty() ? " (expected a Meta-World V2 name such as reach, push)" : near.c_str());
+  }
   if (!kMT50Table[i].make)
     util::fail("task '%s' is not implemented in this build", kMT50Table[i].name);
   return kMT50Table[i].make();

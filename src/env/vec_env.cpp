@@ -17,10 +17,13 @@ VecEnv::VecEnv(const VecEnvConfig& cfg) : cfg_(cfg) {
   if (cfg_.max_steps < 1 || cfg_.max_steps > 500)
     util::fail("env: max steps %d out of range (expected 1..500)", cfg_.max_steps);
   if (cfg_.threads < 1) cfg_.threads = 1;
-  std::vector<std::string> names = cfg_.tasks;
-  if (names.empty())
-    for (int t : available_tasks()) names.push_back(kMT10Names[t]);
-  if (names.empty()) util::fail("env: no task is available in this build");
+  // one instance per benchmark task unless the instances are listed; each must be in the list
+  const Benchmark& bench = cfg_.benchmark;
+  std::vector<std::string> names = cfg_.tasks.empty() ? bench.tasks() : cfg_.tasks;
+  if (names.empty()) util::fail("env: no task instances");
+  for (const std::string& name : names)
+    if (bench.index(name) < 0)
+      util::fail("env: task '%s' is not in the benchmark '%s'", name.c_str(), bench.text().c_str());
   n_ = (int)names.size();
 
   // load each scene once, then give every instance its own model copy (tasks edit body_pos)
@@ -32,7 +35,8 @@ VecEnv::VecEnv(const VecEnvConfig& cfg) : cfg_(cfg) {
       auto it = loaded.find(path);
       if (it == loaded.end()) it = loaded.emplace(path, load_model(path)).first;
       mjModel* copy = mj_copyModel(nullptr, it->second);
-      task_index_.push_back(mt10_index(names[i]));
+      task_index_.push_back(bench.index(names[i]));
+      sampling_.push_back(*sampling_spec(names[i]));
       envs_.push_back(std::make_unique<SawyerEnv>(std::move(task), copy, path));
     }
   } catch (...) {
@@ -42,7 +46,7 @@ VecEnv::VecEnv(const VecEnvConfig& cfg) : cfg_(cfg) {
   for (auto& kv : loaded) mj_deleteModel(kv.second);
 
   // instance streams; the mt10_fixed choice is the first draw of each stream
-  mt10_vectors_ = mt10_task_vectors(0);
+  goal_vectors_ = bench.task_vectors();
   if (!cfg_.stream_ids.empty() && (int)cfg_.stream_ids.size() != n_)
     util::fail("vec env: %zu stream ids for %d instances", cfg_.stream_ids.size(), n_);
   for (int i = 0; i < n_; ++i)
@@ -78,13 +82,12 @@ void VecEnv::reset_instance(int i) {
   // the next task vector by the variation mode
   double* v = vec_.data() + (size_t)i * 6;
   int t = task_index_[i];
-  const TaskSpec& spec = envs_[i]->task().spec();
   if (cfg_.variation == Variation::fresh) {
-    fresh_task_vector(spec, rng_[i], v);
+    fresh_task_vector(sampling_[i], rng_[i], v);
   } else {
     int g = cfg_.variation == Variation::mt10_rand ? (int)rng_[i].below(kGoalsPerTask)
                                                    : fixed_index_[i];
-    std::memcpy(v, &mt10_vectors_[((size_t)t * kGoalsPerTask + g) * 6], 6 * sizeof(double));
+    std::memcpy(v, &goal_vectors_[((size_t)t * kGoalsPerTask + g) * 6], 6 * sizeof(double));
   }
   envs_[i]->reset(v, obs_d_.data() + (size_t)i * kObsDim);
 }

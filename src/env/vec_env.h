@@ -16,20 +16,27 @@
 #include <string>
 #include <vector>
 
+#include "env/benchmark.h"
 #include "env/sawyer.h"
 #include "env/task.h"
+#include "env/task_vectors.h"
 #include "util/rng.h"
 
 namespace env {
 
+// (the mt10_ names predate other benchmarks: they pick among the benchmark's 50 goal vectors per
+// task, MT10(seed=0)'s for MT10)
 enum class Variation {
-  mt10_rand,   // each reset picks one of the task's 50 MT10(seed=0) vectors (instance stream)
+  mt10_rand,   // each reset picks one of the task's 50 benchmark vectors (instance stream)
   mt10_fixed,  // one of the 50 chosen per instance at construction, kept for the whole run
   fresh,       // a new uniform draw per reset from the instance stream (with rejection)
 };
 
 struct VecEnvConfig {
-  std::vector<std::string> tasks;  // task per instance; empty = the available MT10 tasks in order
+  Benchmark benchmark;              // the task list and its goal vectors (default MT10)
+  // task per instance, each one of the benchmark's (copies allowed, any order); empty = one
+  // instance per benchmark task in benchmark order
+  std::vector<std::string> tasks;
   std::string assets;              // "" = our scenes; else a Meta-World V2 assets dir
   uint64_t seed = 0;
   // instance i's RNG stream id under seed (empty: i); lets a run of instances be split into parts
@@ -79,10 +86,13 @@ class VecEnv {
   const double* episode_return() const { return ep_return_.data(); }     // (N,)
   const int32_t* episode_length() const { return ep_length_.data(); }    // (N,)
   const int32_t* first_success_step() const { return ep_first_success_.data(); }  // (N,), -1 none
-  const int32_t* task_index() const { return task_index_.data(); }  // (N,) MT10 index
+  const int32_t* task_index() const { return task_index_.data(); }  // (N,) benchmark index
   const StepInfo* info() const { return info_.data(); }             // (N,) info of last step
 
   //---- per instance ----
+  const Benchmark& benchmark() const { return cfg_.benchmark; }
+  // instance i's task name (the benchmark's entry task_index()[i])
+  const std::string& task_name(int i) const { return cfg_.benchmark.tasks()[task_index_[i]]; }
   SawyerEnv& instance(int i) { return *envs_[i]; }
   const InstanceStats& stats(int i) const { return stats_[i]; }
   // current double observation of instance i (the one obs() holds as float)
@@ -107,7 +117,8 @@ class VecEnv {
   std::vector<util::Rng> rng_;          // (N,) instance streams
   std::vector<InstanceStats> stats_;    // (N,)
   std::vector<int32_t> fixed_index_;    // (N,) mt10_fixed choice
-  std::vector<double> mt10_vectors_;    // (10 * 50, 6) MT10(seed=0)
+  std::vector<double> goal_vectors_;    // (tasks * 50, 6) the benchmark's goal vectors
+  std::vector<SamplingSpec> sampling_;  // (N,) each instance's sampling facts (fresh mode)
   std::vector<double> vec_;             // (N, 6) current task vectors
   std::vector<double> obs_d_;           // (N, 39) current observation (double)
   std::vector<float> obs_, next_obs_;   // (N, 39)
