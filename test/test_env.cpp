@@ -355,6 +355,57 @@ TEST_CASE("push: success within 5 cm, reward 10 there, 2 x caging far from the p
   CHECK(i2.in_place_reward == doctest::Approx(1.0 / (1.0 + 9.0 * x * x)).epsilon(1e-6));
 }
 
+TEST_CASE("pick-place erratum: the caging margins use the current pads, not the reset's") {
+  auto e = make_env("pick-place");
+  const double* v = seed0_vector(2, 5);
+  double obs[39];
+  e->reset(v, obs);
+  env::Sim& s = e->sim();
+  // the pads of the reset (what the reward used before the erratum)
+  double l0[3], r0[3];
+  std::memcpy(l0, s.body_pos(s.ids.leftpad), sizeof(l0));
+  std::memcpy(r0, s.body_pos(s.ids.rightpad), sizeof(r0));
+  // the hand moved 3 cm to +y and 4 cm above the puck, fingers partly closed: pads elsewhere
+  const double o0[3] = {v[0], v[1], v[2]};
+  double hand[3] = {v[0], v[1] + 0.03, 0.06};
+  place(*e, hand, 0.01, -0.01, o0);
+  e->observe(obs);
+  const double* lp = s.body_pos(s.ids.leftpad);
+  const double* rp = s.body_pos(s.ids.rightpad);
+  REQUIRE(std::fabs(lp[1] - l0[1]) > 0.02);
+  const double act[4] = {0, 0, 0, 0.7};
+  env::StepInfo info = e->task().evaluate(s, act, obs);
+  // MT10 spec §2.3 steps 1-8 by hand, with pads (L0, R0) given
+  auto lt = [](double x, double lo, double hi, double m) {
+    if (x >= lo && x <= hi) return 1.0;
+    if (m <= 0) return 0.0;
+    double d = (x < lo ? lo - x : x - hi) / m;
+    return 1.0 / (1.0 + 9.0 * d * d);
+  };
+  auto H = [](double a, double b) { return a + b - a * b > 0 ? a * b / (a + b - a * b) : 0.0; };
+  const double* p = obs + 4;
+  const double* g = e->task().target();
+  double tcp[3];
+  s.tcp_center(tcp);
+  auto grasp = [&](const double* L0, const double* R0) {
+    double ml = std::fabs(std::fabs(p[1] - L0[1]) - 0.05);
+    double mr = std::fabs(std::fabs(p[1] - R0[1]) - 0.05);
+    double y_cage = H(lt(lp[1] - p[1], 0.015, 0.05, ml), lt(p[1] - rp[1], 0.015, 0.05, mr));
+    double xz_m = std::hypot(o0[0] - s.init_tcp[0], o0[2] - s.init_tcp[2]) - 0.005;
+    double xz = lt(std::hypot(tcp[0] - p[0], tcp[2] - p[2]), 0, 0.005, xz_m);
+    double cage = H(y_cage, xz);
+    double grip = cage > 0.97 ? 0.7 : 0.0;
+    return (H(cage, grip) + cage) / 2;
+  };
+  const double og_now = grasp(lp, rp), og_reset = grasp(l0, r0);
+  const double in_place = lt(dist(p, g), 0, 0.05, dist(o0, g));
+  CHECK(info.grasp_reward == doctest::Approx(og_now).epsilon(1e-12));
+  CHECK(info.reward == doctest::Approx(H(og_now, in_place)).epsilon(1e-12));
+  // the old reading (pads of the reset) gives another value at this state
+  CHECK(std::fabs(og_now - og_reset) > 1e-3);
+  CHECK(std::fabs(info.reward - H(og_reset, in_place)) > 1e-4);
+}
+
 TEST_CASE("pick-place: success at 7 cm, reward saturates at 5 cm") {
   auto e = make_env("pick-place");
   const double* v = seed0_vector(2, 5);

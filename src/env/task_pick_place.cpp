@@ -25,10 +25,9 @@ class PickPlaceTask : public Task {
   }
 
   void reset(Sim& sim, const double* vec) override {
-    // initial pads (init_tcp is recorded by the base hold), then the puck at v[0:3]
+    // the puck at v[0:3] (init_tcp is recorded by the base hold); Meta-World also records the
+    // "initial" pads here, but as live views of the pads (the erratum below), so nothing is kept
     for (int k = 0; k < 3; ++k) {
-      ep_.init_left_pad[k] = sim.body_pos(sim.ids.leftpad)[k];
-      ep_.init_right_pad[k] = sim.body_pos(sim.ids.rightpad)[k];
       ep_.obj_init[k] = vec[k];
       target_[k] = vec[3 + k];
     }
@@ -42,14 +41,16 @@ class PickPlaceTask : public Task {
     sim.geom_quat_xyzw(obj_geom_, quat);
   }
 
-  // the task's own caging reward (spec §2.3 steps 1-6)
+  // the task's own caging reward (spec §2.3 steps 1-6). Erratum (2026-12-21): the "initial" pad
+  // positions L0, R0 of the margins are the current pads at every step (under mujoco-py the
+  // stored getter result is a live view into the simulation), so mL and mR use lp and rp
   double grasp_reward(const Sim& sim, const double act[4], const double p[3],
                       const double tcp[3]) const {
     const double* lp = sim.body_pos(sim.ids.leftpad);
     const double* rp = sim.body_pos(sim.ids.rightpad);
     double dl = lp[1] - p[1], dr = p[1] - rp[1];
-    double ml = std::fabs(std::fabs(p[1] - ep_.init_left_pad[1]) - 0.05);
-    double mr = std::fabs(std::fabs(p[1] - ep_.init_right_pad[1]) - 0.05);
+    double ml = std::fabs(std::fabs(p[1] - lp[1]) - 0.05);
+    double mr = std::fabs(std::fabs(p[1] - rp[1]) - 0.05);
     double y_cage = hamacher(tolerance(dl, 0.015, 0.05, ml, Sigmoid::long_tail),
                              tolerance(dr, 0.015, 0.05, mr, Sigmoid::long_tail));
     double xz_margin = dist_xz(ep_.obj_init, sim.init_tcp) - 0.005;
@@ -115,9 +116,7 @@ class PickPlaceTask : public Task {
 
  private:
   struct Episode {
-    double obj_init[3];        // obj_init_pos
-    double init_left_pad[3];   // leftpad body origin at reset
-    double init_right_pad[3];  // rightpad body origin at reset
+    double obj_init[3];  // obj_init_pos
   } ep_{};
   int obj_body_ = -1, obj_geom_ = -1, obj_joint_ = -1;
 };
