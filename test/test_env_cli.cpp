@@ -62,6 +62,62 @@ TEST_CASE("scripted --episodes N --json FILE writes the per-task success JSON") 
   }
 }
 
+TEST_CASE("scripted --benchmark: the listed tasks only, in the JSON's shape; bad names exit 2") {
+  nlohmann::json j = run_json("scripted --benchmark reach,push --episodes 1 --max-steps 100",
+                              "/tmp/paco_test_scripted_bench.json");
+  CHECK(j["benchmark"] == "reach,push");
+  REQUIRE(j["tasks"].size() == 2);
+  CHECK(j["tasks"].contains("reach"));
+  CHECK(j["tasks"].contains("push"));
+  CHECK(j["tasks"]["reach"]["success"].get<double>() >= 0.0);
+  std::string out;
+  CHECK(run("scripted --episodes 1 --benchmark mt1:reahc", &out) == 2);
+  CHECK(out.find("did you mean: reach") != std::string::npos);
+  CHECK(out.find('\n') == out.size() - 1);
+  CHECK(run("scripted --episodes 1 --benchmark push,reach,push", &out) == 2);
+  CHECK(out.find("listed twice") != std::string::npos);
+}
+
+TEST_CASE("tasks --benchmark B --vectors F writes the spec's CSV format (mt50: the spec's bytes)") {
+  const std::string path = "/tmp/paco_test_tasks_vectors.csv";
+  std::string out;
+  std::remove(path.c_str());
+  REQUIRE(run("tasks --benchmark mt50 --vectors " + path, &out) == 0);
+  CHECK(out.find("benchmark mt50: 50 task(s), goals of MT50(seed=0)") != std::string::npos);
+  std::ifstream got_f(path, std::ios::binary);
+  REQUIRE(got_f.good());
+  std::stringstream got;
+  got << got_f.rdbuf();
+  const std::string spec = std::string(PACO_SOURCE_DIR) + "/../shared/spec";
+  std::ifstream want_f(spec + "/mt50_seed0_task_vectors.csv", std::ios::binary);
+  if (want_f.good()) {
+    std::stringstream want;
+    want << want_f.rdbuf();
+    CHECK(got.str() == want.str());
+  } else {
+    MESSAGE("skipped the byte comparison: " << spec << " is absent");
+  }
+  // a list: its header and 50 rows per task in the given order
+  REQUIRE(run("tasks --benchmark door-open,reach --vectors " + path, &out) == 0);
+  std::ifstream list_f(path);
+  std::string line;
+  std::vector<std::string> lines;
+  while (std::getline(list_f, line)) lines.push_back(line);
+  REQUIRE(lines.size() == 101u);
+  CHECK(lines[0] == "env,index,v0,v1,v2,v3,v4,v5");
+  CHECK(lines[1].rfind("door-open-v2,0,", 0) == 0);
+  CHECK(lines[1].size() > 3);
+  CHECK(lines[1].substr(lines[1].size() - 3) == ",,,");
+  CHECK(lines[51].rfind("reach-v2,0,", 0) == 0);
+  std::remove(path.c_str());
+  // bad input: one line, exit 2
+  CHECK(run("tasks --benchmark mt51", &out) == 2);
+  CHECK(out.find("mt50") != std::string::npos);
+  CHECK(out.find('\n') == out.size() - 1);
+  CHECK(run("tasks --vectors /nonexistent_dir_paco/v.csv", &out) == 2);
+  CHECK(out.find("/nonexistent_dir_paco") != std::string::npos);
+}
+
 TEST_CASE("bench env --json FILE writes both thread counts, their rounds and the raw bound") {
   nlohmann::json j = run_json("bench env --steps 10 --rounds 3", "/tmp/paco_test_bench_env.json");
   CHECK(j["rounds"] == 3);

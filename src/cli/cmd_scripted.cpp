@@ -1,5 +1,5 @@
-// ./paco_mt10 scripted: run each available task's scripted expert on MT10-rand and report success
-// per task; with --align, also replay our scene's expert actions on the genuine scene and report
+// ./paco_mt10 scripted: run each task's scripted expert on a benchmark (--benchmark, default MT10)
+// with random goals and report success per task; with --align, also replay our scene's expert actions on the genuine scene and report
 // how far the hand (obs[0:3]) drifts apart.
 #include <cxxopts.hpp>
 #include <nlohmann/json.hpp>
@@ -14,6 +14,7 @@
 #include "run/checkpoint.h"
 #include "cli/commands.h"
 #include "train/eval.h"
+#include "env/benchmark.h"
 #include "env/registry.h"
 #include "env/task_vectors.h"
 #include "env/vec_env.h"
@@ -30,10 +31,11 @@ struct ScriptedResult {
   double mean_first_success_step = -1;  // over successful episodes; -1 if none
 };
 
-// all available tasks at once, one instance each, `episodes` episodes in lockstep
-std::vector<ScriptedResult> run_experts(const std::string& assets, uint64_t seed, int episodes,
-                                        int max_steps, int threads) {
+// all the benchmark's tasks at once, one instance each, `episodes` episodes in lockstep
+std::vector<ScriptedResult> run_experts(const env::Benchmark& bench, const std::string& assets,
+                                        uint64_t seed, int episodes, int max_steps, int threads) {
   env::VecEnvConfig cfg;
+  cfg.benchmark = bench;
   cfg.assets = assets;
   cfg.seed = seed;
   cfg.max_steps = max_steps;
@@ -66,7 +68,7 @@ std::vector<ScriptedResult> run_experts(const std::string& assets, uint64_t seed
     out[i].success = (double)succ[i] / episodes;
     if (succ[i] > 0) out[i].mean_first_success_step = first_sum[i] / succ[i];
     if (venv.stats(i).divergences > 0)
-      std::printf("  note: %s had %llu divergence resets\n", env::kMT10Names[venv.task_index()[i]],
+      std::printf("  note: %s had %llu divergence resets\n", venv.task_name(i).c_str(),
                   (unsigned long long)venv.stats(i).divergences);
   }
   return out;
@@ -83,18 +85,20 @@ constexpr double kAlignGoalM = 0.01;
 
 // one task's pair of scenes for the align check: ours and the genuine one
 struct AlignPair {
-  int task = 0;
+  int task = 0;  // position in the benchmark (its rows of the goal vectors)
+  std::string name;
   std::unique_ptr<env::SawyerEnv> ours, genuine;
 };
 
-AlignPair make_align_pair(int task, const std::string& assets) {
+AlignPair make_align_pair(int task, const std::string& name, const std::string& assets) {
   auto make = [&](const std::string& dir) {
-    std::unique_ptr<env::Task> t = env::make_task(task);
+    std::unique_ptr<env::Task> t = env::make_task(name);
     std::string path = env::scene_path(*t, dir);
     return std::make_unique<env::SawyerEnv>(std::move(t), env::load_model(path), path);
   };
   AlignPair p;
   p.task = task;
+  p.name = name;
   p.ours = make("");
   p.genuine = make(assets);
   return p;
@@ -130,7 +134,7 @@ AlignResult align_task(AlignPair& pair, const std::vector<double>& vecs, int epi
         const double* mp = ours.sim().d->mocap_pos + 3 * ours.sim().ids.mocap;
         int n = std::snprintf(row, sizeof(row),
                               "%s,%d,%d,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f\n",
-                              env::kMT10Names[pair.task], ep, s, oa[0], oa[1], oa[2], og[0], og[1],
+                              pair.name.c_str(), ep, s, oa[0], oa[1], oa[2], og[0], og[1],
                               og[2], mp[0], mp[1], mp[2]);
         trace->append(row, (size_t)std::max(0, std::min(n, (int)sizeof(row) - 1)));
       }
@@ -145,8 +149,9 @@ AlignResult align_task(AlignPair& pair, const std::vector<double>& vecs, int epi
 }  // namespace
 
 int cmd_scripted(int argc, char** argv) {
-  cxxopts::Options opts("paco_mt10 scripted", "scripted experts on MT10-rand");
-  opts.add_options()("episodes", "episodes per task", cxxopts::value<int>()->default_value("50"))(
+  cxxopts::Options opts("paco_mt10 scripted", "scripted experts on a benchmark, random goals");
+  opts.add_options()("benchmark", "mt10, mt50, mt1:<task> or a comma list of task names",
+                     cxxopts::value<std::string>()->default_value("mt10"))("episodes", "episodes per task", cxxopts::value<int>()->default_value("50"))(
       "json", "write the results to this JSON file", cxxopts::value<std::string>())(
       "assets", "Meta-World V2 assets dir (genuine scenes); default: our scenes",
       cxxopts::value<std::string>()->default_value(""))(
@@ -182,13 +187,20 @@ int cmd_scripted(int argc, char** argv) {
   if (episodes < 1) util::fail("scripted: --episodes must be >= 1 (got %d)", episodes);
   if (max_steps < 1 || max_steps > 500)
     util::fail("scripted: --max-steps must be in 1..500 (got %d)", max_steps);
-  std::vector<int> tasks = env::available_tasks();
+  const env::Benchmark bench = env::Benchmark::parse(a["benchmark"].as<std::string>());
+  const std::vector<std::string> missing = bench.unavailable();
+  if (!missing.empty())
+    util::fail("scripted: %zu task(s) of benchmark '%s' are not implemented in this build (%s%s)",
+               missing.size(), bench.text().c_str(), missing[0].c_str(),
+               missing.size() > 1 ? ", ..." : "");
+  const std::vector<std::string>& tasks = bench.tasks();
 
   nlohmann::json out;
   out["episodes"] = episodes;
   out["assets"] = assets.empty() ? "ours" : assets;
   out["max_steps"] = max_steps;
   out["seed"] = a["seed"].as<uint64_t>();
+  out["benchmark"] = bench.text();
 
   if (a.count("align")) {
     // align mode: hand deviation between our scene and the genuine one under the same actions
@@ -210,15 +222,15 @@ int cmd_scripted(int argc, char** argv) {
     // thread count; results and trace rows in task order
     const int n = (int)tasks.size();
     std::vector<AlignPair> pairs;
-    for (int t : tasks) pairs.push_back(make_align_pair(t, assets));
-    const std::vector<double> vecs = env::mt10_task_vectors(0);
+    for (int t = 0; t < n; ++t) pairs.push_back(make_align_pair(t, tasks[t], assets));
+    const std::vector<double> vecs = bench.task_vectors();
     std::vector<AlignResult> res(n);
     std::vector<std::string> rows(trace ? n : 0);
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
     for (int i = 0; i < n; ++i)
       res[i] = align_task(pairs[i], vecs, episodes, max_steps, trace ? &rows[i] : nullptr);
     for (int i = 0; i < n; ++i) {
-      const char* name = env::kMT10Names[tasks[i]];
+      const char* name = tasks[i].c_str();
       // episodes that meet the goal at every step, and the median episode's worst step
       const std::vector<double>& em = res[i].episode_max;
       const long within =
@@ -244,12 +256,13 @@ int cmd_scripted(int argc, char** argv) {
     out["align_max_hand_dev_m"] = worst;
     out["align_episodes_within_1cm"] = all_within;
   } else {
-    std::vector<ScriptedResult> res = run_experts(assets, a["seed"].as<uint64_t>(), episodes,
-                                                  max_steps, threads);
-    std::printf("scripted experts, MT10-rand, %d episodes x %d steps, scenes: %s\n", episodes,
-                max_steps, assets.empty() ? "ours" : assets.c_str());
+    std::vector<ScriptedResult> res = run_experts(bench, assets, a["seed"].as<uint64_t>(),
+                                                  episodes, max_steps, threads);
+    std::printf("scripted experts, %s (goals of %s), %d episodes x %d steps, scenes: %s\n",
+                bench.text().c_str(), bench.goals_text().c_str(), episodes, max_steps,
+                assets.empty() ? "ours" : assets.c_str());
     for (size_t i = 0; i < tasks.size(); ++i) {
-      const char* name = env::kMT10Names[tasks[i]];
+      const char* name = tasks[i].c_str();
       std::printf("  %-22s success %.2f  mean first-success step %.1f\n", name, res[i].success,
                   res[i].mean_first_success_step);
       nlohmann::json j;

@@ -6,8 +6,9 @@ namespace app {
 
 int cmd_train(int argc, char** argv);     // train (the default with no arguments)
 int cmd_eval(int argc, char** argv);      // eval --run DIR | --ckpt FILE
-int cmd_scripted(int argc, char** argv);  // scripted experts on MT10
+int cmd_scripted(int argc, char** argv);  // scripted experts on a benchmark (MT10 default)
 int cmd_bench(int argc, char** argv);     // bench env | update | train
+int cmd_tasks(int argc, char** argv);     // tasks --benchmark B [--vectors F.csv]
 
 // bench subcommands (src/app/bench_<what>.cpp); argv[0] is "env" / "update" / "train"
 int bench_env(int argc, char** argv);

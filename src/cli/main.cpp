@@ -15,7 +15,8 @@ static void usage() {
   std::printf(
       "usage: paco_mt10 [train] [flags]      train (default: PaCo, MT10-rand, paper settings)\n"
       "       paco_mt10 eval --run DIR       evaluate a run's latest checkpoint\n"
-      "       paco_mt10 scripted [flags]     scripted experts on MT10\n"
+      "       paco_mt10 scripted [flags]     scripted experts (--benchmark B, default mt10)\n"
+      "       paco_mt10 tasks [flags]        a benchmark's tasks; --vectors F.csv its goals\n"
       "       paco_mt10 bench env|update|train [flags]\n"
       "       paco_mt10 SUBCOMMAND --help    flags of a subcommand\n");
 }
@@ -52,6 +53,7 @@ int main(int argc, char** argv) {
     if (cmd == "eval") return app::cmd_eval(argc - 1, argv + 1);
     if (cmd == "scripted") return app::cmd_scripted(argc - 1, argv + 1);
     if (cmd == "bench") return app::cmd_bench(argc - 1, argv + 1);
+    if (cmd == "tasks") return app::cmd_tasks(argc - 1, argv + 1);
     if (cmd == "help") {
       usage();
       return 0;
