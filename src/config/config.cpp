@@ -15,6 +15,7 @@
 #include "nn/tile_gemm.h"
 #include "paco_git_commit.h"  // generated at build time
 #include "util/error.h"
+#include "util/text.h"
 
 namespace app {
 
@@ -81,22 +82,6 @@ ConfigField& ConfigTable::must_find(const std::string& key, const std::string& o
 
 namespace {
 
-// edit distance (insert, delete, substitute) between a and b
-size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diag = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      const size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1])});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
-
 // the words of a key's last part ("sac.actor_lr" -> {"actor", "lr"}), two letters or more
 std::vector<std::string> key_words(const std::string& key) {
   std::vector<std::string> words;
@@ -113,7 +98,7 @@ std::string ConfigTable::suggest(const std::string& key) const {
   const std::vector<std::string> words = key_words(key);
   std::vector<std::pair<size_t, std::string>> near;
   for (auto& f : fields_) {
-    const size_t d = edit_distance(key, f.key);
+    const size_t d = util::edit_distance(key, f.key);
     bool shares = false;
     for (auto& w : key_words(f.key))
       for (auto& u : words) shares = shares || w == u;
