@@ -15,7 +15,8 @@ static void usage() {
   std::printf(
       "usage: paco_mt10 [train] [flags]      train (default: PaCo, MT10-rand, paper settings)\n"
       "       paco_mt10 eval --run DIR       evaluate a run's latest checkpoint\n"
-      "       paco_mt10 scripted [flags]     scripted experts on MT10\n"
+      "       paco_mt10 scripted [flags]     scripted experts (--benchmark B, default mt10)\n"
+      "       paco_mt10 tasks [flags]        a benchmark's tasks; --vectors F.csv its goals\n"
       "       paco_mt10 bench env|update|train [flags]\n"
       "       paco_mt10 analyse --run DIR    the w-space figures of a PaCo run\n"
       "       paco_mt10 export --ckpt FILE --out F.safetensors   the actor for other programs\n"
@@ -56,6 +57,7 @@ int main(int argc, char** argv) {
     if (cmd == "bench") return app::cmd_bench(argc - 1, argv + 1);
     if (cmd == "analyse" || cmd == "analyze") return app::cmd_analyse(argc - 1, argv + 1);
     if (cmd == "export") return app::cmd_export(argc - 1, argv + 1);
+    if (cmd == "tasks") return app::cmd_tasks(argc - 1, argv + 1);
     if (cmd == "help") {
       usage();
       return 0;
