@@ -116,6 +116,13 @@ add_test(NAME run_scripts
                  ${CMAKE_BINARY_DIR}/paco_mt10 ${CMAKE_SOURCE_DIR}
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 
+#---- the peers (run/peers/): bad-input paths always; the Meta-World 3 cross-check and the env
+# peers when the peers' venv exists (run/peers/setup.sh), skipped with the reason otherwise ----
+add_test(NAME peers
+         COMMAND bash ${CMAKE_SOURCE_DIR}/test/peers_test.sh
+                 ${CMAKE_BINARY_DIR}/paco_mt10 ${CMAKE_SOURCE_DIR}
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+
 #---- the tile kernels' fallbacks (AVX2, plain), compiled and tested on any x86 machine ----
 foreach(isa avx2 generic)
   add_executable(tile_gemm_${isa} test/tile_gemm_isa.cpp src/nn/tile_gemm.cpp src/nn/bf16_gemm.cpp

@@ -15,6 +15,7 @@
 
 #include "run/checkpoint.h"
 #include "cli/commands.h"
+#include "bench/peers.h"
 #include "env/registry.h"
 #include "env/vec_env.h"
 #include "util/error.h"
@@ -66,7 +67,12 @@ int bench_env(int argc, char** argv) {
       "rounds", "interleaved rounds (medians reported)",
       cxxopts::value<int>()->default_value("5"))(
       "assets", "genuine Meta-World assets dir (default: our scenes)",
-      cxxopts::value<std::string>()->default_value(""))("h,help", "this help");
+      cxxopts::value<std::string>()->default_value(""))(
+      "peer",
+      "also step these peers' MT10 (one env per task, random actions, the same steps) at 1 and 2 "
+      "threads: envpool (EnvPool's Meta-World v3), metaworld (Meta-World 3's sync vector env); "
+      "needs the run/peers/ venv",
+      cxxopts::value<std::string>())("h,help", "this help");
   cxxopts::ParseResult a;
   try {
     a = opts.parse(argc, argv);
@@ -86,6 +92,16 @@ int bench_env(int argc, char** argv) {
   int rounds = a["rounds"].as<int>();
   if (rounds < 1 || rounds > 100)
     util::fail("bench env: --rounds must be in [1, 100] (got %d)", rounds);
+
+  // the peers: known names, and the venv present, before any timing
+  std::vector<std::string> peers;
+  if (a.count("peer")) {
+    peers = split_commas(a["peer"].as<std::string>());
+    for (const auto& p : peers)
+      if (p != "envpool" && p != "metaworld")
+        util::fail("bench env: --peer '%s' is not envpool or metaworld", p.c_str());
+    peers_python();
+  }
 
   env::VecEnvConfig cfg;
   cfg.assets = a["assets"].as<std::string>();
@@ -130,6 +146,30 @@ int bench_env(int argc, char** argv) {
                               {"fraction_of_raw", frac_med},
                               {"env_steps_per_s_rounds", env_sps[ti]},
                               {"raw_bound_env_steps_per_s_rounds", raw_sps[ti]}});
+  }
+  // the peers after ours, the same vector steps on the same core budget
+  for (int ti = 0; ti < 2 && !peers.empty(); ++ti) {
+    nlohmann::json& row = out["results"][ti];
+    row["peers"] = nlohmann::json::array();
+    for (const auto& p : peers) {
+      const std::string cmd = "'" + peers_python() + "' '" + peers_script("env_peers.py") +
+                              "' --peer " + p + " --steps " + std::to_string(steps) +
+                              " --threads " + std::to_string(kThreads[ti]);
+      const PeerResult r = run_peer_command(cmd, "env_steps_per_s");
+      if (!r.ok) {
+        std::printf("  threads %d: peer %s: no result (%s)\n", kThreads[ti], p.c_str(),
+                    r.last_line.empty() ? "no output" : r.last_line.c_str());
+        continue;
+      }
+      row["peers"].push_back({{"name", p},
+                              {"threads", r.threads},
+                              {"env_steps_per_s", r.value},
+                              {"ratio_ours_vs_peer", env_med[ti] / r.value}});
+      std::printf("  threads %d: peer %-9s (%d thread%s) %.0f env-steps/s -> ours / peer = %.2f\n",
+                  kThreads[ti], p.c_str(), r.threads, r.threads == 1 ? "" : "s", r.value,
+                  env_med[ti] / r.value);
+      std::fflush(stdout);
+    }
   }
   std::vector<double> speedup(rounds);
   for (int r = 0; r < rounds; ++r) speedup[r] = env_sps[1][r] / env_sps[0][r];

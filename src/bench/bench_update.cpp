@@ -4,6 +4,7 @@
 // in the same run (what the GEMM work could reach).
 #include <omp.h>
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -19,6 +20,7 @@
 #include "run/checkpoint.h"
 #include "cli/commands.h"
 #include "bench/nn_kernels.h"
+#include "bench/peers.h"
 #include "nn/bf16_gemm.h"
 #include "nn/gemm.h"
 #include "nn/tile_gemm.h"
@@ -143,31 +145,72 @@ Result run_one(const std::string& preset, const std::string& precision, int thre
   return res;
 }
 
-// run the PyTorch peer (../shared/peers/torch_paco_update.py) for a preset with one torch thread
-// (and blas_threads BLAS threads: 2 is its best on two cores) in the documented environment and
-// return its median updates/s (0 when it fails or has no counterpart)
-double run_peer(const std::string& script, const std::string& preset, int repeats,
-                int blas_threads) {
+// the update peers a `--peer` list names: torch2 = PyTorch 2 (run/peers/torch2_update.py in the
+// peers' venv) eager and torch.compile; torch1.13 = Debian's PyTorch (../shared/peers/
+// torch_paco_update.py or the script given by path) under /usr/bin/python3
+struct UpdatePeer {
+  std::string name;    // "torch2-eager" | "torch2-compile" | "torch1.13"
+  std::string script;  // the script it runs
+};
+
+std::vector<UpdatePeer> parse_update_peers(const std::string& list) {
+  std::vector<UpdatePeer> peers;
+  const std::string debian = std::string(PACO_SOURCE_DIR) + "/../shared/peers/torch_paco_update.py";
+  bool with_debian = false;
+  std::string debian_script = debian;
+  for (const std::string& item : split_commas(list)) {
+    if (item == "torch2" || item == "torch2-eager" || item == "torch2-compile") {
+      peers_python();  // no venv: one line now, before any timing
+      if (item != "torch2-compile") peers.push_back({"torch2-eager", peers_script("torch2_update.py")});
+      if (item != "torch2-eager") peers.push_back({"torch2-compile", peers_script("torch2_update.py")});
+      with_debian = true;  // the Debian PyTorch 1.13 peer stays beside it
+    } else if (item == "torch1.13") {
+      with_debian = true;
+    } else if (item.size() > 3 && item.compare(item.size() - 3, 3, ".py") == 0) {
+      with_debian = true;  // a path to the PyTorch 1.13 script
+      debian_script = item;
+    } else {
+      util::fail("bench update: --peer '%s' is not torch2, torch2-eager, torch2-compile, torch1.13 "
+                 "or a path to torch_paco_update.py", item.c_str());
+    }
+  }
+  if (with_debian) {
+    if (access(debian_script.c_str(), R_OK) == 0)
+      peers.push_back({"torch1.13", debian_script});
+    else
+      std::printf("# peer torch1.13: no script at %s (skipped)\n", debian_script.c_str());
+  }
+  return peers;
+}
+
+// run one peer for a preset on a budget of `threads` cores in the documented environment (the
+// malloc settings keep PyTorch's freed memory mapped; OPENBLAS_CORETYPE is unset for its own
+// command) and return its best rate there: torch1.13 with one torch thread (+ 2 BLAS threads on 2
+// cores: its best, its pthread BLAS oversubscribes otherwise), torch2 the best of 1..threads
+PeerResult run_update_peer(const UpdatePeer& peer, const std::string& preset, int repeats,
+                           int threads) {
   std::string algo;
-  if (preset == "paco") algo = "--algo paco --layer compose";
+  if (preset == "paco") algo = "--algo paco";
   if (preset == "mt-sac") algo = "--algo mtsac";
-  if (algo.empty()) return 0;
-  const std::string cmd =
+  if (algo.empty()) return PeerResult{};
+  std::string cmd =
       std::string(std::getenv("PACO_OMP_WAIT_DEFAULTED") ? "env -u OMP_WAIT_POLICY " : "") +
       "env -u OPENBLAS_CORETYPE MALLOC_MMAP_THRESHOLD_=4294967296 "
-      "MALLOC_TRIM_THRESHOLD_=4294967296 MALLOC_TOP_PAD_=536870912 CPUGUARD=0 /usr/bin/python3 '" +
-      script + "' " + algo + " --threads 1 --blas-threads " + std::to_string(blas_threads) +
-      " --repeats " + std::to_string(repeats) + " 2>&1";
-  FILE* f = popen(cmd.c_str(), "r");
-  if (!f) return 0;
-  char line[4096];
-  double ups = 0;
-  while (std::fgets(line, sizeof(line), f)) {
-    const char* key = std::strstr(line, "median_updates/s=");
-    if (std::strncmp(line, "RESULT", 6) == 0 && key) ups = std::atof(key + 17);
+      "MALLOC_TRIM_THRESHOLD_=4294967296 MALLOC_TOP_PAD_=536870912 ";
+  if (peer.name == "torch1.13") {
+    cmd += "CPUGUARD=0 /usr/bin/python3 '" + peer.script + "' " + algo +
+           (preset == "paco" ? " --layer compose" : "") + " --threads 1 --blas-threads " +
+           std::to_string(threads) + " --repeats " + std::to_string(repeats);
+    PeerResult r = run_peer_command(cmd, "median_updates/s");
+    r.threads = 1;  // one torch thread (its BLAS gets `threads`)
+    return r;
   }
-  pclose(f);
-  return ups;
+  std::string options = "1";
+  for (int t = 2; t <= threads; ++t) options += "," + std::to_string(t);
+  cmd += "'" + peers_python() + "' '" + peer.script + "' " + algo + " --mode " +
+         (peer.name == "torch2-compile" ? "compile" : "eager") + " --threads-options " + options +
+         " --repeats " + std::to_string(repeats);
+  return run_peer_command(cmd, "median_updates/s");
 }
 
 }  // namespace
@@ -188,8 +231,9 @@ int bench_update(int argc, char** argv) {
       "warmup", "untimed updates first", cxxopts::value<int>()->default_value("3"))(
       "seed", "seed", cxxopts::value<uint64_t>()->default_value("1"))(
       "peer",
-      "also run the PyTorch peer script at PATH right after ours (1 torch thread; + 2 BLAS "
-      "threads against our 2-thread run) and report the ratio",
+      "also run these peers right after ours and report our ratios: torch2 (PyTorch 2 eager and "
+      "torch.compile, run/peers/ venv; the Debian PyTorch 1.13 peer runs beside it), "
+      "torch2-eager, torch2-compile, torch1.13, or a path to torch_paco_update.py",
       cxxopts::value<std::string>())("peer-repeats", "repeats of the peer",
                                      cxxopts::value<int>()->default_value("3"))("h,help",
                                                                                 "this help");
@@ -220,6 +264,8 @@ int bench_update(int argc, char** argv) {
     if (t < 1 || t > 256) util::fail("bench update: thread count %d out of range [1, 256]", t);
     threads.push_back(t);
   }
+  const std::vector<UpdatePeer> peers =
+      a.count("peer") ? parse_update_peers(a["peer"].as<std::string>()) : std::vector<UpdatePeer>{};
   const auto presets = split_list(a["presets"].as<std::string>());
   for (const auto& p : presets) {
     paco::Config probe;
@@ -247,7 +293,7 @@ int bench_update(int argc, char** argv) {
   out["results"] = nlohmann::json::array();
   for (const auto& p : presets)
     for (int t : threads) {
-      double peer = 0;  // measured once per preset and thread count, after the first precision
+      std::vector<PeerResult> peer_rates;  // measured once per preset and thread count
       for (size_t pi = 0; pi < precisions.size(); ++pi) {
         const Result r = run_one(p, precisions[pi], t, updates, warmup, a["seed"].as<uint64_t>());
         std::printf(
@@ -284,20 +330,36 @@ int bench_update(int argc, char** argv) {
                           {"actor", r.phases.actor},     {"alpha", r.phases.alpha},
                           {"target", r.phases.target},   {"reset", r.phases.reset},
                           {"replay_sample", r.sample_ms}};
-        // the peer right after our run of the same preset (same machine state): against our
-        // 1-thread run one torch thread, against our 2-thread run one torch thread + 2 BLAS threads
-        if (a.count("peer") && (t == 1 || t == 2)) {
-          if (pi == 0)
-            peer = run_peer(a["peer"].as<std::string>(), p, a["peer-repeats"].as<int>(), t);
-          if (peer > 0) {
-            const char* how = t == 1 ? "1 thread" : "1 thread + BLAS 2";
-            j["peer_setting"] = how;
-            j["peer_updates_per_s"] = peer;
-            j["ratio_vs_peer"] = r.updates_per_s / peer;
-            std::printf("%-16s peer (PyTorch, %s) %.2f upd/s -> ours / peer = %.2f\n", p.c_str(),
-                        how, peer, r.updates_per_s / peer);
-          } else {
-            std::printf("%-16s peer: no result (script missing or failed)\n", p.c_str());
+        // the peers right after our run of the same preset (same machine state), each on the
+        // same number of cores at its best thread setting there
+        if (!peers.empty() && (t == 1 || t == 2)) {
+          if (pi == 0) {
+            peer_rates.clear();
+            for (const UpdatePeer& peer : peers)
+              peer_rates.push_back(run_update_peer(peer, p, a["peer-repeats"].as<int>(), t));
+          }
+          j["peers"] = nlohmann::json::array();
+          for (size_t k = 0; k < peers.size(); ++k) {
+            const PeerResult& pr = peer_rates[k];
+            if (!pr.ok) {
+              std::printf("%-16s peer %s: no result (%s)\n", p.c_str(), peers[k].name.c_str(),
+                          pr.last_line.empty() ? "no output" : pr.last_line.c_str());
+              continue;
+            }
+            j["peers"].push_back({{"name", peers[k].name},
+                                  {"threads", pr.threads},
+                                  {"updates_per_s", pr.value},
+                                  {"ratio_ours_vs_peer", r.updates_per_s / pr.value}});
+            std::printf("%-16s peer %-14s (%d thread%s on %d core%s) %8.2f upd/s -> ours / peer = "
+                        "%.2f\n",
+                        p.c_str(), peers[k].name.c_str(), pr.threads, pr.threads == 1 ? "" : "s",
+                        t, t == 1 ? "" : "s", pr.value, r.updates_per_s / pr.value);
+            // the keys of the single-peer runs before (the PyTorch 1.13 peer)
+            if (peers[k].name == "torch1.13") {
+              j["peer_setting"] = t == 1 ? "1 thread" : "1 thread + BLAS 2";
+              j["peer_updates_per_s"] = pr.value;
+              j["ratio_vs_peer"] = r.updates_per_s / pr.value;
+            }
           }
           std::fflush(stdout);
         }

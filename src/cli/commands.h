@@ -11,6 +11,10 @@ int cmd_bench(int argc, char** argv);     // bench env | update | train
 int cmd_analyse(int argc, char** argv);   // analyse --run DIR | --ckpt FILE | --eval-json F
 int cmd_export(int argc, char** argv);    // export --ckpt FILE --out actor.safetensors
 int cmd_tasks(int argc, char** argv);     // tasks --benchmark B [--vectors F.csv]
+// internal: our task code on states recorded from Meta-World 3 (run/peers/crosscheck_metaworld.sh)
+int cmd_replay_states(int argc, char** argv);
+// internal: a checkpoint's deterministic actor over stdin/stdout (run/peers/interop_metaworld.py)
+int cmd_act_server(int argc, char** argv);
 
 // bench subcommands (src/bench/bench_<what>.cpp); argv[0] is "env" / "update" / "train"
 int bench_env(int argc, char** argv);

@@ -58,6 +58,10 @@ int main(int argc, char** argv) {
     if (cmd == "analyse" || cmd == "analyze") return app::cmd_analyse(argc - 1, argv + 1);
     if (cmd == "export") return app::cmd_export(argc - 1, argv + 1);
     if (cmd == "tasks") return app::cmd_tasks(argc - 1, argv + 1);
+    // internal (not in the usage): run/peers/crosscheck_metaworld.sh's replay of recorded states
+    if (cmd == "replay-states") return app::cmd_replay_states(argc - 1, argv + 1);
+    // internal: a checkpoint's actor over stdin/stdout (run/peers/interop_metaworld.py)
+    if (cmd == "act-server") return app::cmd_act_server(argc - 1, argv + 1);
     if (cmd == "help") {
       usage();
       return 0;

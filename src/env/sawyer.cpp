@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <vector>
 
@@ -17,7 +18,22 @@ std::string models_dir() { return std::string(PACO_SOURCE_DIR) + "/models"; }
 
 std::string scene_path(const Task& task, const std::string& assets_dir) {
   if (assets_dir.empty()) return models_dir() + "/" + task.spec().scene_file;
-  return assets_dir + "/sawyer_xyz/" + task.spec().genuine_file;
+  std::string path = assets_dir + "/sawyer_xyz/" + task.spec().genuine_file;
+  // Meta-World 3's packaged assets (<site-packages>/metaworld/assets) keep V2's folder layout but
+  // renamed the reach, push and pick-place scenes from sawyer_*_v2.xml to sawyer_*_v3.xml
+  const std::string v2 = "_v2.xml";
+  if (path.size() > v2.size() && path.compare(path.size() - v2.size(), v2.size(), v2) == 0) {
+    if (FILE* f = std::fopen(path.c_str(), "rb")) {
+      std::fclose(f);
+      return path;
+    }
+    std::string v3 = path.substr(0, path.size() - v2.size()) + "_v3.xml";
+    if (FILE* f = std::fopen(v3.c_str(), "rb")) {
+      std::fclose(f);
+      return v3;
+    }
+  }
+  return path;
 }
 
 mjModel* load_model(const std::string& path) {

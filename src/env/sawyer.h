@@ -16,7 +16,9 @@ struct StepInfo;
 
 // our scene folder (<repo>/models); genuine scenes live under <assets>/sawyer_xyz/
 std::string models_dir();
-// path of a task's scene: ours (assets_dir empty) or genuine Meta-World V2 (assets_dir given)
+// path of a task's scene: ours (assets_dir empty) or genuine Meta-World (assets_dir given: V2's
+// metaworld/envs/assets_v2 or Meta-World 3's metaworld/assets, whose reach/push/pick-place files end
+// in _v3.xml instead of _v2.xml)
 std::string scene_path(const Task& task, const std::string& assets_dir);
 // load an MJCF file; a missing/malformed file throws util::Error (one line: file + MuJoCo's message)
 mjModel* load_model(const std::string& path);
