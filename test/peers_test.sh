@@ -3,8 +3,7 @@
 # hooks and scripts give one-line errors (exit 2, or 3 for a missing venv), then the rest is
 # skipped with the reason. With it (run/peers/setup.sh): the Meta-World 3 cross-check on one short
 # episode per MT10 task must be within the targets (reward 1e-4, success identical, observation
-# 1e-5) on every step apart from the exceptions spec 6.1 documents, and the env peers must report a
-# rate.
+# 1e-5) on every step apart from the listed exceptions, and the EnvPool peer must report a rate.
 # Usage: peers_test.sh PACO_MT10_BINARY REPO_ROOT
 set -euo pipefail
 bin=$1
@@ -67,10 +66,11 @@ assert r["within_targets"] is True
 print("cross-check: 3 tasks within the targets")
 EOF
 
-# the env peers report a rate on 10 vector steps
-for p in metaworld envpool; do
+# the EnvPool env peer reports a rate on 10 vector steps (the Meta-World one builds the whole MT10
+# benchmark first, minutes on a busy machine: bench env --peer metaworld shows it)
+for p in envpool; do
   "$venv/bin/python" "$root/run/peers/env_peers.py" --peer "$p" --steps 10 --threads 1 \
     > "$tmp/$p.log" 2>&1 || { cat "$tmp/$p.log"; exit 1; }
   grep -q "^RESULT peer=$p threads=1 env_steps_per_s=" "$tmp/$p.log" || { cat "$tmp/$p.log"; exit 1; }
 done
-echo "env peers: metaworld and envpool report rates"
+echo "env peers: envpool reports a rate"

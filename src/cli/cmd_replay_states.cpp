@@ -7,7 +7,10 @@
 // gripper openness between the claw bodies (spec §6.1). We compare two observations: ours as the
 // V2 formulas give it, and ours with those three documented v3 changes applied; the reward is
 // computed by our task code from each. Differences that the documented changes explain are listed
-// as exceptions with their cause; max_obs_diff / max_reward_diff are those left after them.
+// as exceptions with their cause; max_obs_diff / max_reward_diff are those left after them. Two
+// v3 behaviours spec 6.1 does not list are handled the same way and flagged as such in the
+// report: pick-place's initial pad positions alias the live ones, and the first observation of
+// the tasks whose reset moves a body is read without an mj_forward (V2's quirk of spec 1.5).
 #include <cxxopts.hpp>
 #include <nlohmann/json.hpp>
 
@@ -223,17 +226,18 @@ void replay_episode(const json& rec, env::SawyerEnv& env, const std::string& whe
     // reward and success from our task code, on each observation
     std::vector<double> act = numbers(s, "action", 4, at_step);
     const env::StepInfo info_v2 = task.evaluate(sim, act.data(), obs);
-    const env::StepInfo info = task.evaluate(sim, act.data(), v3);
+    env::StepInfo info = task.evaluate(sim, act.data(), v3);
     const double mw_reward = s.at("reward").get<double>();
-    const double r_v3 = std::fabs(info.reward - mw_reward);
+    double r_v3 = std::fabs(info.reward - mw_reward);
     const double r_v2 = std::fabs(info_v2.reward - mw_reward);
     rep->max_reward_diff_v2obs = std::max(rep->max_reward_diff_v2obs, r_v2);
     if (r_v2 > reward_tol && r_v3 <= reward_tol)
       ++rep->reward_obs_steps, rep->reward_obs_max = std::max(rep->reward_obs_max, r_v2);
-    if (r_v3 > reward_tol && std::string(spec.name) == "pick-place") {
+    if (std::string(spec.name) == "pick-place") {
       // Meta-World 3's pick-place keeps init_left_pad / init_right_pad as views of the live pad
       // positions (the mujoco bindings' data.body().xpos is a view), so its caging margins use
-      // the current pads; ours (and V2's) the pads at the reset. Recompute with the live pads.
+      // the current pads; ours (and V2's) the pads at the reset. The v3 side recomputes with the
+      // live pads; where the pads at the reset give a difference above the target, it is listed.
       double* pads = task.episode_state().data + 3;  // (2, 3) init_left_pad, init_right_pad
       double saved[6];
       std::copy(pads, pads + 6, saved);
@@ -241,12 +245,11 @@ void replay_episode(const json& rec, env::SawyerEnv& env, const std::string& whe
       std::copy(sim.body_pos(sim.ids.rightpad), sim.body_pos(sim.ids.rightpad) + 3, pads + 3);
       const env::StepInfo live = task.evaluate(sim, act.data(), v3);
       std::copy(saved, saved + 6, pads);
-      if (std::fabs(live.reward - mw_reward) <= reward_tol) {
+      const double r_live = std::fabs(live.reward - mw_reward);
+      if (r_v3 > reward_tol && r_live <= reward_tol)
         ++rep->pad_alias_steps, rep->pad_alias_max = std::max(rep->pad_alias_max, r_v3);
-        rep->max_reward_diff = std::max(rep->max_reward_diff, std::fabs(live.reward - mw_reward));
-        if (live.success != info.success) ++rep->success_mismatches;  // not expected
-        continue;
-      }
+      r_v3 = r_live;
+      info = live;
     }
     if (r_v3 > rep->max_reward_diff) rep->max_reward_diff = r_v3, rep->worst_reward_step = (int)k;
     const bool mw_success = s.at("success").get<bool>();
