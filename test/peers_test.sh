@@ -39,16 +39,17 @@ PEERS_VENV="$tmp/no-venv" expect_error 3 bash "$root/run/peers/crosscheck_metawo
 expect_error 2 bash "$root/run/peers/setup.sh" --bogus
 
 venv="$root/.venv-peers"
-if [[ ! -x "$venv/bin/python" ]] || ! "$venv/bin/python" -c "import metaworld, mujoco" 2>/dev/null; then
+if [[ ! -x "$venv/bin/python" ]] ||
+   ! "$venv/bin/python" -c "import metaworld, mujoco" 2>/dev/null; then
   echo "SKIP (peers): no peers venv with Meta-World at $venv (make it with run/peers/setup.sh);"
   echo "  the bad-input checks above passed, the cross-check and the env peers were not run"
   exit 0
 fi
 # a missing venv makes the bench hooks fail in one line; here it exists, so they reach the peers
 
-# the cross-check: one 80-step episode of three tasks that exercise the documented exceptions
-# (pick-place: v3's live pad views; button: v3's success threshold; window-close: the stale first
-# observation); the full MT10 table is run/peers/crosscheck_metaworld.sh --episodes N
+# the cross-check: one 80-step episode of three tasks that exercise the listed differences
+# (pick-place: caging margins on the live pads; button: v3's success threshold; window-close: the
+# stale first observation); the full MT10 table is run/peers/crosscheck_metaworld.sh --episodes N
 PACO_BINARY="$bin" bash "$root/run/peers/crosscheck_metaworld.sh" --episodes 1 --max-steps 80 \
   --tasks pick-place-v3,button-press-topdown-v3,window-close-v3 \
   --json "$tmp/cc.json" > "$tmp/cc.log" 2>&1 || { cat "$tmp/cc.log"; exit 1; }
@@ -71,6 +72,7 @@ EOF
 for p in envpool; do
   "$venv/bin/python" "$root/run/peers/env_peers.py" --peer "$p" --steps 10 --threads 1 \
     > "$tmp/$p.log" 2>&1 || { cat "$tmp/$p.log"; exit 1; }
-  grep -q "^RESULT peer=$p threads=1 env_steps_per_s=" "$tmp/$p.log" || { cat "$tmp/$p.log"; exit 1; }
+  grep -q "^RESULT peer=$p threads=1 env_steps_per_s=" "$tmp/$p.log" ||
+    { cat "$tmp/$p.log"; exit 1; }
 done
 echo "env peers: envpool reports a rate"

@@ -1,16 +1,15 @@
-// ./paco_mt10 replay-states (internal; run/peers/crosscheck_metaworld.sh calls it): our task code set
-// to every state Meta-World 3 recorded (run/peers/metaworld_record.py: qpos, qvel, mocap pose and
-// what the reset stored), on the same scene files, computes observation, reward and success, and
-// reports per task the largest differences from Meta-World's own values.
+// ./paco_mt10 replay-states (internal; run/peers/crosscheck_metaworld.sh calls it): our task code
+// set to every state Meta-World 3 recorded (run/peers/metaworld_record.py: qpos, qvel, mocap pose
+// and what the reset stored), on the same scene files, computes observation, reward and success,
+// and reports per task the largest differences from Meta-World's own values.
 //
 // Meta-World 3 observes after an mj_forward, clips the observation to its bounds and measures the
 // gripper openness between the claw bodies (spec §6.1). We compare two observations: ours as the
 // V2 formulas give it, and ours with those three documented v3 changes applied; the reward is
 // computed by our task code from each. Differences that the documented changes explain are listed
-// as exceptions with their cause; max_obs_diff / max_reward_diff are those left after them. Two
-// v3 behaviours spec 6.1 does not list are handled the same way and flagged as such in the
-// report: pick-place's initial pad positions alias the live ones, and the first observation of
-// the tasks whose reset moves a body is read without an mj_forward (V2's quirk of spec 1.5).
+// as exceptions with their cause; max_obs_diff / max_reward_diff are those left after them. The
+// first observation of the tasks whose reset moves a body is read by v3 without an mj_forward
+// (V2's quirk of spec 1.5, not listed in 6.1): handled the same way and flagged as such.
 #include <cxxopts.hpp>
 #include <nlohmann/json.hpp>
 
@@ -50,7 +49,7 @@ const std::map<std::string, std::vector<StateField>>& episode_layouts() {
   static const std::map<std::string, std::vector<StateField>> m = {
       {"reach", {}},
       {"push", {{"obj_init_pos", 3}}},
-      {"pick-place", {{"obj_init_pos", 3}, {"init_left_pad", 3}, {"init_right_pad", 3}}},
+      {"pick-place", {{"obj_init_pos", 3}}},
       {"door-open", {{"obj_init_pos", 3}}},
       {"drawer-open", {{"obj_init_pos", 3}}},
       {"drawer-close", {{"obj_init_pos", 3}}},
@@ -74,8 +73,8 @@ struct TaskReport {
   // documented exceptions: steps and largest difference per cause
   int clip_steps = 0, openness_steps = 0, reward_obs_steps = 0, button_threshold_steps = 0;
   double clip_max = 0, openness_max = 0, reward_obs_max = 0;
-  int stale_reset_steps = 0, pad_alias_steps = 0;
-  double stale_reset_max = 0, pad_alias_max = 0;
+  int stale_reset_steps = 0;
+  double stale_reset_max = 0;
 };
 
 std::vector<double> numbers(const json& j, const char* key, size_t n, const std::string& where) {
@@ -129,19 +128,22 @@ void replay_episode(const json& rec, env::SawyerEnv& env, const std::string& whe
   env::EpisodeState es = task.episode_state();
   int at = 0;
   for (const StateField& f : episode_layouts().at(spec.name)) {
-    if (at + f.n > es.n) util::fail("replay-states: %s: episode layout of %s", where.c_str(), spec.name);
+    if (at + f.n > es.n)
+      util::fail("replay-states: %s: episode layout of %s", where.c_str(), spec.name);
     take(f.attr, es.data + at, f.n);
     at += f.n;
   }
   if (at != es.n)
-    util::fail("replay-states: the episode layout of %s covers %d of %d numbers", spec.name, at, es.n);
+    util::fail("replay-states: the episode layout of %s covers %d of %d numbers", spec.name, at,
+               es.n);
   // bodies the reset moved in the model
   for (auto it = rec.at("body_pos").begin(); it != rec.at("body_pos").end(); ++it) {
     int b = mj_name2id(m, mjOBJ_BODY, it.key().c_str());
     if (b < 0) util::fail("replay-states: %s: no body '%s' in %s", where.c_str(), it.key().c_str(),
                           sim.scene.c_str());
     std::vector<double> p = it.value().get<std::vector<double>>();
-    if (p.size() != 3) util::fail("replay-states: %s: body_pos of '%s'", where.c_str(), it.key().c_str());
+    if (p.size() != 3)
+      util::fail("replay-states: %s: body_pos of '%s'", where.c_str(), it.key().c_str());
     const double d = max_abs_diff(sim.m->body_pos + 3 * b, p.data(), 3);
     if (d > rep->max_reset_state_diff)
       rep->max_reset_state_diff = d, rep->worst_reset_field = "body_pos " + it.key();
@@ -217,7 +219,8 @@ void replay_episode(const json& rec, env::SawyerEnv& env, const std::string& whe
       // the openness of this frame (a previous frame's counts at its own step)
       const double d_open = std::fabs(obs[3] - unclipped[3]);
       const double d_clip = max_abs_diff(unclipped, v3, 39);
-      if (d_open > obs_tol) ++rep->openness_steps, rep->openness_max = std::max(rep->openness_max, d_open);
+      if (d_open > obs_tol)
+        ++rep->openness_steps, rep->openness_max = std::max(rep->openness_max, d_open);
       if (d_clip > obs_tol) ++rep->clip_steps, rep->clip_max = std::max(rep->clip_max, d_clip);
     }
     ++rep->steps;
@@ -226,31 +229,13 @@ void replay_episode(const json& rec, env::SawyerEnv& env, const std::string& whe
     // reward and success from our task code, on each observation
     std::vector<double> act = numbers(s, "action", 4, at_step);
     const env::StepInfo info_v2 = task.evaluate(sim, act.data(), obs);
-    env::StepInfo info = task.evaluate(sim, act.data(), v3);
+    const env::StepInfo info = task.evaluate(sim, act.data(), v3);
     const double mw_reward = s.at("reward").get<double>();
-    double r_v3 = std::fabs(info.reward - mw_reward);
+    const double r_v3 = std::fabs(info.reward - mw_reward);
     const double r_v2 = std::fabs(info_v2.reward - mw_reward);
     rep->max_reward_diff_v2obs = std::max(rep->max_reward_diff_v2obs, r_v2);
     if (r_v2 > reward_tol && r_v3 <= reward_tol)
       ++rep->reward_obs_steps, rep->reward_obs_max = std::max(rep->reward_obs_max, r_v2);
-    if (std::string(spec.name) == "pick-place") {
-      // Meta-World 3's pick-place keeps init_left_pad / init_right_pad as views of the live pad
-      // positions (the mujoco bindings' data.body().xpos is a view), so its caging margins use
-      // the current pads; ours (and V2's) the pads at the reset. The v3 side recomputes with the
-      // live pads; where the pads at the reset give a difference above the target, it is listed.
-      double* pads = task.episode_state().data + 3;  // (2, 3) init_left_pad, init_right_pad
-      double saved[6];
-      std::copy(pads, pads + 6, saved);
-      std::copy(sim.body_pos(sim.ids.leftpad), sim.body_pos(sim.ids.leftpad) + 3, pads);
-      std::copy(sim.body_pos(sim.ids.rightpad), sim.body_pos(sim.ids.rightpad) + 3, pads + 3);
-      const env::StepInfo live = task.evaluate(sim, act.data(), v3);
-      std::copy(saved, saved + 6, pads);
-      const double r_live = std::fabs(live.reward - mw_reward);
-      if (r_v3 > reward_tol && r_live <= reward_tol)
-        ++rep->pad_alias_steps, rep->pad_alias_max = std::max(rep->pad_alias_max, r_v3);
-      r_v3 = r_live;
-      info = live;
-    }
     if (r_v3 > rep->max_reward_diff) rep->max_reward_diff = r_v3, rep->worst_reward_step = (int)k;
     const bool mw_success = s.at("success").get<bool>();
     if (info.success != mw_success) {
@@ -275,7 +260,8 @@ int cmd_replay_states(int argc, char** argv) {
   opts.add_options()("states", "recorded episodes (JSON lines, run/peers/metaworld_record.py)",
                      cxxopts::value<std::string>())(
       "assets", "the scene folder the states were recorded on (Meta-World's assets)",
-      cxxopts::value<std::string>())("json", "write the report here", cxxopts::value<std::string>())(
+      cxxopts::value<std::string>())("json", "write the report here",
+                                     cxxopts::value<std::string>())(
       "obs-tol", "observation target", cxxopts::value<double>()->default_value("1e-5"))(
       "reward-tol", "reward target", cxxopts::value<double>()->default_value("1e-4"))("h,help",
                                                                                     "this help");
@@ -376,17 +362,10 @@ int cmd_replay_states(int argc, char** argv) {
     if (r.stale_reset_steps) {
       std::snprintf(buf, sizeof buf,
                     "obs: the first observation of %d episodes differs by up to %.3g: v3 observes "
-                    "it without an mj_forward after its reset moved the object (V2's stale-position "
+                    "it without an mj_forward after its reset moved the object (V2's "
+                    "stale-position "
                     "quirk, spec 1.5; v3 calls mj_forward after steps only, spec 6.1); ours is "
                     "observed after one", r.stale_reset_steps, r.stale_reset_max);
-      ex.push_back(buf);
-    }
-    if (r.pad_alias_steps) {
-      std::snprintf(buf, sizeof buf,
-                    "reward: %d steps differ by up to %.3g because v3's init_left_pad / "
-                    "init_right_pad are views of the live pad positions (data.body().xpos in the "
-                    "mujoco bindings), so its caging margins move with the pads; with the live "
-                    "pads ours agrees; NOT in spec 6.1", r.pad_alias_steps, r.pad_alias_max);
       ex.push_back(buf);
     }
     if (r.max_reset_state_diff > obs_tol) {
