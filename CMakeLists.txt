@@ -50,9 +50,10 @@ function(paco_module name)
   target_include_directories(paco_${name} PUBLIC ${CMAKE_SOURCE_DIR}/src)
 endfunction()
 
-# the folders, lowest layer first: util <- config, env, nn <- sac <- paco <- run <- train <- bench,
-# analyse <- cli
-foreach(m util config env nn sac paco run train bench analyse cli)
+# the folders, lowest layer first: util <- env, nn, run; nn <- sac <- paco <- config (the trainer's
+# keys, whose preset key lists the learner's presets) <- train <- bench, analyse <- cli. The one
+# key table is in util, so the learner (paco) registers its keys without depending on config.
+foreach(m util env nn sac paco config run train bench analyse cli)
   paco_module(${m})
 endforeach()
 
@@ -66,7 +67,7 @@ target_link_libraries(paco_util PUBLIC ${MUJOCO_LIBRARY} ${OPENBLAS_LIBRARY} Ope
                       Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_link_libraries(paco_env PUBLIC paco_util)
 target_link_libraries(paco_nn PUBLIC paco_util)
-target_link_libraries(paco_config PUBLIC paco_util PRIVATE paco_nn)
+target_link_libraries(paco_config PUBLIC paco_util PRIVATE paco_nn paco_paco)
 target_link_libraries(paco_sac PUBLIC paco_nn)
 target_link_libraries(paco_paco PUBLIC paco_sac)
 target_link_libraries(paco_run PUBLIC paco_util)

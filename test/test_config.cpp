@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -62,9 +63,10 @@ TEST_CASE("config: --set, JSON and their one-line errors") {
   CHECK(t.suggest("env_stepz").find(" (did you mean: env_steps") == 0);
   CHECK(t.suggest("zzzzzzzz").empty());
   app::ConfigTable sac;
+  double dummy = 0;
   for (const char* k : {"sac.actor_lr", "sac.critic_lr", "sac.w_lr", "sac.alpha_lr", "sac.K",
                         "sac.tau", "sac.replay_capacity", "sac.batch_per_task", "sac.gamma"})
-    sac.add_external(k, [](const std::string&) {}, [] { return std::string("0"); }, "");
+    sac.add_float(k, &dummy, util::kAnyLo, util::kAnyHi, "");
   CHECK(sac.suggest("sac.lr").find("sac.actor_lr") != std::string::npos);
   CHECK(sac.suggest("sac.lr").find("sac.critic_lr") != std::string::npos);
   CHECK(sac.suggest("sac.lr").find("sac.replay_capacity") == std::string::npos);
@@ -114,10 +116,54 @@ TEST_CASE("config: JSON round trip and learning hash") {
 
 TEST_CASE("config: profiles") {
   app::TrainConfig c;
-  app::apply_profile_to_train("small", c);
+  app::ConfigTable t;
+  app::add_train_fields(t, c);
+  app::apply_profile(t, "small");  // (a table without learner keys: the sac.* pairs are skipped)
+  CHECK(c.profile == "small");
   CHECK(c.env_steps == 1000000);
   CHECK(c.note.find("not the paper") != std::string::npos);
-  app::apply_profile_to_train("tiny", c);
+  app::apply_profile(t, "tiny");
   CHECK(c.env_steps < 10000);
-  CHECK_THROWS_AS(app::apply_profile_to_train("huge", c), util::Error);
+  CHECK(c.episode_length == 50);
+  const std::string e = error_of([&] { app::apply_profile(t, "huge"); });
+  CHECK(e.find("'profile' = 'huge': expected one of paper|small|tiny") != std::string::npos);
+  // every pair of every profile names a key of the trainer (or a learner key, sac.*)
+  for (auto& p : app::profiles()) {
+    CHECK_FALSE(p.meaning.empty());
+    for (auto& kv : p.sets) CHECK((t.find(kv.first) || kv.first.rfind("sac.", 0) == 0));
+  }
+}
+
+TEST_CASE("config: ranges, open bounds, hidden keys and values set behind the table's back") {
+  double x = 1;
+  int32_t n = 5;
+  std::string s = "a";
+  util::ConfigTable t;
+  t.add_float("x", &x, 0, INFINITY, "positive", true);
+  t.add_int("n", &n, 1, 10, "small");
+  t.add_choice("s", &s, {"a", "b"}, "letter");
+  t.mark_hidden("s");
+  CHECK(util::ConfigTable::range_text(*t.find("x")) == "(0, inf)");
+  CHECK(util::ConfigTable::range_text(*t.find("n")) == "[1, 10]");
+  CHECK(util::ConfigTable::range_text(*t.find("s")) == "a, b");
+  CHECK(std::string(util::ConfigTable::type_name(*t.find("x"))) == "number");
+  std::string e = error_of([&] { t.set_text("x", "0", "--set"); });
+  CHECK(e == "--set: config key 'x' = '0': expected a number in (0, inf)");
+  CHECK_NOTHROW(t.set_text("x", "1e300", "--set"));
+  // whole numbers are JSON integers, others doubles
+  t.set_text("x", "3000", "--set");
+  CHECK(t.to_json()["x"].is_number_integer());
+  t.set_text("x", "0.5", "--set");
+  CHECK(t.to_json()["x"].is_number_float());
+  // hidden keys still work but are never suggested
+  CHECK_NOTHROW(t.set_text("s", "b", "--set"));
+  CHECK(t.suggest("s2") == " (did you mean: x, n?)");
+  // check_values finds what was stored directly
+  CHECK_NOTHROW(t.check_values("check"));
+  n = 11;
+  e = error_of([&] { t.check_values("check"); });
+  CHECK(e == "check: config key 'n' = '11': expected an integer in [1, 10]");
+  n = 5;
+  s = "c";
+  CHECK_THROWS_AS(t.check_values("check"), util::Error);
 }

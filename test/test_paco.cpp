@@ -21,6 +21,7 @@
 #include "paco/config.h"
 #include "paco/stability.h"
 #include "sac/replay.h"
+#include "util/config_table.h"
 #include "util/error.h"
 #include "util/memory.h"
 
@@ -785,11 +786,12 @@ TEST_CASE("learning: PaCo and MT-SAC find each task's optimal action of a contex
 // ---- config and presets
 
 TEST_CASE("config: presets, key=value round trip and validation errors") {
-  for (const auto& name : paco::preset_names()) {
+  for (const auto& preset : paco::presets()) {
+    const std::string& name = preset.name;
     paco::Config c;
     paco::apply_preset(name, &c);
     CHECK_NOTHROW(paco::validate(c));
-    CHECK_FALSE(paco::preset_description(name).empty());
+    CHECK_FALSE(preset.meaning.empty());
     paco::Agent probe_cfg_only = paco::Agent([&] {
       paco::Config s = c;  // every preset builds an agent (tiny nets)
       s.hidden = 4;
@@ -806,18 +808,33 @@ TEST_CASE("config: presets, key=value round trip and validation errors") {
   CHECK(c.K == 1);
   CHECK(c.append_task_id);
   CHECK_FALSE(c.maskout);
-  // every key round-trips through text
+  // every key round-trips through text (the key table points into the structs)
   paco::Config d;
-  for (const auto& kv : paco::to_pairs(c)) paco::set_value(&d, kv.first, kv.second);
-  CHECK(paco::to_pairs(d) == paco::to_pairs(c));
-  CHECK(paco::config_keys().size() == paco::to_pairs(c).size());
+  util::ConfigTable tc, td;
+  paco::add_fields(tc, &c, "");
+  paco::add_fields(td, &d, "");
+  for (const auto& f : tc.fields()) td.set_text(f.key, tc.value_text(f.key), "test");
+  CHECK(td.to_json() == tc.to_json());
+  CHECK(d.layout == "shared");
+  CHECK(d.K == 1);
+  // the problem shape and the seed are set by the caller, not keys
+  for (const char* k : {"num_tasks", "obs_dim", "act_dim", "seed"}) CHECK(tc.find(k) == nullptr);
   // bad keys / values / combinations are one-line errors
-  CHECK_THROWS_AS(paco::set_value(&d, "no_such_key", "1"), util::Error);
-  CHECK_THROWS_AS(paco::set_value(&d, "K", "five"), util::Error);
-  CHECK_THROWS_AS(paco::set_value(&d, "hidden", "99999999999"), util::Error);
-  CHECK_THROWS_AS(paco::set_value(&d, "seed", "-1"), util::Error);
-  CHECK_THROWS_AS(paco::set_value(&d, "gamma", "nan"), util::Error);
-  CHECK_THROWS_AS(paco::set_value(&d, "maskout", "yes"), util::Error);
+  CHECK_THROWS_AS(td.set_text("no_such_key", "1", "test"), util::Error);
+  CHECK_THROWS_AS(td.set_text("K", "five", "test"), util::Error);
+  CHECK_THROWS_AS(td.set_text("K", "0", "test"), util::Error);
+  CHECK_THROWS_AS(td.set_text("hidden", "99999999999", "test"), util::Error);
+  CHECK_THROWS_AS(td.set_text("gamma", "nan", "test"), util::Error);
+  CHECK_THROWS_AS(td.set_text("tau", "0", "test"), util::Error);  // (0, 1]
+  CHECK_NOTHROW(td.set_text("tau", "1", "test"));
+  CHECK_THROWS_AS(td.set_text("maskout", "yes", "test"), util::Error);
+  CHECK_THROWS_AS(td.set_text("layout", "sharded", "test"), util::Error);
+  // a preset that sets K = T follows the number of tasks
+  paco::Config three;
+  three.num_tasks = 3;
+  paco::apply_preset("mh-sac", &three);
+  CHECK(three.K == 3);
+  CHECK_NOTHROW(paco::validate(three));
   paco::Config e;
   e.w_init = "onehot";  // needs K = T
   CHECK_THROWS_AS(paco::validate(e), util::Error);
@@ -825,8 +842,14 @@ TEST_CASE("config: presets, key=value round trip and validation errors") {
   f.layout = "shared";  // needs K = 1
   CHECK_THROWS_AS(paco::Agent{f}, util::Error);
   paco::Config g;
-  g.gamma = 1.5;
-  CHECK_THROWS_AS(paco::validate(g), util::Error);
+  g.gamma = 1.5;  // a range set directly in the struct: validate checks every key's range
+  try {
+    paco::validate(g, "sac.");
+    FAIL("no error");
+  } catch (const util::Error& e) {
+    CHECK(std::string(e.what()).find("'sac.gamma' = '1.5': expected a number in [0, 1]") !=
+          std::string::npos);
+  }
   // precision: fp32 or bf16, and bf16 only where the CPU has AVX-512 BF16
   paco::Config h;
   h.precision = "bf17";

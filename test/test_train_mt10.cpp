@@ -152,7 +152,9 @@ TEST_CASE("mt10 setup: no-argument defaults are the paper's PaCo settings; prese
     CHECK(w.find("'sac.K'") != std::string::npos);
     CHECK(w.find('\n') == std::string::npos);
   }
-  s->table.apply_assignment("sac.K=0");
+  // out of range at once; keys that disagree when the learner keys are checked together
+  CHECK_THROWS_AS(s->table.apply_assignment("sac.K=0"), util::Error);
+  s->table.apply_assignment("sac.w_init=onehot");  // needs K = T
   CHECK_THROWS_AS(s->backend->validate(), util::Error);
   CHECK_THROWS_AS(s->table.apply_assignment("sac.num_tasks=3"), util::Error);  // not exposed
   // the learning hash sees learner keys

@@ -8,6 +8,7 @@
 #include <cxxopts.hpp>
 
 #include "cli/commands.h"
+#include "paco/config.h"
 #include "run/logger.h"
 #include "run/run_lock.h"
 #include "train/trainer.h"
@@ -40,12 +41,9 @@ int cmd_train(int argc, char** argv) {
   cxxopts::Options opts("paco_mt10 train",
                         "Train on MT10 (default: PaCo, MT10-rand, the paper's settings).");
   opts.add_options()
-      ("preset", "experiment preset: paco, paco-maskout, paco-vanilla, paco-k3, paco-k8, "
-                 "paco-k10-onehot, paco-output-only, paco-actor-only, mt-sac, mh-sac, "
-                 "single-task-sac", cxxopts::value<std::string>()->default_value("paco"))
-      ("profile", "run sizes: paper | small (2-core, 1M steps; not the paper's setting) | tiny "
-                  "(tests)", cxxopts::value<std::string>()->default_value("paper"))
-      ("backend", "mt10 | toy (tests only)", cxxopts::value<std::string>()->default_value("mt10"))
+      ("preset", "experiment preset (listed below)",
+       cxxopts::value<std::string>()->default_value("paco"))
+      ("profile", "run sizes (listed below)", cxxopts::value<std::string>()->default_value("paper"))
       ("config", "JSON file of config keys", cxxopts::value<std::string>())
       ("set", "override one key: --set key=value (repeatable)",
        cxxopts::value<std::vector<std::string>>())
@@ -58,6 +56,9 @@ int cmd_train(int argc, char** argv) {
   for (auto& kf : kKeyFlags)
     opts.add_options()(kf.first, std::string("config key ") + kf.second,
                        cxxopts::value<std::string>());
+  // the toy backend is the trainer's test fixture: the flag works, --help leaves it out
+  opts.add_options("test fixtures")("backend", "mt10 | toy",
+                                    cxxopts::value<std::string>()->default_value("mt10"));
   cxxopts::ParseResult a;
   try {
     a = opts.parse(argc, argv);
@@ -86,10 +87,18 @@ int cmd_train(int argc, char** argv) {
     if (a.count("config")) s->table.apply_file(a["config"].as<std::string>());
   }
   if (a.count("help")) {
-    std::printf("%s\nconfig keys (--set key=value):\n", opts.help().c_str());
+    // the flags, the presets and profiles with their meanings, then every key with its value
+    std::printf("%s\npresets (--preset NAME):\n", opts.help({""}).c_str());
+    for (auto& p : paco::presets())
+      std::printf("  %-18s %s\n", p.name.c_str(), p.meaning.c_str());
+    std::printf("\nprofiles (--profile NAME):\n");
+    for (auto& p : profiles()) std::printf("  %-18s %s\n", p.name.c_str(), p.meaning.c_str());
+    std::printf("\nconfig keys (--set key=value; `paco_mt10 config --markdown` prints them with "
+                "types and ranges):\n");
     for (auto& f : s->table.fields())
-      std::printf("  %-28s %-14s %s\n", f.key.c_str(), s->table.value_text(f.key).c_str(),
-                  f.help.c_str());
+      if (!f.hidden)
+        std::printf("  %-28s %-14s %s\n", f.key.c_str(), s->table.value_text(f.key).c_str(),
+                    f.help.c_str());
     return 0;
   }
   for (auto& kf : kKeyFlags)

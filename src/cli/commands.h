@@ -10,6 +10,7 @@ int cmd_scripted(int argc, char** argv);  // scripted experts on MT10
 int cmd_bench(int argc, char** argv);     // bench env | update | train
 int cmd_analyse(int argc, char** argv);   // analyse --run DIR | --ckpt FILE | --eval-json F
 int cmd_export(int argc, char** argv);    // export --ckpt FILE --out actor.safetensors
+int cmd_config(int argc, char** argv);    // config --markdown: the key, preset, profile tables
 
 // bench subcommands (src/bench/bench_<what>.cpp); argv[0] is "env" / "update" / "train"
 int bench_env(int argc, char** argv);

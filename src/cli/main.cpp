@@ -19,6 +19,7 @@ static void usage() {
       "       paco_mt10 bench env|update|train [flags]\n"
       "       paco_mt10 analyse --run DIR    the w-space figures of a PaCo run\n"
       "       paco_mt10 export --ckpt FILE --out F.safetensors   the actor for other programs\n"
+      "       paco_mt10 config --markdown    every config key, preset and profile (Markdown)\n"
       "       paco_mt10 SUBCOMMAND --help    flags of a subcommand\n");
 }
 
@@ -56,6 +57,7 @@ int main(int argc, char** argv) {
     if (cmd == "bench") return app::cmd_bench(argc - 1, argv + 1);
     if (cmd == "analyse" || cmd == "analyze") return app::cmd_analyse(argc - 1, argv + 1);
     if (cmd == "export") return app::cmd_export(argc - 1, argv + 1);
+    if (cmd == "config") return app::cmd_config(argc - 1, argv + 1);
     if (cmd == "help") {
       usage();
       return 0;

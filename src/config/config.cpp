@@ -1,391 +1,88 @@
-// The key/value configuration layer and the trainer's keys.
+// The trainer's keys, the profiles, build information and the Markdown tables of all three.
 #include "config/config.h"
 
 #include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
-#include <cmath>
 #include <cstdlib>
 #include <ctime>
-#include <fstream>
-#include <sstream>
 #include <vector>
 
 #include "nn/tile_gemm.h"
+#include "paco/config.h"
 #include "paco_git_commit.h"  // generated at build time
 #include "util/error.h"
 
 namespace app {
 
-using Type = ConfigField::Type;
+// ---- profiles ----
 
-// ---- table construction ----
-
-void ConfigTable::add(ConfigField f) {
-  for (auto& g : fields_)
-    PACO_CHECK(g.key != f.key, "config key registered twice");
-  fields_.push_back(std::move(f));
-}
-
-void ConfigTable::add_int(const std::string& key, int32_t* p, double lo, double hi,
-                          const std::string& help) {
-  add({key, Type::Int32, p, lo, hi, {}, help, false, {}, {}});
-}
-void ConfigTable::add_int(const std::string& key, int64_t* p, double lo, double hi,
-                          const std::string& help) {
-  add({key, Type::Int64, p, lo, hi, {}, help, false, {}, {}});
-}
-void ConfigTable::add_float(const std::string& key, float* p, double lo, double hi,
-                            const std::string& help) {
-  add({key, Type::Float32, p, lo, hi, {}, help, false, {}, {}});
-}
-void ConfigTable::add_float(const std::string& key, double* p, double lo, double hi,
-                            const std::string& help) {
-  add({key, Type::Float64, p, lo, hi, {}, help, false, {}, {}});
-}
-void ConfigTable::add_bool(const std::string& key, bool* p, const std::string& help) {
-  add({key, Type::Bool, p, 0, 0, {}, help, false, {}, {}});
-}
-void ConfigTable::add_string(const std::string& key, std::string* p, const std::string& help) {
-  add({key, Type::String, p, 0, 0, {}, help, false, {}, {}});
-}
-void ConfigTable::add_choice(const std::string& key, std::string* p,
-                             std::vector<std::string> choices, const std::string& help) {
-  add({key, Type::Choice, p, 0, 0, std::move(choices), help, false, {}, {}});
-}
-
-void ConfigTable::add_external(const std::string& key,
-                               std::function<void(const std::string&)> set,
-                               std::function<std::string()> get, const std::string& help) {
-  add({key, Type::External, nullptr, 0, 0, {}, help, false, std::move(set), std::move(get)});
-}
-
-void ConfigTable::mark_run_control(const std::string& key) {
-  must_find(key, "internal").run_control = true;
+const std::vector<Profile>& profiles() {
+  static const std::vector<Profile> p = {
+      {"paper",
+       "the paper's setting: 20M env steps, 3 x 400 nets, batch 128 per task",
+       {{"env_steps", "20000000"},
+        {"warmup_vec_steps", "1500"},
+        {"eval_every", "200000"},
+        {"eval_episodes", "10"},
+        {"ckpt_every", "1000000"},
+        {"log_every", "10000"},
+        {"note", ""}}},
+      // smaller nets and batch so 1M env steps fit in an hour on 2 cores
+      // (3 x 128 hidden instead of 3 x 400, 32 rows per task = batch 320 instead of 1280)
+      {"small",
+       "1M env steps with 3 x 128 nets and batch 32 per task, for 2 cores; not the paper's "
+       "setting",
+       {{"env_steps", "1000000"},
+        {"warmup_vec_steps", "1500"},
+        {"eval_every", "100000"},
+        {"eval_episodes", "10"},
+        {"ckpt_every", "100000"},
+        {"log_every", "10000"},
+        {"note", "small profile: not the paper's setting"},
+        {"sac.hidden", "128"},
+        {"sac.batch_per_task", "32"}}},
+      {"tiny",
+       "a few seconds, for tests: 2000 env steps, 2 x 32 nets, 50-step episodes",
+       {{"env_steps", "2000"},
+        {"warmup_vec_steps", "20"},
+        {"eval_every", "1000"},
+        {"eval_episodes", "1"},
+        {"ckpt_every", "500"},
+        {"log_every", "200"},
+        {"episode_length", "50"},
+        {"note", "tiny profile for tests: not the paper's setting"},
+        {"sac.hidden", "32"},
+        {"sac.hidden_layers", "2"},
+        {"sac.batch_per_task", "8"},
+        {"sac.replay_capacity", "20000"}}},
+  };
+  return p;
 }
 
-const ConfigField* ConfigTable::find(const std::string& key) const {
-  for (auto& f : fields_)
-    if (f.key == key) return &f;
-  return nullptr;
-}
-
-ConfigField& ConfigTable::must_find(const std::string& key, const std::string& origin) {
-  for (auto& f : fields_)
-    if (f.key == key) return f;
-  util::fail("%s: unknown config key '%s'%s", origin.c_str(), key.c_str(), suggest(key).c_str());
-}
-
-// ---- suggestions for a mistyped key ----
-
-namespace {
-
-// edit distance (insert, delete, substitute) between a and b
-size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diag = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      const size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1])});
-      diag = up;
+void apply_profile(ConfigTable& t, const std::string& name) {
+  t.set_text("profile", name, "--profile");
+  for (auto& p : profiles()) {
+    if (p.name != name) continue;
+    for (auto& [key, value] : p.sets) {
+      // learner keys only where the backend has them (the toy test backend has none)
+      if (key.rfind("sac.", 0) == 0 && !t.find(key)) continue;
+      t.set_text(key, value, "profile " + name);
     }
   }
-  return row[b.size()];
-}
-
-// the words of a key's last part ("sac.actor_lr" -> {"actor", "lr"}), two letters or more
-std::vector<std::string> key_words(const std::string& key) {
-  std::vector<std::string> words;
-  std::stringstream last(key.substr(key.rfind('.') == std::string::npos ? 0 : key.rfind('.') + 1));
-  for (std::string w; std::getline(last, w, '_');)
-    if (w.size() >= 2) words.push_back(w);
-  return words;
-}
-
-}  // namespace
-
-std::string ConfigTable::suggest(const std::string& key) const {
-  // the keys a few edits away or sharing a word of the last part, closest first, at most five
-  const std::vector<std::string> words = key_words(key);
-  std::vector<std::pair<size_t, std::string>> near;
-  for (auto& f : fields_) {
-    const size_t d = edit_distance(key, f.key);
-    bool shares = false;
-    for (auto& w : key_words(f.key))
-      for (auto& u : words) shares = shares || w == u;
-    if (d <= std::max<size_t>(2, key.size() / 3) || shares) near.emplace_back(d, f.key);
-  }
-  std::stable_sort(near.begin(), near.end(),
-                   [](const auto& a, const auto& b) { return a.first < b.first; });
-  std::string text;
-  for (size_t i = 0; i < near.size() && i < 5; ++i) text += (i ? ", " : "") + near[i].second;
-  return text.empty() ? "" : " (did you mean: " + text + "?)";
-}
-
-// ---- range and type checks ----
-
-static std::string range_text(const ConfigField& f) {
-  if (f.lo > f.hi) return "";
-  return util::fmt(" in [%g, %g]", f.lo, f.hi);
-}
-
-static const char* type_name(Type t) {
-  switch (t) {
-    case Type::Int32:
-    case Type::Int64: return "an integer";
-    case Type::Float32:
-    case Type::Float64: return "a number";
-    case Type::Bool: return "true or false";
-    case Type::String: return "a string";
-    case Type::Choice: return "one of";
-    case Type::External: return "a valid value";
-  }
-  return "?";
-}
-
-static std::string choices_text(const ConfigField& f) {
-  std::string s;
-  for (auto& c : f.choices) s += (s.empty() ? "" : "|") + c;
-  return s;
-}
-
-[[noreturn]] static void bad_value(const ConfigField& f, const std::string& value,
-                                   const std::string& origin) {
-  if (f.type == Type::Choice)
-    util::fail("%s: config key '%s' = '%s': expected one of %s", origin.c_str(), f.key.c_str(),
-               value.c_str(), choices_text(f).c_str());
-  util::fail("%s: config key '%s' = '%s': expected %s%s", origin.c_str(), f.key.c_str(),
-             value.c_str(), type_name(f.type), range_text(f).c_str());
-}
-
-// store a checked number into the field
-static void store_number(const ConfigField& f, double v, const std::string& text,
-                         const std::string& origin) {
-  if (!std::isfinite(v)) bad_value(f, text, origin);
-  if (f.lo <= f.hi && (v < f.lo || v > f.hi)) bad_value(f, text, origin);
-  switch (f.type) {
-    case Type::Int32:
-      if (v != std::floor(v)) bad_value(f, text, origin);
-      *(int32_t*)f.ptr = (int32_t)v;
-      break;
-    case Type::Int64:
-      if (v != std::floor(v)) bad_value(f, text, origin);
-      *(int64_t*)f.ptr = (int64_t)v;
-      break;
-    case Type::Float32: *(float*)f.ptr = (float)v; break;
-    case Type::Float64: *(double*)f.ptr = v; break;
-    default: PACO_CHECK(false, "not a number field");
-  }
-}
-
-void ConfigTable::set_text(const std::string& key, const std::string& value,
-                           const std::string& origin) {
-  ConfigField& f = must_find(key, origin);
-  switch (f.type) {
-    case Type::Int32:
-    case Type::Int64:
-    case Type::Float32:
-    case Type::Float64: {
-      // strtod accepts "1e6" for integers too (then checked to be whole)
-      const char* s = value.c_str();
-      char* end = nullptr;
-      errno = 0;
-      double v = std::strtod(s, &end);
-      if (value.empty() || end == s || *end != '\0' || errno == ERANGE) bad_value(f, value, origin);
-      store_number(f, v, value, origin);
-      break;
-    }
-    case Type::Bool:
-      if (value == "true" || value == "1" || value == "on") *(bool*)f.ptr = true;
-      else if (value == "false" || value == "0" || value == "off") *(bool*)f.ptr = false;
-      else bad_value(f, value, origin);
-      break;
-    case Type::String: *(std::string*)f.ptr = value; break;
-    case Type::External:
-      // the owning module's message names the key and the expected value
-      try {
-        f.set_fn(value);
-      } catch (const util::Error& e) {
-        util::fail("%s: config key '%s' = '%s': %s", origin.c_str(), f.key.c_str(),
-                   value.c_str(), e.what());
-      }
-      break;
-    case Type::Choice: {
-      bool ok = false;
-      for (auto& c : f.choices) ok |= (c == value);
-      if (!ok) bad_value(f, value, origin);
-      *(std::string*)f.ptr = value;
-      break;
-    }
-  }
-}
-
-void ConfigTable::set_json(const std::string& key, const nlohmann::json& v,
-                           const std::string& origin) {
-  ConfigField& f = must_find(key, origin);
-  switch (f.type) {
-    case Type::Int32:
-    case Type::Int64:
-    case Type::Float32:
-    case Type::Float64:
-      if (!v.is_number()) bad_value(f, v.dump(), origin);
-      store_number(f, v.get<double>(), v.dump(), origin);
-      break;
-    case Type::Bool:
-      if (!v.is_boolean()) bad_value(f, v.dump(), origin);
-      *(bool*)f.ptr = v.get<bool>();
-      break;
-    case Type::String:
-    case Type::Choice:
-      if (!v.is_string()) bad_value(f, v.dump(), origin);
-      set_text(key, v.get<std::string>(), origin);
-      break;
-    case Type::External:
-      if (v.is_object() || v.is_array() || v.is_null()) bad_value(f, v.dump(), origin);
-      set_text(key, v.is_string() ? v.get<std::string>() : v.dump(), origin);
-      break;
-  }
-}
-
-void ConfigTable::apply_json(const nlohmann::json& obj, const std::string& origin,
-                             const std::string& prefix) {
-  if (!obj.is_object()) util::fail("%s: expected a JSON object of config keys", origin.c_str());
-  for (auto it = obj.begin(); it != obj.end(); ++it) {
-    std::string key = prefix.empty() ? it.key() : prefix + "." + it.key();
-    if (it->is_object()) apply_json(*it, origin, key);
-    else set_json(key, *it, origin);
-  }
-}
-
-void ConfigTable::apply_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) util::fail("%s: cannot open config file", path.c_str());
-  nlohmann::json j;
-  try {
-    in >> j;
-  } catch (const std::exception& e) {
-    std::string msg = e.what();
-    util::fail("%s: not valid JSON (%s)", path.c_str(), msg.c_str());
-  }
-  // a config.json written by us holds build info beside the keys: skip those sections
-  if (j.is_object()) {
-    j.erase("build");
-  }
-  apply_json(j, path);
-}
-
-void ConfigTable::apply_assignment(const std::string& kv) {
-  auto eq = kv.find('=');
-  if (eq == std::string::npos || eq == 0)
-    util::fail("--set '%s': expected key=value", kv.c_str());
-  set_text(kv.substr(0, eq), kv.substr(eq + 1), "--set");
-}
-
-// ---- output ----
-
-static nlohmann::json field_json(const ConfigField& f) {
-  switch (f.type) {
-    case Type::Int32: return *(int32_t*)f.ptr;
-    case Type::Int64: return *(int64_t*)f.ptr;
-    case Type::Float32: return (double)*(float*)f.ptr;
-    case Type::Float64: return *(double*)f.ptr;
-    case Type::Bool: return *(bool*)f.ptr;
-    case Type::String:
-    case Type::Choice: return *(std::string*)f.ptr;
-    case Type::External: {
-      // numbers and booleans as JSON values, the rest as strings
-      std::string t = f.get_fn();
-      if (t == "true") return true;
-      if (t == "false") return false;
-      char* end = nullptr;
-      double d = std::strtod(t.c_str(), &end);
-      if (!t.empty() && end && *end == '\0' && std::isfinite(d)) {
-        if (d == std::floor(d) && std::abs(d) < 9e15 && t.find_first_of(".eE") == std::string::npos)
-          return (int64_t)d;
-        return d;
-      }
-      return t;
-    }
-  }
-  return nullptr;
-}
-
-nlohmann::json ConfigTable::to_json() const {
-  nlohmann::json j = nlohmann::json::object();
-  for (auto& f : fields_) j[f.key] = field_json(f);
-  return j;
-}
-
-std::string ConfigTable::value_text(const std::string& key) const {
-  const ConfigField* f = find(key);
-  PACO_CHECK(f, "value_text of an unknown key");
-  nlohmann::json v = field_json(*f);
-  return v.is_string() ? v.get<std::string>() : v.dump();
-}
-
-uint64_t ConfigTable::learning_hash() const {
-  // FNV-1a over "key=value;" of the keys that shape learning, in registration order
-  uint64_t h = 0xcbf29ce484222325ull;
-  for (auto& f : fields_) {
-    if (f.run_control) continue;
-    std::string s = f.key + "=" + field_json(f).dump() + ";";
-    for (unsigned char ch : s) h = (h ^ ch) * 0x100000001b3ull;
-  }
-  return h;
 }
 
 // ---- the trainer's keys ----
 
-const std::vector<std::string>& preset_names() {
-  static const std::vector<std::string> names = {
-      "paco",           "paco-maskout",     "paco-vanilla",    "paco-k3",
-      "paco-k8",        "paco-k10-onehot",  "paco-output-only", "paco-actor-only",
-      "mt-sac",         "mh-sac",           "single-task-sac"};
-  return names;
-}
-
-void apply_profile_to_train(const std::string& profile, TrainConfig& c) {
-  c.profile = profile;
-  if (profile == "paper") {
-    c.env_steps = 20000000;
-    c.warmup_vec_steps = 1500;
-    c.eval_every = 200000;
-    c.eval_episodes = 10;
-    c.ckpt_every = 1000000;
-    c.log_every = 10000;
-    c.note = "";
-  } else if (profile == "small") {
-    // 1M env steps; the learner side shrinks the nets and the batch (not the paper's setting)
-    c.env_steps = 1000000;
-    c.warmup_vec_steps = 1500;
-    c.eval_every = 100000;
-    c.eval_episodes = 10;
-    c.ckpt_every = 100000;
-    c.log_every = 10000;
-    c.note = "small profile: not the paper's setting";
-  } else if (profile == "tiny") {
-    // a few seconds, for tests
-    c.env_steps = 2000;
-    c.warmup_vec_steps = 20;
-    c.eval_every = 1000;
-    c.eval_episodes = 1;
-    c.ckpt_every = 500;
-    c.log_every = 200;
-    c.episode_length = 50;
-    c.note = "tiny profile for tests: not the paper's setting";
-  } else {
-    util::fail("--profile '%s': expected paper, small or tiny", profile.c_str());
-  }
-}
-
 void add_train_fields(ConfigTable& t, TrainConfig& c) {
-  t.add_choice("backend", &c.backend, {"mt10", "toy"}, "environments + learner");
-  t.add_choice("preset", &c.preset, preset_names(), "experiment preset");
-  t.add_choice("profile", &c.profile, {"paper", "small", "tiny"}, "run sizes");
+  std::vector<std::string> profile_names;
+  for (auto& p : profiles()) profile_names.push_back(p.name);
+  t.add_choice("backend", &c.backend, {"mt10", "toy"},
+               "environments + learner (toy: the trainer's test fixture)");
+  t.add_choice("preset", &c.preset, paco::preset_names(),
+               "the preset the learner keys started from (a label; --preset sets them)");
+  t.add_choice("profile", &c.profile, profile_names,
+               "the profile the run sizes started from (a label; --profile sets them)");
   t.add_int("env_steps", &c.env_steps, 1, 1e12, "total env steps over all tasks");
   t.add_int("warmup_vec_steps", &c.warmup_vec_steps, 0, 1e9, "vector steps before updates");
   t.add_choice("warmup_policy", &c.warmup_policy, {"initial", "uniform"},
@@ -414,6 +111,8 @@ void add_train_fields(ConfigTable& t, TrainConfig& c) {
                         "keep_checkpoints", "run_dir", "log_every", "tensorboard", "stop_after",
                         "dump_params", "note", "threads", "events_per_window"})
     t.mark_run_control(k);
+  // the toy backend is a test fixture: the key works, --help and the docs leave it out
+  t.mark_hidden("backend");
 }
 
 nlohmann::json build_info(const TrainConfig& c) {
@@ -433,6 +132,62 @@ nlohmann::json build_info(const TrainConfig& c) {
   std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%S%z", std::localtime(&now));
   b["date"] = date;
   return b;
+}
+
+// ---- Markdown tables (the docs embed them) ----
+
+namespace {
+
+// a table cell: '|' escaped, empty text shown as ""
+std::string cell(const std::string& text) {
+  if (text.empty()) return "\"\"";
+  std::string s;
+  for (char ch : text) s += ch == '|' ? std::string("\\|") : std::string(1, ch);
+  return s;
+}
+
+// the values a key takes: its range or choices; any number, true/false or any text otherwise
+std::string values_cell(const ConfigField& f) {
+  const std::string r = ConfigTable::range_text(f);
+  if (!r.empty()) return cell(r);
+  switch (f.type) {
+    case ConfigField::Type::Bool: return "true, false";
+    case ConfigField::Type::String: return "text";
+    default: return "any";
+  }
+}
+
+// key=value pairs as code spans, prefix before each key
+std::string sets_text(const std::vector<std::pair<std::string, std::string>>& sets,
+                      const std::string& prefix) {
+  std::string s;
+  for (auto& [key, value] : sets)
+    s += (s.empty() ? "`" : " `") + prefix + key + "=" + cell(value) + "`";
+  return s.empty() ? "(the defaults)" : s;
+}
+
+}  // namespace
+
+std::string config_markdown(const ConfigTable& t) {
+  std::string md;
+  md += "| key | type | default | range / choices | on --resume | meaning |\n";
+  md += "|---|---|---|---|---|---|\n";
+  for (auto& f : t.fields()) {
+    if (f.hidden) continue;
+    md += "| `" + f.key + "` | " + ConfigTable::type_name(f) + " | " + cell(t.value_text(f.key)) +
+          " | " + values_cell(f) + " | " + (f.run_control ? "may change" : "fixed") + " | " +
+          cell(f.help) + " |\n";
+  }
+  md += "\nPresets (`--preset NAME`: the paper's learner defaults, then what the preset sets; "
+        "T = the number of tasks):\n\n";
+  md += "| preset | meaning | sets |\n|---|---|---|\n";
+  for (auto& p : paco::presets())
+    md += "| `" + p.name + "` | " + cell(p.meaning) + " | " + sets_text(p.sets, "sac.") + " |\n";
+  md += "\nProfiles (`--profile NAME`: run sizes, applied after the preset):\n\n";
+  md += "| profile | meaning | sets |\n|---|---|---|\n";
+  for (auto& p : profiles())
+    md += "| `" + p.name + "` | " + cell(p.meaning) + " | " + sets_text(p.sets, "") + " |\n";
+  return md;
 }
 
 }  // namespace app

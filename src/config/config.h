@@ -1,76 +1,22 @@
-// The trainer's configuration: one flat set of named keys (the trainer's own and, plugged in as a
-// table, the learner's), filled in order preset -> JSON config file -> flags -> --set key=value.
-// Every value is checked against its type and range; a bad one is a one-line util::Error naming
-// the key and what is expected.
+// The trainer's configuration: one flat table of typed keys (the trainer's own, the learner's as
+// "sac.<key>" registered by the backend), filled in order preset -> profile -> JSON config file ->
+// flags -> --set key=value. Every value is checked against its type and range; a bad one is a
+// one-line util::Error naming the key and what is expected. The profiles (run sizes) live here as
+// key=value lists applied through the same table; the presets are the learner's (paco/config.h).
 #pragma once
 #include <cstdint>
-#include <functional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "util/config_table.h"
+
 namespace app {
 
-// one named, typed, range-checked value that lives in some struct (the table points into it)
-struct ConfigField {
-  enum class Type { Int32, Int64, Float32, Float64, Bool, String, Choice, External };
-  std::string key;                   // e.g. "env_steps" or "sac.batch_per_task"
-  Type type;
-  void* ptr;                         // points at the struct member
-  double lo = 0, hi = 0;             // inclusive range for numbers (lo > hi: no range)
-  std::vector<std::string> choices;  // allowed values of a Choice
-  std::string help;
-  bool run_control = false;          // may change on --resume (does not change what is learned)
-  // External: a key of another module's own text layer (it parses and range-checks the value)
-  std::function<void(const std::string&)> set_fn;
-  std::function<std::string()> get_fn;
-};
-
-// the key/value layer: a list of fields over one or more structs
-class ConfigTable {
- public:
-  void add_int(const std::string& key, int32_t* p, double lo, double hi, const std::string& help);
-  void add_int(const std::string& key, int64_t* p, double lo, double hi, const std::string& help);
-  void add_float(const std::string& key, float* p, double lo, double hi, const std::string& help);
-  void add_float(const std::string& key, double* p, double lo, double hi, const std::string& help);
-  void add_bool(const std::string& key, bool* p, const std::string& help);
-  void add_string(const std::string& key, std::string* p, const std::string& help);
-  void add_choice(const std::string& key, std::string* p, std::vector<std::string> choices,
-                  const std::string& help);
-  // a key whose parsing and checks live in another module (e.g. paco::set_value)
-  void add_external(const std::string& key, std::function<void(const std::string&)> set,
-                    std::function<std::string()> get, const std::string& help);
-  // mark keys that may be changed when resuming (run length, logging, stop/dump flags)
-  void mark_run_control(const std::string& key);
-
-  // set one key from text ("--set key=value"); `origin` names where it came from in errors
-  void set_text(const std::string& key, const std::string& value, const std::string& origin);
-  // set one key from a JSON value (config file)
-  void set_json(const std::string& key, const nlohmann::json& v, const std::string& origin);
-  // set every key of a flat JSON object (nested objects are joined with '.'); unknown keys fail
-  void apply_json(const nlohmann::json& obj, const std::string& origin,
-                  const std::string& prefix = "");
-  // read a JSON file and apply it
-  void apply_file(const std::string& path);
-  // "key=value" as given to --set
-  void apply_assignment(const std::string& kv);
-
-  nlohmann::json to_json() const;           // flat object, every key
-  std::string value_text(const std::string& key) const;
-  const ConfigField* find(const std::string& key) const;
-  // " (did you mean: a, b?)" for an unknown key: up to five keys a few edits away or sharing a
-  // word of its last part, closest first; "" when none is near
-  std::string suggest(const std::string& key) const;
-  const std::vector<ConfigField>& fields() const { return fields_; }
-  // 64-bit hash of every non-run-control value (a checkpoint must match its run's config)
-  uint64_t learning_hash() const;
-
- private:
-  ConfigField& must_find(const std::string& key, const std::string& origin);
-  void add(ConfigField f);
-  std::vector<ConfigField> fields_;
-};
+// the one key table (src/util/config_table.h) under the names the trainer's code uses
+using util::ConfigField;
+using util::ConfigTable;
 
 // the trainer's own settings (the learner's live in its own struct and join the same table)
 struct TrainConfig {
@@ -99,15 +45,27 @@ struct TrainConfig {
   std::string note;                        // free text, e.g. "not the paper's setting"
 };
 
-// the names a --preset may take
-const std::vector<std::string>& preset_names();
-// the run sizes of a profile (paper | small | tiny) applied to the trainer keys
-void apply_profile_to_train(const std::string& profile, TrainConfig& c);
+// a named run size: what it sets, as key=value pairs applied through the table ("sac.*" pairs
+// only where the backend has learner keys: the toy test backend has none)
+struct Profile {
+  std::string name;
+  std::string meaning;  // one line
+  std::vector<std::pair<std::string, std::string>> sets;
+};
+// paper | small | tiny
+const std::vector<Profile>& profiles();
+// set the profile key and every key the profile sets; unknown name -> one-line util::Error
+void apply_profile(ConfigTable& t, const std::string& name);
 
 // the trainer's keys as a table
 void add_train_fields(ConfigTable& t, TrainConfig& c);
 
 // build information that goes into config.json
 nlohmann::json build_info(const TrainConfig& c);
+
+// the tables of every visible key (key, type, default = its value in `t`, range or choices,
+// whether it may change on --resume, meaning), of the presets and of the profiles, as Markdown
+// (`paco_mt10 config --markdown`; the docs embed it)
+std::string config_markdown(const ConfigTable& t);
 
 }  // namespace app

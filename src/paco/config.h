@@ -1,11 +1,17 @@
 // The learner's configuration: one flat struct of plain values (immutable once the agent is built),
-// the paper's defaults, and the named presets of every experiment. Each field has a "key" for
-// key=value configs (set_value / to_pairs), so the trainer can expose all of them by name.
+// the paper's defaults, and the named presets of every experiment. Every field but the problem
+// shape and the seed registers into the one typed key table (util::ConfigTable) by pointer, so the
+// trainer exposes them as "sac.<key>" with their types, ranges and meanings, and the presets are
+// key=value lists applied through that same table.
 #pragma once
 #include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
+
+namespace util {
+class ConfigTable;
+}
 
 namespace paco {
 
@@ -68,20 +74,27 @@ struct Config {
   uint64_t seed = 1;
 };
 
-// the preset names, in a stable order
-const std::vector<std::string>& preset_names();
-// set `cfg` to the paper defaults with the named preset applied; unknown name -> util::Error
-void apply_preset(const std::string& name, Config* cfg);
-// one-line description of a preset (what it sets and why)
-std::string preset_description(const std::string& name);
+// register every key of `cfg` (all but num_tasks, obs_dim, act_dim and seed, which the caller sets
+// from its environment and root seed) into `t` as prefix + name, pointing into *cfg
+void add_fields(util::ConfigTable& t, Config* cfg, const std::string& prefix);
 
-// every key, in a stable order
-const std::vector<std::string>& config_keys();
-// set one field from text; unknown key or unparsable / out-of-range value -> util::Error
-void set_value(Config* cfg, const std::string& key, const std::string& value);
-// (key, value-as-text) of every field, for writing the resolved config
-std::vector<std::pair<std::string, std::string>> to_pairs(const Config& cfg);
-// range and consistency checks (e.g. onehot w needs K == T); failure -> util::Error
-void validate(const Config& cfg);
+// a named experiment: the paper defaults with `sets` applied (learner keys without prefix; the
+// value "T" stands for num_tasks)
+struct Preset {
+  std::string name;
+  std::string meaning;  // one line
+  std::vector<std::pair<std::string, std::string>> sets;
+};
+// every preset, in a stable order
+const std::vector<Preset>& presets();
+// the preset names, in the same order
+const std::vector<std::string>& preset_names();
+// set `cfg` to the paper defaults with the named preset applied (the problem shape is kept);
+// unknown name -> util::Error
+void apply_preset(const std::string& name, Config* cfg);
+
+// every key in its type and range (prefix + name in messages), the problem shape, and the
+// consistency between keys (e.g. onehot w needs K == T); failure -> one-line util::Error
+void validate(const Config& cfg, const std::string& prefix = "");
 
 }  // namespace paco

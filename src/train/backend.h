@@ -98,8 +98,9 @@ class Backend {
   virtual ~Backend() = default;
   // register the learner's and env's keys (prefixed, e.g. "sac.batch_per_task")
   virtual void add_fields(ConfigTable& t) = 0;
-  // set the learner/env keys of a preset and profile (trainer keys are set by the caller)
-  virtual void apply_preset(const std::string& preset, const std::string& profile) = 0;
+  // set the learner/env keys to a preset's (the profile is applied by the caller, through the
+  // table, after this)
+  virtual void apply_preset(const std::string& preset) = 0;
   // check the learner/env keys together (after every override), one-line util::Error
   virtual void validate() {}
   virtual std::vector<std::string> task_names() const = 0;

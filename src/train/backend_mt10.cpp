@@ -1,6 +1,6 @@
 // The MT10 backend: env::VecEnv (one instance per task and copy, grouped by task) and the
 // PaCo-SAC agent (paco::Agent) with its replay (sac::Replay). Its keys are the learner's
-// (paco::Config, as "sac.<key>"), checked by paco's own text layer and validate().
+// (paco::Config, registered by pointer as "sac.<key>"), checked together by paco::validate().
 #include <omp.h>
 
 #include <algorithm>
@@ -17,11 +17,6 @@
 
 namespace app {
 namespace {
-
-// the learner keys the trainer does not expose: set from the env and the trainer's seed
-bool internal_key(const std::string& k) {
-  return k == "num_tasks" || k == "obs_dim" || k == "act_dim" || k == "seed";
-}
 
 // the available MT10 tasks (all ten once every env module is linked)
 std::vector<std::string> available_names() {
@@ -212,41 +207,13 @@ class Mt10Backend : public Backend {
  public:
   Mt10Backend() { cfg_.num_tasks = (int)available_names().size(); }
 
-  void add_fields(ConfigTable& t) override {
-    for (auto& key : paco::config_keys()) {
-      if (internal_key(key)) continue;
-      t.add_external(
-          "sac." + key, [this, key](const std::string& v) { paco::set_value(&cfg_, key, v); },
-          [this, key]() {
-            for (auto& kv : paco::to_pairs(cfg_))
-              if (kv.first == key) return kv.second;
-            return std::string();
-          },
-          "learner (paco::Config)");
-    }
-  }
+  void add_fields(ConfigTable& t) override { paco::add_fields(t, &cfg_, "sac."); }
 
-  void apply_preset(const std::string& preset, const std::string& profile) override {
-    int T = cfg_.num_tasks;
-    cfg_ = paco::Config{};
-    cfg_.num_tasks = T;
-    paco::apply_preset(preset, &cfg_);
-    if (profile == "small") {
-      // smaller nets and batch so 1M env steps fit in an hour on 2 cores (not the paper's setting)
-      // (3 x 128 hidden instead of 3 x 400, 32 rows per task = batch 320 instead of 1280)
-      cfg_.hidden = 128;
-      cfg_.batch_per_task = 32;
-    } else if (profile == "tiny") {
-      cfg_.hidden = 32;
-      cfg_.hidden_layers = 2;
-      cfg_.batch_per_task = 8;
-      cfg_.replay_capacity = 20000;
-    }
-  }
+  void apply_preset(const std::string& preset) override { paco::apply_preset(preset, &cfg_); }
 
   void validate() override {
     try {
-      paco::validate(learner_config(0));
+      paco::validate(learner_config(0), "sac.");
     } catch (const util::Error& e) {
       util::fail("learner keys (sac.*): %s", e.what());
     }

@@ -263,8 +263,11 @@ class ToyBackend : public Backend {
     t.add_int("toy.replay_per_task", &c_.replay_per_task, 1, 1e8, "toy: replay rows per task");
     t.add_float("toy.lr", &c_.lr, 0, 10, "toy: step size");
     t.add_float("toy.noise", &c_.noise, 0, 10, "toy: action noise");
+    // a test fixture: its keys work but stay out of --help and the docs
+    for (const char* k : {"toy.batch_per_task", "toy.replay_per_task", "toy.lr", "toy.noise"})
+      t.mark_hidden(k);
   }
-  void apply_preset(const std::string& preset, const std::string& profile) override {}
+  void apply_preset(const std::string& preset) override {}
   std::vector<std::string> task_names() const override {
     std::vector<std::string> n;
     for (int i = 0; i < kTasks; ++i) n.push_back(util::fmt("toy%d", i));

@@ -53,8 +53,8 @@ std::unique_ptr<Setup> make_setup(const std::string& backend_name, const std::st
   s->backend->add_fields(s->table);
   s->table.set_text("backend", backend_name, "--backend");
   s->table.set_text("preset", preset, "--preset");
-  apply_profile_to_train(profile, s->train);
-  s->backend->apply_preset(preset, profile);
+  s->backend->apply_preset(preset);
+  apply_profile(s->table, profile);
   return s;
 }
 
