@@ -231,8 +231,16 @@ TEST_CASE("docs/training.md embeds the program's configuration tables") {
     return;
   }
   const auto s = app::make_setup("mt10", "paco", "paper");
+  const std::string md = app::config_markdown(s->table);
   // the region between the markers is exactly `paco_mt10 config --markdown`
-  CHECK_MESSAGE(doc.substr(b + begin.size(), e - b - begin.size()) ==
-                    app::config_markdown(s->table),
-                "paste the output of ./paco_mt10 config --markdown between the markers");
+  CHECK_MESSAGE(doc.substr(b + begin.size(), e - b - begin.size()) == md,
+                "run/config_docs.sh puts the output of ./paco_mt10 config --markdown there");
+  // that script on a copy: the tables in place, the rest of the file as it was
+  const std::string d = scratch("docs");
+  std::ofstream(d + "/training.md") << doc;
+  const std::string cmd = "bash '" + std::string(PACO_SOURCE_DIR) + "/run/config_docs.sh' '" +
+                          PACO_MAIN_BINARY + "' '" + d + "/training.md'";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  const std::string fixed = slurp(d + "/training.md");
+  CHECK(fixed == doc.substr(0, b + begin.size()) + md + doc.substr(e));
 }
