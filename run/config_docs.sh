@@ -13,7 +13,12 @@ trap 'rm -f "$tables" "$doc.tmp"' EXIT
 "$bin" config --markdown > "$tables"
 # the markers kept, everything between them replaced
 awk -v tables="$tables" '
-  /^<!-- config-keys:begin -->$/ { print; while ((getline line < tables) > 0) print line; skip = 1; next }
+  /^<!-- config-keys:begin -->$/ {
+    print
+    while ((getline line < tables) > 0) print line
+    skip = 1
+    next
+  }
   /^<!-- config-keys:end -->$/ { skip = 0 }
   !skip { print }' "$doc" > "$doc.tmp"
 mv "$doc.tmp" "$doc"

@@ -84,29 +84,34 @@ void add_train_fields(ConfigTable& t, TrainConfig& c) {
   t.add_choice("profile", &c.profile, profile_names,
                "the profile the run sizes started from (a label; --profile sets them)");
   t.add_int("env_steps", &c.env_steps, 1, 1e12, "total env steps over all tasks");
-  t.add_int("warmup_vec_steps", &c.warmup_vec_steps, 0, 1e9, "vector steps before updates");
+  t.add_int("warmup_vec_steps", &c.warmup_vec_steps, 0, 1e9,
+            "vector steps (one env step per task each) collected before the first update");
   t.add_choice("warmup_policy", &c.warmup_policy, {"initial", "uniform"},
-               "actions during warm-up");
+               "actions during warm-up: the untrained stochastic actor, or uniform");
   t.add_int("eval_every", &c.eval_every, 0, 1e12,
             "env steps between evaluations (0: only the final one)");
-  t.add_int("eval_episodes", &c.eval_episodes, 1, 1e6, "eval episodes per task");
+  t.add_int("eval_episodes", &c.eval_episodes, 1, 1e6, "evaluation episodes per task");
   t.add_int("ckpt_every", &c.ckpt_every, 0, 1e12,
             "env steps between checkpoints (0: only the final one and on a signal)");
-  t.add_int("keep_checkpoints", &c.keep_checkpoints, 1, 1e6, "checkpoints kept");
+  t.add_int("keep_checkpoints", &c.keep_checkpoints, 1, 1e6,
+            "checkpoints kept in RUN/ckpt (older ones are deleted)");
   t.add_int("seed", &c.seed, 0, 9.007199254740992e15, "root seed");
   t.add_int("threads", &c.threads, 1, 1024, "OpenMP threads");
-  t.add_string("run_dir", &c.run_dir, "run folder");
+  t.add_string("run_dir", &c.run_dir, "run folder (empty: runs/<date>-<preset>-s<seed>)");
   t.add_choice("variation", &c.variation, {"rand", "fixed", "fresh"},
-               "MT10-rand, MT10-fixed, or fresh uniform draws");
-  t.add_string("assets", &c.assets, "genuine Meta-World V2 assets dir (empty: our scenes)");
+               "task vectors: MT10-rand, MT10-fixed (one per env for the run) or fresh draws");
+  t.add_string("assets", &c.assets,
+               "genuine Meta-World V2 assets dir (empty: our scenes); stored as an absolute path");
   t.add_int("episode_length", &c.episode_length, 1, 100000, "env steps per episode");
   t.add_int("log_every", &c.log_every, 1, 1e12, "env steps between train.csv rows");
   t.add_int("events_per_window", &c.events_per_window, 0, 1e9,
             "events.jsonl lines per task per log window; further events: one summed line");
   t.add_bool("tensorboard", &c.tensorboard, "write a TensorBoard event file");
-  t.add_int("stop_after", &c.stop_after, 0, 1e12, "stop with a checkpoint at this env step");
-  t.add_string("dump_params", &c.dump_params, "write the learner parameters here at exit");
-  t.add_string("note", &c.note, "free text");
+  t.add_int("stop_after", &c.stop_after, 0, 1e12,
+            "stop with a checkpoint at this env step (0: run to env_steps)");
+  t.add_string("dump_params", &c.dump_params,
+               "write the learner parameters to this file at exit (tests)");
+  t.add_string("note", &c.note, "free text, kept in config.json");
   for (const char* k : {"env_steps", "eval_every", "eval_episodes", "ckpt_every",
                         "keep_checkpoints", "run_dir", "log_every", "tensorboard", "stop_after",
                         "dump_params", "note", "threads", "events_per_window"})
