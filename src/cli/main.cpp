@@ -20,6 +20,7 @@ static void usage() {
       "       paco_mt10 bench env|update|train [flags]\n"
       "       paco_mt10 analyse --run DIR    the w-space figures of a PaCo run\n"
       "       paco_mt10 export --ckpt FILE --out F.safetensors   the actor for other programs\n"
+      "       paco_mt10 config --markdown    every config key, preset and profile (Markdown)\n"
       "       paco_mt10 SUBCOMMAND --help    flags of a subcommand\n");
 }
 
@@ -62,6 +63,7 @@ int main(int argc, char** argv) {
     if (cmd == "replay-states") return app::cmd_replay_states(argc - 1, argv + 1);
     // internal: a checkpoint's actor over stdin/stdout (run/peers/interop_metaworld.py)
     if (cmd == "act-server") return app::cmd_act_server(argc - 1, argv + 1);
+    if (cmd == "config") return app::cmd_config(argc - 1, argv + 1);
     if (cmd == "help") {
       usage();
       return 0;
