@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "nn/bf16_gemm.h"
+#include "nn/tile_gemm.h"
 #include "paco/agent.h"
 #include "paco/config.h"
 #include "paco/stability.h"
@@ -24,6 +25,7 @@
 #include "util/config_table.h"
 #include "util/error.h"
 #include "util/memory.h"
+#include "util/rng.h"
 
 // count operator new calls, to check that update() and act() allocate nothing (the replacement
 // pairs malloc/free on purpose)
@@ -993,4 +995,89 @@ TEST_CASE("agent planned_bytes: what every layout allocates; a learner over the 
   }
   util::set_memory_budget(0);
   CHECK(util::memory_charged() == before);
+}
+
+// ---- the learner's arithmetic pinned across refactors
+
+namespace {
+// FNV-1a of every parameter, target, w, log alpha and the statistics of each of 3 updates of a
+// small agent (update 2 on a batch with an exploding task: the maskout and w-reset path)
+uint64_t update_hash(const paco::Config& c, int threads) {
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(threads);
+  paco::Agent ag(c);
+  const sac::Batch b = random_batch(c, 80);
+  sac::Batch hot = random_batch(c, 81);
+  for (int r = 0; r < c.batch_per_task; ++r) hot.reward[r] = 1e5f;
+  uint64_t h = util::fnv1a64(nullptr, 0);
+  auto mix = [&h](const void* p, size_t n) { h = util::fnv1a64(p, n, h); };
+  for (int i = 0; i < 3; ++i) {
+    const paco::UpdateStats& s = ag.update(i == 1 ? hot : b);
+    for (const paco::TaskStats& t : s.task) {
+      const float f[6] = {t.critic_loss, t.actor_loss, t.alpha, t.entropy, t.q_mean, t.J};
+      const uint8_t flags[3] = {t.extreme, t.masked, t.reset};
+      mix(f, sizeof f);
+      mix(flags, sizeof flags);
+    }
+    const int counts[3] = {s.num_extreme, s.num_masked, s.num_reset};
+    mix(counts, sizeof counts);
+  }
+  const Snapshot sn = snap(ag);
+  for (const std::vector<float>* v :
+       {&sn.actor, &sn.critic0, &sn.critic1, &sn.target0, &sn.target1, &sn.w, &sn.log_alpha})
+    mix(v->data(), v->size() * sizeof(float));
+  if (ag.has_w()) {
+    mix(ag.w_critic(), sizeof(float) * c.num_tasks * ag.w_cols());
+    mix(ag.w_target(), sizeof(float) * c.num_tasks * ag.w_cols());
+  }
+  omp_set_num_threads(saved);
+  return h;
+}
+}  // namespace
+
+TEST_CASE("update: parameters after 3 updates are bit-identical to the recorded ones") {
+  // The hashes were recorded with the update() of before its split into named steps (commit
+  // a709c5b), so a refactor that changes any bit fails here. They depend on the kernels' ISA
+  // (FMA contraction, vector widths) and on libm: recorded for the avx512 build of this project's
+  // machine (Debian's glibc); other ISAs skip. 1, 2 and 3 threads must all give the same bits.
+  struct Case {
+    const char* name;
+    paco::Config config;
+  };
+  std::vector<Case> cases;
+  auto add = [&cases](const char* name, const char* preset) {
+    paco::Config c = small_config(preset);
+    c.hidden = 64;  // enough rows and columns for the tiled kernels and the chunked Adam steps
+    cases.push_back({name, c});
+    return &cases.back().config;
+  };
+  add("paco", "paco");
+  {
+    paco::Config* c = add("paco separate_w polyak_w", "paco");
+    c->separate_w = c->polyak_w = true;
+  }
+  add("paco actor_sees_updated_critics", "paco")->actor_sees_updated_critics = true;
+  add("mt-sac", "mt-sac");
+  add("mh-sac", "mh-sac");
+  add("single-task-sac", "single-task-sac");
+  add("paco-actor-only", "paco-actor-only");
+  add("paco-output-only", "paco-output-only");
+  const std::string isa = nn::tile_gemm_isa();
+  const std::map<std::string, std::vector<uint64_t>> recorded = {
+      {"avx512",
+       {0x9f8d8e0461fe9915ull, 0x6c95acb964b65243ull, 0x5dbca0b6e589239cull, 0x03a1f4bb961178fbull,
+        0x540f4ef037a96b2dull, 0xf9f445fa09fdc00cull, 0xa9d3c662429a0d07ull, 0xe896d8ff708ce4fbull}},
+  };
+  auto it = recorded.find(isa);
+  for (size_t i = 0; i < cases.size(); ++i) {
+    INFO(cases[i].name);
+    const uint64_t h1 = update_hash(cases[i].config, 1);
+    CHECK(update_hash(cases[i].config, 2) == h1);
+    CHECK(update_hash(cases[i].config, 3) == h1);
+    std::printf("update hash %-34s 0x%016llxull\n", cases[i].name, (unsigned long long)h1);
+    if (it == recorded.end() || it->second.size() != cases.size()) continue;
+    CHECK(h1 == it->second[i]);
+  }
+  if (it == recorded.end() || it->second.size() != cases.size())
+    MESSAGE("no recorded update hashes for the " << isa << " kernels: only thread-count checks");
 }
