@@ -589,8 +589,12 @@ TEST_CASE("VecEnv save_state/load_state gives a bit-identical continuation") {
     a.step(act.data());
   }
   // b: fresh env, restored from a; both continue with the same actions (across a reset)
-  std::vector<uint8_t> state = a.save_state();
-  b.load_state(state);
+  util::ByteWriter saved;
+  a.save_state(saved);
+  const std::vector<uint8_t>& state = saved.bytes();
+  util::ByteReader in(state.data(), state.size(), "env state");
+  b.load_state(in);
+  in.expect_done();
   CHECK(std::memcmp(a.obs(), b.obs(), (size_t)n * 39 * sizeof(float)) == 0);
   for (int s = 0; s < 40; ++s) {
     for (auto& x : act) x = (float)r.uniform(-1, 1);
@@ -601,8 +605,13 @@ TEST_CASE("VecEnv save_state/load_state gives a bit-identical continuation") {
     REQUIRE(std::memcmp(a.episode_return(), b.episode_return(), (size_t)n * sizeof(double)) == 0);
   }
   // a truncated or foreign state is rejected with an error
-  state.resize(state.size() / 2);
-  CHECK_THROWS_AS(b.load_state(state), util::Error);
+  util::ByteReader half(state.data(), state.size() / 2, "env state");
+  CHECK_THROWS_AS(b.load_state(half), util::Error);
+  env::VecEnvConfig two = cfg;
+  two.tasks = {"reach", "push"};
+  env::VecEnv other(two);
+  util::ByteReader foreign(state.data(), state.size(), "env state");
+  CHECK_THROWS_AS(other.load_state(foreign), util::Error);
 }
 
 //---- scripted experts ----

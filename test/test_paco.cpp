@@ -12,7 +12,6 @@
 #include <fstream>
 #include <map>
 #include <new>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -653,9 +652,11 @@ TEST_CASE("checkpoint: save/load continues bit-identically; mismatch and truncat
     std::vector<float> obs(c.num_tasks * c.obs_dim, 0.2f), act(c.num_tasks * c.act_dim);
     std::vector<int> off = {0, 1, 2, 3};
     b.act(obs.data(), off.data(), true, nullptr, act.data());
-    std::stringstream ss;
-    a.save(ss);
-    b.load(ss);
+    util::ByteWriter saved;
+    a.save(saved);
+    util::ByteReader in(saved.bytes().data(), saved.bytes().size(), "agent");
+    b.load(in);
+    in.expect_done();
     std::vector<float> act_a(act.size()), act_b(act.size());
     a.act(obs.data(), off.data(), true, nullptr, act_a.data());
     b.act(obs.data(), off.data(), true, nullptr, act_b.data());
@@ -671,23 +672,25 @@ TEST_CASE("checkpoint: save/load continues bit-identically; mismatch and truncat
   paco::Agent a(c), b(c);
   sac::Batch b1 = random_batch(c, 30), b2 = random_batch(c, 31);
   a.update(b1);
-  std::stringstream ss;
-  a.save(ss);
-  const std::string bytes = ss.str();
-  b.load(ss);
+  util::ByteWriter saved;
+  a.save(saved);
+  const std::vector<uint8_t>& bytes = saved.bytes();
+  util::ByteReader in(bytes.data(), bytes.size(), "agent");
+  b.load(in);
+  in.expect_done();
   a.update(b2);
   b.update(b2);
   CHECK(identical(snap(a), snap(b)));
   CHECK(std::equal(a.w_critic(), a.w_critic() + c.num_tasks * a.w_cols(), b.w_critic()));
   CHECK(std::equal(a.w_target(), a.w_target() + c.num_tasks * a.w_cols(), b.w_target()));
   CHECK(a.num_updates() == b.num_updates());
-  std::stringstream cut(bytes.substr(0, bytes.size() - 40));
+  util::ByteReader cut(bytes.data(), bytes.size() - 40, "agent");
   paco::Agent d(c);
   CHECK_THROWS_AS(d.load(cut), util::Error);
   paco::Config other = c;
   other.K = 3;
   paco::Agent e(other);
-  std::stringstream again(bytes);
+  util::ByteReader again(bytes.data(), bytes.size(), "agent");
   CHECK_THROWS_AS(e.load(again), util::Error);
 }
 

@@ -3,7 +3,6 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
-#include <sstream>
 #include <vector>
 
 #include "sac/losses.h"
@@ -97,10 +96,12 @@ TEST_CASE("replay: save/load round trip restores contents, cursors and rng") {
   fill(a, 0, 13);  // wrapped
   fill(a, 1, 4);
   fill(a, 2, 10);  // exactly full
-  std::stringstream ss;
-  a.save(ss);
+  util::ByteWriter saved;
+  a.save(saved);
   sac::Replay b(3, 4, 2, 30, 12345);
-  b.load(ss);
+  util::ByteReader in(saved.bytes().data(), saved.bytes().size(), "replay");
+  b.load(in);
+  in.expect_done();
   for (int t = 0; t < 3; ++t) CHECK(a.size(t) == b.size(t));
   // the same future: identical samples, and identical overwrites after more adds
   fill(a, 1, 9, 100);
@@ -113,14 +114,14 @@ TEST_CASE("replay: save/load round trip restores contents, cursors and rng") {
   CHECK(ba.obs == bb.obs);
   CHECK(ba.reward == bb.reward);
   CHECK(ba.terminal == bb.terminal);
-  // a truncated stream or a shape mismatch is a one-line error
-  std::stringstream full;
+  // a truncated section or a shape mismatch is a one-line error
+  util::ByteWriter full;
   a.save(full);
-  std::string bytes = full.str();
-  std::stringstream cut(bytes.substr(0, bytes.size() - 10));
+  const std::vector<uint8_t>& bytes = full.bytes();
+  util::ByteReader cut(bytes.data(), bytes.size() - 10, "replay");
   sac::Replay c(3, 4, 2, 30, 1);
   CHECK_THROWS_AS(c.load(cut), util::Error);
-  std::stringstream again(bytes);
+  util::ByteReader again(bytes.data(), bytes.size(), "replay");
   sac::Replay d(3, 5, 2, 30, 1);
   CHECK_THROWS_AS(d.load(again), util::Error);
 }

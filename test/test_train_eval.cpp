@@ -25,14 +25,13 @@ TEST_CASE("eval: deterministic, separate stream, leaves the learner's state unto
   // give the learner some data and updates so its policy is not trivial
   auto envs = s->backend->make_envs(s->train, "train", 0, app::Backend::Copies{});
   std::vector<float> act(envs->size() * envs->act_dim()), obs(envs->size() * envs->obs_dim());
-  app::UpdateStats st;
   for (int k = 0; k < 100; ++k) {
     learner->act(envs->obs(), envs->task(), envs->size(), false, act.data());
     std::copy(envs->obs(), envs->obs() + obs.size(), obs.begin());
     envs->step(act.data());
     learner->store(obs.data(), act.data(), envs->reward(), envs->next_obs(), envs->terminated(),
                    envs->task(), envs->size());
-    learner->update(st);
+    learner->update();
   }
   auto before = learner->state_bytes();
   app::EvalResult a = app::evaluate(*s->backend, *learner, s->train, 0);

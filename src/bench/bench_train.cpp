@@ -69,7 +69,6 @@ int bench_train(int argc, char** argv) {
   auto learner = s->backend->make_learner(c);
   int n = envs->size(), O = envs->obs_dim(), A = envs->act_dim();
   std::vector<float> act((size_t)n * A), obs((size_t)n * O);  // (N, A), (N, O)
-  UpdateStats st;
 
   // warm-up collection with the initial stochastic policy (not timed)
   std::printf("bench train: %s (%s profile), %d threads, %d envs; collecting %lld vector steps\n",
@@ -84,7 +83,7 @@ int bench_train(int argc, char** argv) {
                    envs->task(), n);
   }
   // a few untimed updates (first-touch of every workspace)
-  for (int k = 0; k < 3; ++k) learner->update(st);
+  for (int k = 0; k < 3; ++k) learner->update();
 
   // measured loop
   double t_act = 0, t_env = 0, t_store = 0, t_upd = 0;
@@ -100,7 +99,7 @@ int bench_train(int argc, char** argv) {
     learner->store(obs.data(), act.data(), envs->reward(), envs->next_obs(), envs->terminated(),
                    envs->task(), n);
     double t3 = util::now_seconds();
-    learner->update(st);
+    learner->update();
     double t4 = util::now_seconds();
     t_act += t1 - t0;
     t_env += t2 - t1;

@@ -201,36 +201,7 @@ void VecEnv::step(const float* actions) {
 
 namespace {
 
-constexpr uint64_t kStateMagic = 0x31564543454f4350ull;  // "PCOECEV1"
-
-struct Writer {
-  std::vector<uint8_t>& out;
-  void bytes(const void* p, size_t n) {
-    const uint8_t* b = (const uint8_t*)p;
-    out.insert(out.end(), b, b + n);
-  }
-  template <typename T>
-  void pod(const T& v) { bytes(&v, sizeof(T)); }
-  void doubles(const double* p, int n) { bytes(p, sizeof(double) * (size_t)n); }
-};
-
-struct Reader {
-  const std::vector<uint8_t>& in;
-  size_t at = 0;
-  void bytes(void* p, size_t n) {
-    if (at + n > in.size()) util::fail("env state: truncated (%zu bytes)", in.size());
-    if (n == 0) return;  // p may be null (an empty array): memcpy must not see it
-    std::memcpy(p, in.data() + at, n);
-    at += n;
-  }
-  template <typename T>
-  T pod() {
-    T v;
-    bytes(&v, sizeof(T));
-    return v;
-  }
-  void doubles(double* p, int n) { bytes(p, sizeof(double) * (size_t)n); }
-};
+constexpr uint64_t kStateMagic = 0x32564543454f4350ull;  // "PCOECEV2"
 
 }  // namespace
 
@@ -243,107 +214,101 @@ uint64_t VecEnv::scene_hash() const {
   return h;
 }
 
-std::vector<uint8_t> VecEnv::save_state() const {
-  std::vector<uint8_t> out;
-  Writer w{out};
-  w.pod(kStateMagic);
-  w.pod((int32_t)n_);
+void VecEnv::save_state(util::ByteWriter& w) const {
+  w.put(kStateMagic);
+  w.put((int32_t)n_);
   for (int i = 0; i < n_; ++i) {
     SawyerEnv& e = *envs_[i];
     const mjModel* m = e.sim().m;
     const mjData* d = e.sim().d;
     // layout check values
     int32_t dims[8] = {task_index_[i], m->nq, m->nv, m->na, m->nu, m->nmocap, m->nbody, m->nsite};
-    w.bytes(dims, sizeof(dims));
+    w.put(dims);
     // physics state and the model fields tasks edit at reset
-    w.pod(d->time);
-    w.doubles(d->qpos, m->nq);
-    w.doubles(d->qvel, m->nv);
-    w.doubles(d->act, m->na);
-    w.doubles(d->ctrl, m->nu);
-    w.doubles(d->mocap_pos, 3 * m->nmocap);
-    w.doubles(d->mocap_quat, 4 * m->nmocap);
-    w.doubles(d->qacc_warmstart, m->nv);
-    w.doubles(m->body_pos, 3 * m->nbody);
-    w.doubles(m->body_quat, 4 * m->nbody);
-    w.doubles(m->site_pos, 3 * m->nsite);
+    w.put(d->time);
+    w.put_array(d->qpos, m->nq);
+    w.put_array(d->qvel, m->nv);
+    w.put_array(d->act, m->na);
+    w.put_array(d->ctrl, m->nu);
+    w.put_array(d->mocap_pos, 3 * m->nmocap);
+    w.put_array(d->mocap_quat, 4 * m->nmocap);
+    w.put_array(d->qacc_warmstart, m->nv);
+    w.put_array(m->body_pos, 3 * m->nbody);
+    w.put_array(m->body_quat, 4 * m->nbody);
+    w.put_array(m->site_pos, 3 * m->nsite);
     // base and task episode state
-    w.doubles(e.sim().init_tcp, 3);
-    w.doubles(e.task().target(), 3);
+    w.put_array(e.sim().init_tcp, 3);
+    w.put_array(e.task().target(), 3);
     EpisodeState es = e.task().episode_state();
-    w.pod((int32_t)es.n);
-    w.doubles(es.data, es.n);
-    w.doubles(const_cast<SawyerEnv&>(e).prev_frame(), 18);
-    w.pod((int32_t)e.path_length());
+    w.put_array(es.data, es.n);
+    w.put_array(const_cast<SawyerEnv&>(e).prev_frame(), 18);
+    w.put((int32_t)e.path_length());
     // vec-env bookkeeping
-    w.doubles(obs_d_.data() + (size_t)i * kObsDim, kObsDim);
-    w.doubles(vec_.data() + (size_t)i * 6, 6);
-    w.bytes(rng_[i].s, sizeof(rng_[i].s));
-    w.pod(stats_[i]);
-    w.pod(fixed_index_[i]);
-    w.pod(ep_return_[i]);
-    w.pod(ep_length_[i]);
-    w.pod(ep_first_success_[i]);
-    w.pod(ep_success_[i]);
-    w.pod(truncated_[i]);
+    w.put_array(obs_d_.data() + (size_t)i * kObsDim, kObsDim);
+    w.put_array(vec_.data() + (size_t)i * 6, 6);
+    w.put(rng_[i]);
+    w.put(stats_[i]);
+    w.put(fixed_index_[i]);
+    w.put(ep_return_[i]);
+    w.put(ep_length_[i]);
+    w.put(ep_first_success_[i]);
+    w.put(ep_success_[i]);
+    w.put(truncated_[i]);
   }
-  return out;
 }
 
-void VecEnv::load_state(const std::vector<uint8_t>& bytes) {
-  Reader r{bytes};
-  if (r.pod<uint64_t>() != kStateMagic) util::fail("env state: not a VecEnv state (bad magic)");
-  int32_t n = r.pod<int32_t>();
+void VecEnv::load_state(util::ByteReader& r) {
+  if (r.get<uint64_t>() != kStateMagic) util::fail("env state: not a VecEnv state (bad magic)");
+  int32_t n = r.get<int32_t>();
   if (n != n_) util::fail("env state: %d instances, this env has %d", n, n_);
+  std::vector<double> warm, qpos;
   for (int i = 0; i < n_; ++i) {
     SawyerEnv& e = *envs_[i];
     mjModel* m = e.sim().m;
     mjData* d = e.sim().d;
     int32_t dims[8];
-    r.bytes(dims, sizeof(dims));
+    r.raw(dims, sizeof(dims));
     int32_t want[8] = {task_index_[i], m->nq, m->nv, m->na, m->nu, m->nmocap, m->nbody, m->nsite};
     if (std::memcmp(dims, want, sizeof(dims)) != 0)
       util::fail("env state: instance %d has another task or scene layout (scene files changed "
                  "since the checkpoint was written?)", i);
-    d->time = r.pod<double>();
-    r.doubles(d->qpos, m->nq);
-    r.doubles(d->qvel, m->nv);
-    r.doubles(d->act, m->na);
-    r.doubles(d->ctrl, m->nu);
-    r.doubles(d->mocap_pos, 3 * m->nmocap);
-    r.doubles(d->mocap_quat, 4 * m->nmocap);
-    std::vector<double> warm(m->nv);
-    r.doubles(warm.data(), m->nv);
-    r.doubles(m->body_pos, 3 * m->nbody);
-    r.doubles(m->body_quat, 4 * m->nbody);
-    r.doubles(m->site_pos, 3 * m->nsite);
-    r.doubles(e.sim().init_tcp, 3);
-    r.doubles(e.task().target_mut(), 3);
+    d->time = r.get<double>();
+    r.get_array(d->qpos, m->nq);
+    r.get_array(d->qvel, m->nv);
+    r.get_array(d->act, m->na);
+    r.get_array(d->ctrl, m->nu);
+    r.get_array(d->mocap_pos, 3 * m->nmocap);
+    r.get_array(d->mocap_quat, 4 * m->nmocap);
+    warm.resize(m->nv);
+    r.get_array(warm.data(), m->nv);
+    r.get_array(m->body_pos, 3 * m->nbody);
+    r.get_array(m->body_quat, 4 * m->nbody);
+    r.get_array(m->site_pos, 3 * m->nsite);
+    r.get_array(e.sim().init_tcp, 3);
+    r.get_array(e.task().target_mut(), 3);
     EpisodeState es = e.task().episode_state();
-    if (r.pod<int32_t>() != es.n) util::fail("env state: instance %d task state size differs", i);
-    r.doubles(es.data, es.n);
-    r.doubles(e.prev_frame(), 18);
-    e.set_path_length(r.pod<int32_t>());
-    r.doubles(obs_d_.data() + (size_t)i * kObsDim, kObsDim);
-    r.doubles(vec_.data() + (size_t)i * 6, 6);
-    r.bytes(rng_[i].s, sizeof(rng_[i].s));
-    stats_[i] = r.pod<InstanceStats>();
-    fixed_index_[i] = r.pod<int32_t>();
-    ep_return_[i] = r.pod<double>();
-    ep_length_[i] = r.pod<int32_t>();
-    ep_first_success_[i] = r.pod<int32_t>();
-    ep_success_[i] = r.pod<uint8_t>();
-    truncated_[i] = r.pod<uint8_t>();
+    r.get_array(es.data, es.n);
+    r.get_array(e.prev_frame(), 18);
+    e.set_path_length(r.get<int32_t>());
+    r.get_array(obs_d_.data() + (size_t)i * kObsDim, kObsDim);
+    r.get_array(vec_.data() + (size_t)i * 6, 6);
+    rng_[i] = r.get<util::Rng>();
+    stats_[i] = r.get<InstanceStats>();
+    fixed_index_[i] = r.get<int32_t>();
+    ep_return_[i] = r.get<double>();
+    ep_length_[i] = r.get<int32_t>();
+    ep_first_success_[i] = r.get<int32_t>();
+    ep_success_[i] = r.get<uint8_t>();
+    truncated_[i] = r.get<uint8_t>();
     // derived quantities from the restored state; keep the saved warm start and the saved qpos
     // (mj_forward normalises free-joint quaternions in place, which changes their last bits)
-    std::vector<double> qpos(d->qpos, d->qpos + m->nq);
+    qpos.assign(d->qpos, d->qpos + m->nq);
     mj_forward(m, d);
     std::memcpy(d->qacc_warmstart, warm.data(), sizeof(double) * m->nv);
     std::memcpy(d->qpos, qpos.data(), sizeof(double) * m->nq);
     const double* o = obs_d_.data() + (size_t)i * kObsDim;
     for (int k = 0; k < kObsDim; ++k) obs_[(size_t)i * kObsDim + k] = (float)o[k];
   }
-  if (r.at != bytes.size()) util::fail("env state: %zu trailing bytes", bytes.size() - r.at);
 }
 
 }  // namespace env

@@ -21,6 +21,7 @@
 #include "env/task.h"
 #include "env/task_vectors.h"
 #include "util/rng.h"
+#include "util/bytes.h"
 
 namespace env {
 
@@ -101,10 +102,10 @@ class VecEnv {
   const double* task_vector(int i) const { return vec_.data() + (size_t)i * 6; }
 
   //---- checkpoints ----
-  // everything a bit-identical continuation needs, as bytes (embedded in the trainer checkpoint)
-  std::vector<uint8_t> save_state() const;
+  // everything a bit-identical continuation needs (a section of the trainer checkpoint)
+  void save_state(util::ByteWriter& out) const;
   // restore; a state from a different layout (N, tasks, scenes) throws util::Error
-  void load_state(const std::vector<uint8_t>& bytes);
+  void load_state(util::ByteReader& in);
 
  private:
   // choose the next task vector of instance i and reset it into obs_d_

@@ -43,8 +43,6 @@
 //    agent's own "update-noise" stream (or from the caller, for fixtures).
 #pragma once
 #include <cstdint>
-#include <istream>
-#include <ostream>
 #include <string>
 #include <vector>
 
@@ -53,34 +51,13 @@
 #include "nn/tanh_gaussian.h"
 #include "paco/config.h"
 #include "paco/stability.h"
+#include "paco/update_stats.h"
 #include "sac/replay.h"
 #include "util/aligned.h"
+#include "util/bytes.h"
 #include "util/rng.h"
 
 namespace paco {
-
-// per-task statistics of one update
-struct TaskStats {
-  float critic_loss = 0;  // mean (q1 - y)^2 + (q2 - y)^2 over the task's rows
-  float actor_loss = 0;   // mean alpha log pi - min Q
-  float alpha = 0;        // alpha used in this update (before the alpha step)
-  float entropy = 0;      // -mean log pi(a|s)
-  float q_mean = 0;       // mean q1(s, a) of the batch actions
-  float J = 0;            // the maskout statistic (see the header comment)
-  bool extreme = false;   // J > epsilon (or not finite)
-  bool masked = false;    // left out of this update
-  bool reset = false;     // w-reset after this update
-};
-
-struct UpdateStats {
-  std::vector<TaskStats> task;  // (T)
-  int num_extreme = 0;
-  int num_masked = 0;
-  int num_reset = 0;
-  bool all_exploded = false;   // every task extreme: no w was reset
-  bool stop_relaunch = false;  // a baseline's task loss exceeded epsilon (CARE's detector)
-  int64_t update_index = 0;    // updates done including this one
-};
 
 // wall time of each phase of the last update, milliseconds
 struct PhaseTimes {
@@ -96,9 +73,10 @@ class Agent {
   // a config that does not fit the budget before it allocates anything
   static size_t planned_bytes(const Config& cfg);
 
-  const Config& config() const { return cfg_; }
-  int num_tasks() const { return T_; }
-  int batch_rows() const { return N_; }  // T * batch_per_task: the update's batch and act's max
+  const Config& config() const { return config_; }
+  int num_tasks() const { return num_tasks_; }
+  // T * batch_per_task: the update's batch and act's max
+  int batch_rows() const { return batch_rows_; }
 
   // actions (B, A) for obs (B, obs_dim) grouped by task: offset (T+1), B = offset[T] <= batch_rows;
   // deterministic = tanh(mean); otherwise noise from *rng. No gradient, no allocation.
@@ -110,16 +88,15 @@ class Agent {
   const UpdateStats& update(const sac::Batch& batch, const float* eps_next = nullptr,
                             const float* eps_cur = nullptr);
 
-  const UpdateStats& last_stats() const { return stats_; }
-  const PhaseTimes& last_phase_times() const { return times_; }
-  int64_t num_updates() const { return updates_; }
+  const PhaseTimes& last_phase_times() const { return phase_times_; }
+  int64_t num_updates() const { return num_updates_; }
   // GEMM FLOPs of one update (2 M N K per GEMM, composing excluded)
   double gemm_flops_per_update() const;
 
   // checkpoint: every parameter, Adam moment, alpha, w, counters and rng state
-  void save(std::ostream& out) const;
+  void save(util::ByteWriter& out) const;
   // restore what save() wrote from an agent of the same config; mismatch/short -> util::Error
-  void load(std::istream& in);
+  void load(util::ByteReader& in);
   // every parameter, target, Adam moment, w and log alpha finite; otherwise false and *where
   // (if given) names the first non-finite buffer, e.g. "critic 1 params". A scan of the whole
   // learner state (≈ 0.3 ms at the paper's size): for rare checks, not every update.
@@ -130,35 +107,51 @@ class Agent {
   const nn::Mlp& actor() const { return actor_; }
   nn::Mlp& critic(int i) { return critic_[i]; }
   nn::Mlp& target(int i) { return target_[i]; }
-  bool has_w() const { return K_w_ > 0; }
-  int w_cols() const { return K_w_; }           // K of w (0 if no net uses w)
+  bool has_w() const { return w_cols_ > 0; }
+  int w_cols() const { return w_cols_; }        // K of w (0 if no net uses w)
   float* w_actor() { return w_actor_.data(); }  // (T, K) the actor's w
   const float* w_actor() const { return w_actor_.data(); }
-  float* w_critic() { return separate() ? w_critic_.data() : w_actor_.data(); }  // (T, K)
-  float* w_target() { return cfg_.polyak_w ? w_target_.data() : w_critic(); }    // (T, K)
-  float* log_alpha() { return log_alpha_.data(); }                               // (T)
+  float* w_critic() { return separate() ? w_critic_.data() : w_actor_.data(); }   // (T, K)
+  float* w_target() { return config_.polyak_w ? w_target_.data() : w_critic(); }  // (T, K)
+  float* log_alpha() { return log_alpha_.data(); }                                // (T)
   const float* dw_actor() const { return dw_actor_.data(); }  // (T, K) last update's w grads
-  const float* dw_critic() const { return separate() ? dw_critic_.data() : dw_actor_.data(); }
-  util::Rng& update_rng() { return rng_; }
   // mark parameters as changed from outside (tests writing params or w): recompose before use
   void invalidate() { actor_composed_ = false; }
 
  private:
-  bool separate() const { return cfg_.separate_w; }
+  bool separate() const { return config_.separate_w; }
   float alpha_of(int t) const;
   // actor input rows (obs [| one-hot]) and critic input rows (obs [| one-hot] | action)
   void build_actor_input(const float* obs, const int* offset, float* out) const;
   void build_critic_input(const float* obs, const float* a, const int* offset, float* out) const;
 
-  Config cfg_;
-  int T_, Bt_, N_, A_, obs_dim_;
-  int actor_in_, critic_in_;  // input widths (obs [+ one-hot]) and (actor-style input + action)
+  // the steps of update(), in the order it runs them (agent.cpp says what each does)
+  void require_valid_batch(const sac::Batch& batch) const;
+  void draw_policy_noise(const float* eps_next, const float* eps_cur);
+  void compose_nets();
+  void sample_policy_actions(const sac::Batch& batch);
+  void forward_critics(bool pi_paired);
+  int td_target_and_masks(const sac::Batch& batch);
+  void backward_critics(bool pi_paired);
+  void actor_and_alpha_losses();
+  void action_grads_and_critic_steps(bool pi_paired);
+  int gather_smaller_critic_rows(int i);
+  void backward_actor_and_step();
+  void alpha_step();
+  void polyak_target_w();
+  int reset_extreme_tasks(int num_extreme);
+  void record_stats(int num_extreme, int num_reset);
+
+  Config config_;
+  int num_tasks_, rows_per_task_, batch_rows_, act_dim_, obs_dim_;
+  int actor_in_width_;   // obs [+ one-hot]
+  int critic_in_width_;  // obs [+ one-hot] + action
   bool actor_onehot_, critic_onehot_;
-  int K_w_ = 0;  // columns of w (0: no compositional layer anywhere)
+  int w_cols_ = 0;  // columns of w (0: no compositional layer anywhere)
 
   nn::Mlp actor_, critic_[2], target_[2];
-  nn::TanhGaussianConfig head_cfg_;
-  nn::Adam actor_opt_, critic_opt_[2], w_actor_opt_, w_critic_opt_, alpha_opt_;
+  nn::TanhGaussianConfig head_config_;
+  nn::Adam actor_adam_, critic_adam_[2], w_actor_adam_, w_critic_adam_, alpha_adam_;
 
   std::vector<float> w_actor_;     // (T, K) the w (shared by every net unless separate_w)
   std::vector<float> w_critic_;    // (T, K) the critics' w (separate_w only)
@@ -168,51 +161,51 @@ class Agent {
   std::vector<float> log_alpha_;   // (T)
   std::vector<float> dlog_alpha_;  // (T)
   std::vector<float> alpha_;       // (T) alpha used by this update
-  std::vector<float> task_tmp_;    // (T) per-task loss scratch
+  std::vector<float> task_loss_;   // (T) per-task loss scratch
 
   // workspace (all (N, ...) for the update; act uses the first B rows)
-  std::vector<int> offset_;        // (T+1) row offsets of the update batch
-  util::FloatBuffer x_obs_;       // (N, actor_in) actor input of s
-  util::FloatBuffer x_next_;      // (N, actor_in) actor input of s'
-  util::FloatBuffer x_critic_;    // (N, critic_in) critic input
-  util::FloatBuffer eps_next_;    // (N, A) policy noise of the target pass
-  util::FloatBuffer eps_cur_;     // (N, A) policy noise of the actor step
-  util::FloatBuffer a_;           // (N, A) sampled actions
-  util::FloatBuffer logp_;        // (N) log pi
-  util::FloatBuffer y_;           // (N) TD target
-  util::FloatBuffer q_[2];        // (N) critic outputs
-  util::FloatBuffer dq_[2];       // (N) grads wrt the critic outputs
-  util::FloatBuffer x_target_;    // (N, critic_in) target critics' input (s', a')
-  util::FloatBuffer x_pi_;        // (N, critic_in) critic input of the actor step (s, a~pi)
-  util::FloatBuffer a_next_;      // (N, A) a' ~ pi(.|s')
-  util::FloatBuffer logp_next_;   // (N) log pi(a'|s')
-  util::FloatBuffer q_pi_[2];     // (N) critic outputs at (s, a~pi)
-  std::vector<float> dw_part_[2];  // (T, K) each critic's w grads, summed in a fixed order
+  std::vector<int> batch_offset_;      // (T+1) row offsets of the update batch
+  util::FloatBuffer actor_in_obs_;     // (N, actor_in) actor input of s
+  util::FloatBuffer actor_in_next_;    // (N, actor_in) actor input of s'
+  util::FloatBuffer critic_in_batch_;  // (N, critic_in) critic input of the batch (s, a)
+  util::FloatBuffer critic_in_next_;   // (N, critic_in) target critics' input (s', a')
+  util::FloatBuffer critic_in_pi_;     // (N, critic_in) critic input of the actor step (s, a~pi)
+  util::FloatBuffer noise_next_;       // (N, A) policy noise of the target pass
+  util::FloatBuffer noise_cur_;        // (N, A) policy noise of the actor step (and of act)
+  util::FloatBuffer action_pi_;        // (N, A) a ~ pi(.|s)
+  util::FloatBuffer logp_pi_;          // (N) log pi(a|s)
+  util::FloatBuffer action_next_;      // (N, A) a' ~ pi(.|s')
+  util::FloatBuffer logp_next_;        // (N) log pi(a'|s')
+  util::FloatBuffer td_target_;        // (N) y
+  util::FloatBuffer q_batch_[2];       // (N) critic outputs at the batch (s, a)
+  util::FloatBuffer q_pi_[2];          // (N) critic outputs at (s, a~pi)
+  util::FloatBuffer dq_[2];            // (N) grads wrt the critic outputs (critic, then actor loss)
+  std::vector<float> dw_per_critic_[2];  // (T, K) each critic's w grads, summed in a fixed order
   // the rows of the actor step one critic back-propagates (those where it is the smaller)
-  struct Selection {
-    util::FloatBuffer x;   // (N, critic_in) their critic input
-    util::FloatBuffer dq;  // (N) their dq
-    util::FloatBuffer dx;  // (N, A) grad of their action
-    std::vector<int> rows;  // (N) their batch rows (ascending)
-    std::vector<int> off;   // (T+1) their task groups
+  struct RowSelection {
+    util::FloatBuffer input;    // (N, critic_in) their critic input
+    util::FloatBuffer dq;       // (N) their dq
+    util::FloatBuffer daction;  // (N, A) grad of their action
+    std::vector<int> rows;      // (N) their batch rows (ascending; -1 = padding)
+    std::vector<int> offset;    // (T+1) their task groups
   };
-  Selection sel_[2];
-  util::FloatBuffer da_;         // (N, A) dL/da
-  util::FloatBuffer dlogp_;      // (N) dL/dlog pi
-  util::FloatBuffer dhead_;      // (N, 2A)
-  util::FloatBuffer row_mask_;   // (N) 1 = row counts, 0 = its task is masked
-  std::vector<float> J_;          // (T) maskout statistic
-  std::vector<uint8_t> extreme_;  // (T)
-  std::vector<double> beta_;      // (T) reset workspace
+  RowSelection smaller_critic_rows_[2];
+  util::FloatBuffer daction_;          // (N, A) dL/da
+  util::FloatBuffer dlogp_;            // (N) dL/dlog pi
+  util::FloatBuffer dhead_;            // (N, 2A)
+  util::FloatBuffer row_mask_;         // (N) 1 = row counts, 0 = its task is masked
+  std::vector<float> task_J_;          // (T) maskout statistic
+  std::vector<uint8_t> task_extreme_;  // (T)
+  std::vector<double> reset_beta_;     // (T) reset workspace
 
-  util::Rng rng_;        // policy noise of updates
+  util::Rng noise_rng_;  // policy noise of updates
   util::Rng reset_rng_;  // w-reset draws
   bool actor_composed_ = false;
-  bool critic_pairs_ = false;  // the critics run (s, a) and (s, a~pi) as one forward_pair
+  bool pair_critic_passes_ = false;  // the critics run (s, a) and (s, a~pi) as one forward_pair
   bool critic_all_compositional_ = false;  // the selection's backward reads no critic parameter
-  int64_t updates_ = 0;
+  int64_t num_updates_ = 0;
   UpdateStats stats_;
-  PhaseTimes times_;
+  PhaseTimes phase_times_;
 };
 
 }  // namespace paco

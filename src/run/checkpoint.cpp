@@ -99,9 +99,9 @@ CheckpointReader::CheckpointReader(const std::string& path) : path_(path) {
   // header and section table
   util::ByteReader r(file_.data() + 8, total - 8, path);
   header.version = r.get<uint32_t>();
-  if (header.version != 1)
-    util::fail("%s: checkpoint version %u, this build reads version 1", path.c_str(),
-               header.version);
+  if (header.version != kCheckpointVersion)
+    util::fail("checkpoint %s was written by format version %u; this build reads %u",
+               path.c_str(), header.version, kCheckpointVersion);
   uint32_t count = r.get<uint32_t>();
   header.env_steps = r.get<uint64_t>();
   header.updates = r.get<uint64_t>();
@@ -144,6 +144,15 @@ std::vector<std::string> CheckpointReader::names() const {
   std::vector<std::string> n;
   for (auto& s : spans_) n.push_back(s.name);
   return n;
+}
+
+uint32_t checkpoint_version(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char head[12] = {0};
+  if (!in.read(head, sizeof head) || std::memcmp(head, kMagic, 8) != 0) return 0;
+  uint32_t version;
+  std::memcpy(&version, head + 8, 4);
+  return version;
 }
 
 // ---- folder ----

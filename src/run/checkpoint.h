@@ -15,9 +15,13 @@
 
 namespace app {
 
+// the format this build writes and reads (2: the agent's, replay's and envs' sections through
+// util::ByteWriter; every section present). Older files are refused in one line.
+constexpr uint32_t kCheckpointVersion = 2;
+
 // the header values of a checkpoint
 struct CheckpointHeader {
-  uint32_t version = 1;
+  uint32_t version = kCheckpointVersion;
   uint64_t env_steps = 0;
   uint64_t updates = 0;
   uint64_t config_hash = 0;
@@ -55,6 +59,10 @@ class CheckpointReader {
   struct Span { std::string name; size_t at, len; };
   std::vector<Span> spans_;
 };
+
+// the format version in a checkpoint's header, read without verifying the file (0 if it is not
+// a checkpoint)
+uint32_t checkpoint_version(const std::string& path);
 
 // ---- the checkpoint folder RUN/ckpt ----
 

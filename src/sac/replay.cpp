@@ -8,17 +8,7 @@
 namespace sac {
 
 namespace {
-const uint64_t kReplayMagic = 0x3130594c50455250ull;  // "REPLY01" tag of the save format
-
-void write_raw(std::ostream& out, const void* p, size_t n) {
-  out.write(static_cast<const char*>(p), (std::streamsize)n);
-  if (!out) util::fail("replay save: write failed");
-}
-void read_raw(std::istream& in, void* p, size_t n) {
-  in.read(static_cast<char*>(p), (std::streamsize)n);
-  if ((size_t)in.gcount() != n)
-    util::fail("replay load: stream ended early (truncated checkpoint?)");
-}
+const uint64_t kReplayMagic = 0x32305950455250ull;  // "PREPY02" tag of the save format
 }  // namespace
 
 void Batch::resize(int tasks, int per_task, int obs_d, int act_d) {
@@ -93,43 +83,39 @@ void Replay::sample(Batch* b) {
   }
 }
 
-void Replay::save(std::ostream& out) const {
+void Replay::save(util::ByteWriter& out) const {
   // header: magic, shape, cursors, rng; then each task's stored rows in slot order
-  int32_t hdr[3] = {num_tasks_, obs_dim_, act_dim_};
-  write_raw(out, &kReplayMagic, sizeof(kReplayMagic));
-  write_raw(out, hdr, sizeof(hdr));
-  write_raw(out, &cap_, sizeof(cap_));
-  write_raw(out, size_.data(), sizeof(int64_t) * num_tasks_);
-  write_raw(out, cursor_.data(), sizeof(int64_t) * num_tasks_);
-  write_raw(out, rng_.s, sizeof(rng_.s));
-  for (int t = 0; t < num_tasks_; ++t)
-    write_raw(out, row(t, 0), sizeof(float) * (size_t)size_[t] * row_floats());
+  out.put(kReplayMagic);
+  for (int32_t v : {num_tasks_, obs_dim_, act_dim_}) out.put(v);
+  out.put(cap_);
+  out.put_vector(size_);
+  out.put_vector(cursor_);
+  out.put(rng_);
+  for (int t = 0; t < num_tasks_; ++t) out.put_array(row(t, 0), (size_t)size_[t] * row_floats());
 }
 
-void Replay::load(std::istream& in) {
-  uint64_t magic = 0;
-  int32_t hdr[3];
-  int64_t cap = 0;
-  read_raw(in, &magic, sizeof(magic));
-  if (magic != kReplayMagic) util::fail("replay load: not a replay section (bad magic)");
-  read_raw(in, hdr, sizeof(hdr));
-  read_raw(in, &cap, sizeof(cap));
-  if (hdr[0] != num_tasks_ || hdr[1] != obs_dim_ || hdr[2] != act_dim_ || cap != cap_)
+void Replay::load(util::ByteReader& in) {
+  if (in.get<uint64_t>() != kReplayMagic)
+    util::fail("replay load: not a replay section (bad magic)");
+  int32_t shape[3];
+  for (int32_t& v : shape) v = in.get<int32_t>();
+  const int64_t cap = in.get<int64_t>();
+  if (shape[0] != num_tasks_ || shape[1] != obs_dim_ || shape[2] != act_dim_ || cap != cap_)
     util::fail(
         "replay load: saved shape tasks=%d obs=%d act=%d cap=%lld does not match "
         "tasks=%d obs=%d act=%d cap=%lld",
-        hdr[0], hdr[1], hdr[2], (long long)cap, num_tasks_, obs_dim_, act_dim_, (long long)cap_);
+        shape[0], shape[1], shape[2], (long long)cap, num_tasks_, obs_dim_, act_dim_,
+        (long long)cap_);
   std::vector<int64_t> size(num_tasks_), cursor(num_tasks_);
-  read_raw(in, size.data(), sizeof(int64_t) * num_tasks_);
-  read_raw(in, cursor.data(), sizeof(int64_t) * num_tasks_);
+  in.get_array(size.data(), size.size());
+  in.get_array(cursor.data(), cursor.size());
   for (int t = 0; t < num_tasks_; ++t)
     if (size[t] < 0 || size[t] > cap_ || cursor[t] < 0 || cursor[t] >= cap_ ||
         (size[t] < cap_ && cursor[t] != size[t]))
       util::fail("replay load: task %d has inconsistent size %lld / cursor %lld", t,
                  (long long)size[t], (long long)cursor[t]);
-  read_raw(in, rng_.s, sizeof(rng_.s));
-  for (int t = 0; t < num_tasks_; ++t)
-    read_raw(in, row(t, 0), sizeof(float) * (size_t)size[t] * row_floats());
+  rng_ = in.get<util::Rng>();
+  for (int t = 0; t < num_tasks_; ++t) in.get_array(row(t, 0), (size_t)size[t] * row_floats());
   size_ = size;
   cursor_ = cursor;
 }

@@ -4,12 +4,11 @@
 // bootstraps from next_obs.
 #pragma once
 #include <cstdint>
-#include <istream>
 #include <memory>
-#include <ostream>
 #include <vector>
 
 #include "util/aligned.h"
+#include "util/bytes.h"
 #include "util/memory.h"
 #include "util/rng.h"
 
@@ -48,12 +47,12 @@ class Replay {
   // bytes of transition storage reserved (pages are touched only as rows are written)
   int64_t reserved_bytes() const { return (int64_t)num_tasks_ * cap_ * row_floats() * 4; }
 
-  // checkpoint: the full contents, cursors and rng state, into a caller-owned binary stream
-  void save(std::ostream& out) const;
-  // restore what save() wrote; a shape mismatch or a short stream is a util::Error
-  void load(std::istream& in);
+  // checkpoint: the full contents, cursors and rng state
+  void save(util::ByteWriter& out) const;
+  // restore what save() wrote; a shape mismatch or a short section is a util::Error
+  void load(util::ByteReader& in);
 
-  util::Rng& rng() { return rng_; }
+  const util::Rng& rng() const { return rng_; }
 
  private:
   int row_floats() const { return 2 * obs_dim_ + act_dim_ + 2; }  // obs, act, r, next_obs, term

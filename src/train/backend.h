@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "paco/update_stats.h"
 #include "run/checkpoint.h"
 #include "config/config.h"
 
@@ -42,18 +43,6 @@ class TaskEnvs {
   virtual uint64_t scene_hash() const { return 0; }
 };
 
-// statistics of one update (per task where the learner has them)
-struct UpdateStats {
-  double critic_loss = 0, actor_loss = 0, entropy = 0;  // means over tasks
-  std::vector<float> alpha;      // (T)
-  std::vector<float> task_loss;  // (T) J_tau used for maskout
-  int32_t masked_tasks = 0;      // tasks left out of this update (loss maskout / stop detector)
-  int32_t reset_tasks = 0;       // tasks whose w was re-initialised
-  int32_t extreme_tasks = 0;     // tasks whose loss exceeded the threshold
-  // (T) per task, when the learner has them: J above the threshold, left out, w re-drawn
-  std::vector<uint8_t> task_extreme, task_masked, task_reset;
-};
-
 class Learner {
  public:
   virtual ~Learner() = default;
@@ -67,7 +56,8 @@ class Learner {
                      const float* next_obs, const uint8_t* terminal, const int32_t* task,
                      int n) = 0;
   virtual bool can_update() const = 0;  // enough data in the replay for one batch
-  virtual void update(UpdateStats& stats) = 0;
+  // one update on a batch from the replay; the statistics stay valid until the next update
+  virtual const paco::UpdateStats& update() = 0;
   // the whole learner state (parameters, targets, optimiser moments, w, alpha) finite; if not,
   // *where names the first non-finite part. A full scan: the trainer calls it only when an
   // update's statistics are non-finite and before each checkpoint.
@@ -80,8 +70,6 @@ class Learner {
   virtual void load(const CheckpointReader& r, bool with_replay) = 0;
   // the learnable state (parameters, optimiser moments, alpha, w, RNGs) as bytes, for dumps
   virtual std::vector<uint8_t> state_bytes() const = 0;
-  // fill the replay to its capacity by repeating what is in it (memory measurement)
-  virtual void fill_replay_to_capacity() {}
   virtual size_t replay_size() const = 0;
   // the learned compositional vectors w (T, K) row by row, and K; K = 0 (and no values) for
   // methods without a w (MT-SAC, MH-SAC, single-task SAC)

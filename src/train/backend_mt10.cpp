@@ -4,7 +4,6 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <sstream>
 
 #include "train/backend.h"
 #include "env/registry.h"
@@ -59,12 +58,8 @@ class Mt10Envs : public TaskEnvs {
   const uint8_t* success() const override { return env_->success(); }
   const uint8_t* terminated() const override { return env_->terminated(); }
   const uint8_t* truncated() const override { return env_->truncated(); }
-  void save(util::ByteWriter& w) const override { w.put_vector(env_->save_state()); }
-  void load(util::ByteReader& r) override {
-    std::vector<uint8_t> b;
-    r.get_vector(b);
-    env_->load_state(b);
-  }
+  void save(util::ByteWriter& w) const override { env_->save_state(w); }
+  void load(util::ByteReader& r) override { env_->load_state(r); }
   uint64_t scene_hash() const override { return env_->scene_hash(); }
   int64_t fault_count() const override {
     int64_t n = 0;
@@ -78,32 +73,23 @@ class Mt10Envs : public TaskEnvs {
   std::vector<int32_t> task_;  // (N) task id (index into the available tasks)
 };
 
-// bytes of a stream-serialised object
-template <typename F>
-std::vector<uint8_t> to_bytes(F&& save) {
-  std::ostringstream os(std::ios::binary);
-  save(os);
-  std::string s = os.str();
-  return std::vector<uint8_t>(s.begin(), s.end());
-}
-
 class Mt10Learner : public Learner {
  public:
   explicit Mt10Learner(const paco::Config& cfg)
       : agent_(cfg),
         replay_(cfg.num_tasks, cfg.obs_dim, cfg.act_dim, cfg.replay_capacity,
                 util::Rng::stream(cfg.seed, "replay").next()),
-        noise_(util::Rng::stream(cfg.seed, "actor_noise")),
-        T_(cfg.num_tasks) {
+        act_noise_(util::Rng::stream(cfg.seed, "actor_noise")),
+        num_tasks_(cfg.num_tasks) {
     batch_.resize(cfg.num_tasks, cfg.batch_per_task, cfg.obs_dim, cfg.act_dim);
-    offset_.assign(T_ + 1, 0);
+    act_offset_.assign(num_tasks_ + 1, 0);
   }
-  int num_tasks() const override { return T_; }
+  int num_tasks() const override { return num_tasks_; }
 
   // the actor's w (the one w of every net unless separate_w)
   std::vector<float> task_vectors(int* K) const override {
     *K = agent_.w_cols();
-    return std::vector<float>(agent_.w_actor(), agent_.w_actor() + (size_t)T_ * *K);
+    return std::vector<float>(agent_.w_actor(), agent_.w_actor() + (size_t)num_tasks_ * *K);
   }
 
   void act(const float* obs, const int32_t* task, int n, bool deterministic,
@@ -113,10 +99,10 @@ class Mt10Learner : public Learner {
     // rows in chunks the agent's workspace holds; offsets of the task groups inside each chunk
     for (int start = 0; start < n; start += cap) {
       int m = std::min(cap, n - start);
-      std::fill(offset_.begin(), offset_.end(), 0);
-      for (int i = 0; i < m; ++i) offset_[task[start + i] + 1]++;
-      for (int t = 0; t < T_; ++t) offset_[t + 1] += offset_[t];
-      agent_.act(obs + (size_t)start * O, offset_.data(), deterministic, &noise_,
+      std::fill(act_offset_.begin(), act_offset_.end(), 0);
+      for (int i = 0; i < m; ++i) act_offset_[task[start + i] + 1]++;
+      for (int t = 0; t < num_tasks_; ++t) act_offset_[t + 1] += act_offset_[t];
+      agent_.act(obs + (size_t)start * O, act_offset_.data(), deterministic, &act_noise_,
                  actions + (size_t)start * A);
     }
   }
@@ -129,78 +115,53 @@ class Mt10Learner : public Learner {
                   next_obs + (size_t)i * O, terminal[i] != 0);
   }
   bool can_update() const override {
-    for (int t = 0; t < T_; ++t)
+    for (int t = 0; t < num_tasks_; ++t)
       if (replay_.size(t) < 1) return false;
     return true;
   }
 
-  void update(UpdateStats& s) override {
+  const paco::UpdateStats& update() override {
     replay_.sample(&batch_);
-    const paco::UpdateStats& u = agent_.update(batch_);
-    s.alpha.resize(T_);
-    s.task_loss.resize(T_);
-    s.critic_loss = s.actor_loss = s.entropy = 0;
-    for (int t = 0; t < T_; ++t) {
-      const paco::TaskStats& ts = u.task[t];
-      s.critic_loss += ts.critic_loss / T_;
-      s.actor_loss += ts.actor_loss / T_;
-      s.entropy += ts.entropy / T_;
-      s.alpha[t] = ts.alpha;
-      s.task_loss[t] = ts.J;
-    }
-    s.task_extreme.resize(T_);
-    s.task_masked.resize(T_);
-    s.task_reset.resize(T_);
-    for (int t = 0; t < T_; ++t) {
-      s.task_extreme[t] = u.task[t].extreme;
-      s.task_masked[t] = u.task[t].masked;
-      s.task_reset[t] = u.task[t].reset;
-    }
-    s.masked_tasks = u.num_masked;
-    s.reset_tasks = u.num_reset;
-    s.extreme_tasks = u.num_extreme;
+    return agent_.update(batch_);
   }
 
   bool state_finite(std::string* where) const override { return agent_.state_finite(where); }
 
   void save(CheckpointWriter& w, bool with_replay) const override {
-    w.add("agent", to_bytes([&](std::ostream& o) { agent_.save(o); }));
-    w.section("actor_noise").put(noise_);
-    if (with_replay) w.add("replay", to_bytes([&](std::ostream& o) { replay_.save(o); }));
+    agent_.save(w.section("agent"));
+    w.section("actor_noise").put(act_noise_);
+    if (with_replay) replay_.save(w.section("replay"));
   }
   void load(const CheckpointReader& r, bool with_replay) override {
-    load_stream(r, "agent", [&](std::istream& in) { agent_.load(in); });
-    util::ByteReader n = r.section("actor_noise");
-    noise_ = n.get<util::Rng>();
-    n.expect_done();
-    if (with_replay) load_stream(r, "replay", [&](std::istream& in) { replay_.load(in); });
+    util::ByteReader agent = r.section("agent");
+    agent_.load(agent);
+    agent.expect_done();
+    util::ByteReader noise = r.section("actor_noise");
+    act_noise_ = noise.get<util::Rng>();
+    noise.expect_done();
+    if (with_replay) {
+      util::ByteReader replay = r.section("replay");
+      replay_.load(replay);
+      replay.expect_done();
+    }
   }
   std::vector<uint8_t> state_bytes() const override {
-    auto b = to_bytes([&](std::ostream& o) { agent_.save(o); });
-    const util::Rng& rr = const_cast<sac::Replay&>(replay_).rng();
-    const uint8_t* p = (const uint8_t*)&noise_;
-    b.insert(b.end(), p, p + sizeof noise_);
-    p = (const uint8_t*)&rr;
-    b.insert(b.end(), p, p + sizeof rr);
-    return b;
+    util::ByteWriter b;
+    agent_.save(b);
+    b.put(act_noise_);
+    b.put(replay_.rng());
+    return std::move(b.bytes());
   }
   size_t replay_size() const override { return (size_t)replay_.total_size(); }
-  paco::Agent& agent() { return agent_; }
   const paco::Agent* paco_agent() const override { return &agent_; }
 
  private:
-  template <typename F>
-  static void load_stream(const CheckpointReader& r, const std::string& name, F&& load) {
-    std::string bytes = r.section_bytes(name);
-    std::istringstream in(bytes, std::ios::binary);
-    load(in);
-  }
-  mutable paco::Agent agent_;
+  paco::Agent agent_;
   sac::Replay replay_;
   sac::Batch batch_;
-  util::Rng noise_;
-  int T_;
-  std::vector<int> offset_;  // (T+1) task-group offsets of an act() chunk
+  util::Rng act_noise_;          // the acting policy's noise stream
+  int num_tasks_;
+  std::vector<int> act_offset_;  // (T+1) task-group offsets of an act() chunk
 };
 
 class Mt10Backend : public Backend {

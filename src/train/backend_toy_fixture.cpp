@@ -169,13 +169,12 @@ class ToyLearner : public Learner {
     return true;
   }
 
-  void update(UpdateStats& s) override {
+  const paco::UpdateStats& update() override {
     size_t cap = (size_t)c_.replay_per_task;
-    s.alpha.assign(kTasks, 0);
-    s.task_loss.assign(kTasks, 0);
-    double loss = 0;
+    stats_.task.resize(kTasks);
     for (int t = 0; t < kTasks; ++t) {
       float* w = w_.data() + t * kAct * kObs;
+      float task_loss = 0;
       double rsum = 0;
       for (int b = 0; b < c_.batch_per_task; ++b) {
         size_t slot = t * cap + sample_.below(count_[t]);
@@ -189,17 +188,19 @@ class ToyLearner : public Learner {
           float err = std::atanh(std::max(-0.999f, std::min(0.999f, act_[slot * kAct + a]))) - m;
           for (int k = 0; k < kObs; ++k)
             w[a * kObs + k] += (float)(c_.lr / c_.batch_per_task) * adv * err * o[k];
-          s.task_loss[t] += err * err / c_.batch_per_task;
+          task_loss += err * err / c_.batch_per_task;
         }
       }
       baseline_[t] = 0.9f * baseline_[t] + 0.1f * (float)(rsum / c_.batch_per_task);
-      s.alpha[t] = (float)c_.noise;
-      loss += s.task_loss[t] / kTasks;
+      // the regression loss stands for both losses and J; no entropy, no maskout
+      paco::TaskStats& ts = stats_.task[t];
+      ts = paco::TaskStats{};
+      ts.critic_loss = ts.J = task_loss;
+      ts.actor_loss = -task_loss;
+      ts.alpha = (float)c_.noise;
     }
-    s.critic_loss = loss;
-    s.actor_loss = -loss;
-    s.entropy = 0;
-    ++updates_;
+    stats_.update_index = ++updates_;
+    return stats_;
   }
 
   void save(CheckpointWriter& w, bool with_replay) const override {
@@ -252,6 +253,7 @@ class ToyLearner : public Learner {
   std::vector<float> baseline_;  // (T)
   util::Rng noise_, sample_;
   int64_t updates_ = 0;
+  paco::UpdateStats stats_;             // of the last update
   std::vector<float> obs_, act_, rew_;  // (T, cap, O), (T, cap, A), (T, cap)
   std::vector<int64_t> head_, count_;   // (T)
 };

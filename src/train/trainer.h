@@ -39,17 +39,17 @@ void install_stop_handlers();
 struct TrainerState {
   int64_t env_steps = 0, vec_steps = 0, updates = 0, episodes = 0, evals = 0;
   int64_t next_log = 0, next_eval = 0, next_ckpt = 0;
-  util::Rng rng;                          // trainer's stream (uniform warm-up actions)
-  std::vector<double> ep_return;          // (N) return of each instance's running episode
-  std::vector<uint8_t> ep_success;        // (N) success so far in the running episode
+  util::Rng rng;                         // trainer's stream (uniform warm-up actions)
+  std::vector<double> episode_return;     // (N) return of each instance's running episode
+  std::vector<uint8_t> episode_success;   // (N) success so far in the running episode
   // window since the last train.csv row
-  std::vector<double> win_success, win_return, win_episodes;  // (T)
-  std::vector<double> win_alpha, win_task_loss;               // (T) sums over updates
-  double win_critic = 0, win_actor = 0, win_entropy = 0;
-  int64_t win_updates = 0, win_masked = 0, win_resets = 0;
+  std::vector<double> window_success, window_return, window_episodes;  // (T)
+  std::vector<double> window_alpha, window_task_loss;                  // (T) sums over updates
+  double window_critic = 0, window_actor = 0, window_entropy = 0;
+  int64_t window_updates = 0, window_masked = 0, window_resets = 0;
   int64_t total_masked = 0, total_resets = 0;
   double last_eval_success = -1;
-  int64_t last_eval_step = -1;         // env step of the last evaluation
+  int64_t last_eval_step = -1;  // env step of the last evaluation
   void save(util::ByteWriter& w) const;
   void load(util::ByteReader& r);
 };
@@ -70,27 +70,27 @@ class Trainer {
   void log_row(double env_rate, double upd_rate);
   void run_eval();
   void write_checkpoint();
-  // events.jsonl lines for the last update's tasks above the maskout threshold
-  void log_events();
+  // count an update and add its statistics to the log window
+  void add_to_window(const paco::UpdateStats& update);
+  // events.jsonl lines for the update's tasks above the maskout threshold
+  void log_events(const paco::UpdateStats& update);
   // the summed lines of the events beyond events_per_window in this log window; then a new window
   void close_event_window();
   // fail (one line) if the learner state has a non-finite value; `when` says where it was found
   void require_finite_learner(const char* when) const;
-  void load_checkpoint(const std::string& path);
   void dump_params() const;
   void reset_window();
 
-  Setup& s_;
-  TrainConfig& c_;
+  Setup& setup_;
+  TrainConfig& config_;
   std::string run_dir_, ckpt_dir_;
   std::vector<std::string> task_names_;
   std::unique_ptr<TaskEnvs> envs_;
   std::unique_ptr<Learner> learner_;
   RunLogs logs_;
-  TrainerState st_;
-  std::vector<float> actions_;  // (N, A)
+  TrainerState state_;
+  std::vector<float> actions_;   // (N, A)
   std::vector<float> obs_copy_;  // (N, O) the observations acted on (step() overwrites obs())
-  UpdateStats upd_;
   // events.jsonl in the current log window, per task (T): lines written, and the events past
   // events_per_window (summed into one line at the window's end); checkpointed
   struct EventWindow {
@@ -101,12 +101,14 @@ class Trainer {
       for (auto* v : {&lines, &extra, &extra_masked, &extra_reset}) v->assign(T, 0);
       extra_J_max.assign(T, 0.f);
     }
-  } evw_;
+  } event_window_;
   // an events.jsonl line for task t: env steps, update, task, and the task's w now (fetched
   // into w / K on first use within one update)
   nlohmann::json event_line(size_t t, std::vector<float>& w, int& K) const;
-  // phase timers (seconds, this process only)
-  double t_act_ = 0, t_env_ = 0, t_store_ = 0, t_update_ = 0, t_eval_ = 0, t_ckpt_ = 0;
+  // wall time of each phase (seconds, this process only)
+  struct PhaseSeconds {
+    double act = 0, env = 0, store = 0, update = 0, eval = 0, ckpt = 0;
+  } phase_seconds_;
 };
 
 }  // namespace app
