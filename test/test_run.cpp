@@ -163,7 +163,19 @@ TEST_CASE("checkpoint: corrupted and truncated files are refused with one line n
   }
   e = error_of([&] { app::CheckpointReader r(bad); });
   CHECK(e.find("bad magic") != std::string::npos);
+  // another format version: refused in one line that names the file and both versions
+  {
+    app::CheckpointWriter w;
+    w.header.version = app::kCheckpointVersion - 1;
+    w.section("rng").put<uint64_t>(99);
+    w.write(bad);
+  }
+  CHECK(app::checkpoint_version(bad) == app::kCheckpointVersion - 1);
+  e = error_of([&] { app::CheckpointReader r(bad); });
+  CHECK(e == util::fmt("checkpoint %s was written by format version %u; this build reads %u",
+                       bad.c_str(), app::kCheckpointVersion - 1, app::kCheckpointVersion));
   // the good one is still readable
+  CHECK(app::checkpoint_version(good) == app::kCheckpointVersion);
   app::CheckpointReader ok(good);
   CHECK(ok.header.env_steps == 1500);
 }

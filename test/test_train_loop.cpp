@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstring>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -27,6 +28,7 @@
 #include "scratch.h"
 #include "run/logger.h"
 #include "run/tensorboard.h"
+#include "util/crc32c.h"
 #include "util/fs.h"
 
 namespace {
@@ -87,6 +89,15 @@ std::vector<std::string> learning_rows(const std::string& csv) {
 }
 
 const std::vector<std::string> kToy = {"train", "--backend", "toy", "--profile", "tiny"};
+
+// a checkpoint file's bytes with another format version in its header (and the CRC to match)
+std::string with_format_version(std::string bytes, uint32_t version) {
+  std::memcpy(&bytes[8], &version, 4);
+  const size_t total = bytes.size() - 16;  // the trailer: u64 length, u32 CRC-32C, "END!"
+  const uint32_t crc = util::crc32c(bytes.data(), total);
+  std::memcpy(&bytes[total + 8], &crc, 4);
+  return bytes;
+}
 
 std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& more) {
   a.insert(a.end(), more.begin(), more.end());
@@ -235,7 +246,19 @@ TEST_CASE("--stop-after then --resume equals one run; corrupted/truncated checkp
   CHECK(t.code == 2);
   CHECK(t.err.find("truncated") != std::string::npos);
   CHECK(std::count(t.err.begin(), t.err.end(), '\n') == 1);
-  // restore it: resuming gives the uninterrupted result
+  // every checkpoint of an older format: refused in one line, no fallback named
+  const std::string older = d + "/b/ckpt/" + app::checkpoint_name(1000);
+  const std::string older_good = slurp(older);
+  std::ofstream(latest, std::ios::binary) << with_format_version(good, 1);
+  std::ofstream(older, std::ios::binary) << with_format_version(older_good, 1);
+  Result v = run({"train", "--resume", d + "/b"}, d);
+  CHECK(v.code == 2);
+  CHECK(v.err.find("checkpoint " + latest + " was written by format version 1; this build reads " +
+                   std::to_string(app::kCheckpointVersion)) != std::string::npos);
+  CHECK(v.err.find("--from-ckpt") == std::string::npos);
+  CHECK(std::count(v.err.begin(), v.err.end(), '\n') == 1);
+  // restore them: resuming gives the uninterrupted result
+  std::ofstream(older, std::ios::binary) << older_good;
   std::ofstream(latest, std::ios::binary) << good;
   Result b2 = run({"train", "--resume", d + "/b", "--dump-params", d + "/b.bin"}, d);
   REQUIRE_MESSAGE(b2.code == 0, b2.err);
