@@ -85,8 +85,6 @@ bool Mlp::uses_w() const {
   return false;
 }
 
-void Mlp::zero_grads() { std::fill(grads_.begin(), grads_.end(), 0.f); }
-
 void Mlp::init(util::Rng& rng, const std::vector<InitSpec>& wspec,
                const std::vector<InitSpec>& bspec, bool identical) {
   const int L = num_layers();

@@ -63,7 +63,6 @@ class Mlp {
   float* layer_phib(int l) { return layer_phi(l) + layers_[l].shape().weight_size(); }  // (K, out)
   const float* layer_phi(int l) const { return params_.data() + off_[l]; }
   const float* layer_phib(int l) const { return layer_phi(l) + layers_[l].shape().weight_size(); }
-  void zero_grads();
 
   // initialise layer l's weights with wspec and its bias with bspec; identical copies set 0 to all
   // sets of compositional layers (the paper's identical init)

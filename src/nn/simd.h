@@ -27,7 +27,6 @@ inline void store(float* p, V a) { _mm512_storeu_ps(p, a.v); }
 inline void store_n(float* p, V a, int n) { _mm512_mask_storeu_ps(p, lane_mask(n), a.v); }
 inline V fmadd(V a, V b, V c) { return {_mm512_fmadd_ps(a.v, b.v, c.v)}; }
 inline V add(V a, V b) { return {_mm512_add_ps(a.v, b.v)}; }
-inline V mul(V a, V b) { return {_mm512_mul_ps(a.v, b.v)}; }
 // max(0, a) in this operand order keeps a NaN (max_ps returns its second operand then)
 inline V relu(V a) { return {_mm512_max_ps(_mm512_setzero_ps(), a.v)}; }
 // a where m > 0, else 0 (the ReLU mask of a backward: m is the layer's post-ReLU output)
@@ -62,7 +61,6 @@ inline void store(float* p, V a) { _mm256_storeu_ps(p, a.v); }
 inline void store_n(float* p, V a, int n) { _mm256_maskstore_ps(p, lane_mask(n), a.v); }
 inline V fmadd(V a, V b, V c) { return {_mm256_fmadd_ps(a.v, b.v, c.v)}; }
 inline V add(V a, V b) { return {_mm256_add_ps(a.v, b.v)}; }
-inline V mul(V a, V b) { return {_mm256_mul_ps(a.v, b.v)}; }
 inline V relu(V a) { return {_mm256_max_ps(_mm256_setzero_ps(), a.v)}; }
 inline V keep_where_positive(V a, V m) {
   return {_mm256_and_ps(a.v, _mm256_cmp_ps(m.v, _mm256_setzero_ps(), _CMP_GT_OQ))};
@@ -101,11 +99,6 @@ inline V fmadd(V a, V b, V c) {
 inline V add(V a, V b) {
   V r;
   for (int i = 0; i < 4; ++i) r.v[i] = a.v[i] + b.v[i];
-  return r;
-}
-inline V mul(V a, V b) {
-  V r;
-  for (int i = 0; i < 4; ++i) r.v[i] = a.v[i] * b.v[i];
   return r;
 }
 inline V relu(V a) {

@@ -19,7 +19,7 @@ class Agent;
 
 namespace app {
 
-// N instances, grouped by task (instance i runs task task_of(i), non-decreasing in i)
+// N instances, grouped by task (instance i runs task task()[i], non-decreasing in i)
 class TaskEnvs {
  public:
   virtual ~TaskEnvs() = default;
