@@ -1005,7 +1005,7 @@ TEST_CASE("agent planned_bytes: what every layout allocates; a learner over the 
 namespace {
 // FNV-1a of every parameter, target, w, log alpha and the statistics of each of 3 updates of a
 // small agent (update 2 on a batch with an exploding task: the maskout and w-reset path)
-uint64_t update_hash(const paco::Config& c, int threads) {
+uint64_t update_hash(const paco::Config& c, int threads, int* num_reset = nullptr) {
   const int saved = omp_get_max_threads();
   omp_set_num_threads(threads);
   paco::Agent ag(c);
@@ -1024,6 +1024,7 @@ uint64_t update_hash(const paco::Config& c, int threads) {
     }
     const int counts[3] = {s.num_extreme, s.num_masked, s.num_reset};
     mix(counts, sizeof counts);
+    if (num_reset) *num_reset += s.num_reset;
   }
   const Snapshot sn = snap(ag);
   for (const std::vector<float>* v :
@@ -1072,15 +1073,18 @@ TEST_CASE("update: parameters after 3 updates are bit-identical to the recorded 
         0x540f4ef037a96b2dull, 0xf9f445fa09fdc00cull, 0xa9d3c662429a0d07ull, 0xe896d8ff708ce4fbull}},
   };
   auto it = recorded.find(isa);
+  const bool have = it != recorded.end() && it->second.size() == cases.size();
   for (size_t i = 0; i < cases.size(); ++i) {
     INFO(cases[i].name);
-    const uint64_t h1 = update_hash(cases[i].config, 1);
+    int num_reset = 0;
+    const uint64_t h1 = update_hash(cases[i].config, 1, &num_reset);
+    if (i < 3) CHECK(num_reset > 0);  // PaCo's hashes cover the maskout and w-reset path
     CHECK(update_hash(cases[i].config, 2) == h1);
     CHECK(update_hash(cases[i].config, 3) == h1);
-    std::printf("update hash %-34s 0x%016llxull\n", cases[i].name, (unsigned long long)h1);
-    if (it == recorded.end() || it->second.size() != cases.size()) continue;
-    CHECK(h1 == it->second[i]);
+    const std::string got = util::fmt("0x%016llxull", (unsigned long long)h1);
+    if (have) CHECK_MESSAGE(h1 == it->second[i], "hash now " << got);
+    if (!have) MESSAGE(cases[i].name << ": " << got);
   }
-  if (it == recorded.end() || it->second.size() != cases.size())
+  if (!have)
     MESSAGE("no recorded update hashes for the " << isa << " kernels: only thread-count checks");
 }

@@ -113,6 +113,7 @@ void LogPositions::save(util::ByteWriter& w) const {
   w.put(train_csv);
   w.put(eval_csv);
   w.put(eval_jsonl);
+  w.put(events_jsonl);
   w.put(tb);
   w.put_string(tb_name);
 }
@@ -121,6 +122,7 @@ void LogPositions::load(util::ByteReader& r) {
   train_csv = r.get<uint64_t>();
   eval_csv = r.get<uint64_t>();
   eval_jsonl = r.get<uint64_t>();
+  events_jsonl = r.get<uint64_t>();
   tb = r.get<uint64_t>();
   tb_name = r.get_string();
 }

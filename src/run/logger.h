@@ -35,11 +35,8 @@ class CsvFile {
 
 // byte lengths of the log files at a checkpoint
 struct LogPositions {
-  uint64_t train_csv = 0, eval_csv = 0, eval_jsonl = 0, tb = 0;
+  uint64_t train_csv = 0, eval_csv = 0, eval_jsonl = 0, events_jsonl = 0, tb = 0;
   std::string tb_name;  // the event file's name inside RUN/tb ("" if none)
-  // events.jsonl: not in save/load (checkpoints before it existed lack it), but in the
-  // checkpoint's own "events" section
-  uint64_t events_jsonl = 0;
   void save(util::ByteWriter& w) const;
   void load(util::ByteReader& r);
 };

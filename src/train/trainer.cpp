@@ -143,10 +143,7 @@ Trainer::Trainer(Setup& s, bool resume, const std::string& from_ckpt)
       state_.load(tr);
       at.load(tr);
       tr.expect_done();
-      // events.jsonl's length, the event window's counters, the scenes it was written on
-      util::ByteReader ev = r.section("events");
-      at.events_jsonl = ev.get<uint64_t>();
-      ev.expect_done();
+      // the event window's counters, the scenes it was written on
       util::ByteReader ew = r.section("event_window");
       for (auto* v : {&event_window_.lines, &event_window_.extra, &event_window_.extra_masked,
                       &event_window_.extra_reset})
@@ -432,7 +429,6 @@ void Trainer::write_checkpoint() {
   util::ByteWriter& tr = w.section("trainer");
   state_.save(tr);
   at.save(tr);
-  w.section("events").put(at.events_jsonl);
   util::ByteWriter& ew = w.section("event_window");
   for (auto* v : {&event_window_.lines, &event_window_.extra, &event_window_.extra_masked,
                   &event_window_.extra_reset})
