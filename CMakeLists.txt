@@ -31,6 +31,36 @@ find_library(OPENBLAS_LIBRARY openblas REQUIRED)
 find_path(CXXOPTS_INCLUDE_DIR cxxopts.hpp REQUIRED)
 find_path(DOCTEST_INCLUDE_DIR doctest/doctest.h REQUIRED)
 
+#---- optional: headless rendering for `render` and train's video_every ----
+# MuJoCo 2.2 loads its GL functions through whichever of eglGetProcAddress / OSMesaGetProcAddress
+# the process has (EGL first), so exactly one of the two is linked: EGL (libegl-dev +
+# libgl1-mesa-dri: Mesa's surfaceless platform, llvmpipe without a GPU) unless it is missing or
+# PACO_RENDER_GL=osmesa (libosmesa6-dev). Without either the build works and `render` says what
+# to install. zlib (zlib1g-dev), where found, compresses the PNG frames.
+set(PACO_RENDER_GL "auto" CACHE STRING "headless GL for rendering: auto | egl | osmesa | off")
+set(PACO_RENDER_DEFS "")
+set(PACO_RENDER_LIBS "")
+find_path(EGL_INCLUDE_DIR EGL/egl.h)
+find_library(EGL_LIBRARY EGL)
+find_path(OSMESA_INCLUDE_DIR GL/osmesa.h)
+find_library(OSMESA_LIBRARY OSMesa)
+if(PACO_RENDER_GL MATCHES "^(auto|egl)$" AND EGL_INCLUDE_DIR AND EGL_LIBRARY)
+  set(PACO_RENDER_DEFS PACO_HAVE_RENDER PACO_RENDER_EGL)
+  set(PACO_RENDER_LIBS ${EGL_LIBRARY})
+  message(STATUS "render: EGL (${EGL_LIBRARY})")
+elseif(PACO_RENDER_GL MATCHES "^(auto|osmesa)$" AND OSMESA_INCLUDE_DIR AND OSMESA_LIBRARY)
+  set(PACO_RENDER_DEFS PACO_HAVE_RENDER PACO_RENDER_OSMESA)
+  set(PACO_RENDER_LIBS ${OSMESA_LIBRARY})
+  message(STATUS "render: OSMesa (${OSMESA_LIBRARY})")
+else()
+  message(STATUS "render: no headless GL (libegl-dev or libosmesa6-dev): `render` will say so")
+endif()
+find_package(ZLIB QUIET)
+if(ZLIB_FOUND)
+  list(APPEND PACO_RENDER_DEFS PACO_HAVE_ZLIB)
+  list(APPEND PACO_RENDER_LIBS ZLIB::ZLIB)
+endif()
+
 # the commit goes into a generated header on every build (not at configure time only)
 set(PACO_GIT_HEADER ${CMAKE_BINARY_DIR}/generated/paco_git_commit.h)
 add_custom_target(paco_git_commit
@@ -50,10 +80,10 @@ function(paco_module name)
   target_include_directories(paco_${name} PUBLIC ${CMAKE_SOURCE_DIR}/src)
 endfunction()
 
-# the folders, lowest layer first: util <- env, nn, run; nn <- sac <- paco <- config (the trainer's
+# the folders, lowest layer first: util <- env <- render; util <- nn, run; nn <- sac <- paco <- config (the trainer's
 # keys, whose preset key lists the learner's presets) <- train <- bench, analyse <- cli. The one
 # key table is in util, so the learner (paco) registers its keys without depending on config.
-foreach(m util env nn sac paco config run train bench analyse cli)
+foreach(m util env render nn sac paco config run train bench analyse cli)
   paco_module(${m})
 endforeach()
 
@@ -70,8 +100,10 @@ target_link_libraries(paco_nn PUBLIC paco_util)
 target_link_libraries(paco_config PUBLIC paco_util PRIVATE paco_nn paco_paco)
 target_link_libraries(paco_sac PUBLIC paco_nn)
 target_link_libraries(paco_paco PUBLIC paco_sac)
+target_link_libraries(paco_render PUBLIC paco_env ${PACO_RENDER_LIBS})
+target_compile_definitions(paco_render PUBLIC ${PACO_RENDER_DEFS})
 target_link_libraries(paco_run PUBLIC paco_util)
-target_link_libraries(paco_train PUBLIC paco_config paco_run paco_env paco_paco)
+target_link_libraries(paco_train PUBLIC paco_config paco_run paco_env paco_paco paco_render)
 target_link_libraries(paco_bench PUBLIC paco_train)
 target_link_libraries(paco_analyse PUBLIC paco_util)
 target_link_libraries(paco_cli PUBLIC paco_bench paco_train paco_analyse)

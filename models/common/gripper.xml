@@ -2,6 +2,14 @@
      pads and fingertip sites. Frames: the hand is rotated +90 deg about world y, so hand-local +x
      points down (world -z), local y is world y and local z is world x. Included in <worldbody>. -->
 <mujoco>
+  <!-- the named views of `render` (no effect on the physics), under the names Meta-World users
+       know: "corner", the workspace seen from the robot's left rear corner, and "topview",
+       straight down on the table (image top = far edge); "behindGripper" rides with the hand.
+       They live here, with the gripper, so that a scene whose gripper is swapped for the
+       genuine arm (test_env_hybrid_arm) gets the genuine file's cameras of the same names. -->
+  <camera name="corner" mode="fixed" pos="-0.8 0.05 0.6" xyaxes="0.642 -0.767 0 0.342 0.286 0.895"/>
+  <camera name="topview" mode="fixed" pos="0 0.6 1.6" xyaxes="1 0 0 0 1 0"/>
+
   <body name="mocap" mocap="true" pos="0 0 0">
     <geom name="mocap_marker" type="box" size="0.005 0.005 0.005" group="2" contype="0"
           conaffinity="0" rgba="0 0.5 1 0.3"/>
@@ -23,6 +31,10 @@
          - rotational inertia 0.005: the arm keeps the hand upright against the sideways
            pushes of drawers and doors (0.00025 let a pushed drawer tilt it 5 cm off course) -->
     <joint name="hand_free" type="free" damping="40"/>
+    <!-- behind and above the hand looking 45 deg down past the fingers (hand frame: x down,
+         z = world x); "track": follows the hand's position, keeps its world orientation -->
+    <camera name="behindGripper" mode="track" pos="-0.25 -0.25 0" xyaxes="0 0 1 -0.707 0.707 0"
+            fovy="60"/>
     <inertial pos="-0.03 0 0" mass="0.132" diaginertia="0.005 0.005 0.005"/>
     <!-- gripper base: a block of the genuine gripper base's extents relative to the hand
          (measured on its collision hull, 2026-12-16): world x -0.038..0.024, y +-0.053,

@@ -27,6 +27,7 @@ static const std::vector<std::pair<const char*, const char*>> kKeyFlags = {
     {"warmup-policy", "warmup_policy"},
     {"eval-every", "eval_every"},
     {"eval-episodes", "eval_episodes"},
+    {"video-every", "video_every"},
     {"ckpt-every", "ckpt_every"},
     {"keep-checkpoints", "keep_checkpoints"},
     {"variation", "variation"},

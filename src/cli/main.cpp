@@ -17,6 +17,7 @@ static void usage() {
       "       paco_mt10 eval --run DIR       evaluate a run's latest checkpoint\n"
       "       paco_mt10 scripted [flags]     scripted experts (--benchmark B, default mt10)\n"
       "       paco_mt10 tasks [flags]        a benchmark's tasks; --vectors F.csv its goals\n"
+      "       paco_mt10 render [flags]       render episodes to MP4 / GIF / PNG (headless)\n"
       "       paco_mt10 bench env|update|train [flags]\n"
       "       paco_mt10 analyse --run DIR    the w-space figures of a PaCo run\n"
       "       paco_mt10 export --ckpt FILE --out F.safetensors   the actor for other programs\n"
@@ -64,6 +65,7 @@ int main(int argc, char** argv) {
     // internal: a checkpoint's actor over stdin/stdout (run/peers/interop_metaworld.py)
     if (cmd == "act-server") return app::cmd_act_server(argc - 1, argv + 1);
     if (cmd == "config") return app::cmd_config(argc - 1, argv + 1);
+    if (cmd == "render") return app::cmd_render(argc - 1, argv + 1);
     if (cmd == "help") {
       usage();
       return 0;

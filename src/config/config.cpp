@@ -91,6 +91,8 @@ void add_train_fields(ConfigTable& t, TrainConfig& c) {
   t.add_int("eval_every", &c.eval_every, 0, 1e12,
             "env steps between evaluations (0: only the final one)");
   t.add_int("eval_episodes", &c.eval_episodes, 1, 1e6, "evaluation episodes per task");
+  t.add_int("video_every", &c.video_every, 0, 1e12,
+            "env steps between rendered clips per task in RUN/videos (at evaluations; 0: none)");
   t.add_int("ckpt_every", &c.ckpt_every, 0, 1e12,
             "env steps between checkpoints (0: only the final one and on a signal)");
   t.add_int("keep_checkpoints", &c.keep_checkpoints, 1, 1e6,
@@ -113,8 +115,8 @@ void add_train_fields(ConfigTable& t, TrainConfig& c) {
                "write the learner parameters to this file at exit (tests)");
   t.add_string("note", &c.note, "free text, kept in config.json");
   for (const char* k : {"env_steps", "eval_every", "eval_episodes", "ckpt_every",
-                        "keep_checkpoints", "run_dir", "log_every", "tensorboard", "stop_after",
-                        "dump_params", "note", "threads", "events_per_window"})
+                        "keep_checkpoints", "run_dir", "log_every", "video_every", "tensorboard",
+                        "stop_after", "dump_params", "note", "threads", "events_per_window"})
     t.mark_run_control(k);
   // the toy backend is a test fixture: the key works, --help and the docs leave it out
   t.mark_hidden("backend");

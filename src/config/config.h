@@ -27,6 +27,8 @@ struct TrainConfig {
   int64_t warmup_vec_steps = 1500;         // vector steps collected before the first update
   std::string warmup_policy = "initial";   // initial (the untrained stochastic actor) | uniform
   int64_t eval_every = 200000;             // env steps between evaluations (0: only at the end)
+  int64_t video_every = 0;                 // env steps between clips per task (RUN/videos/), at
+                                           // the evaluation points; 0: none
   int32_t eval_episodes = 10;              // evaluation episodes per task
   int64_t ckpt_every = 1000000;            // env steps between checkpoints (0: only at the end)
   int32_t keep_checkpoints = 2;            // checkpoints kept in RUN/ckpt (older are deleted)

@@ -91,6 +91,9 @@ class Learner {
     *K = 0;
     return {};
   }
+  // replace task t's w by w (K values), e.g. to act with a sampled policy; false (nothing
+  // changed) for methods without a w or a K other than theirs
+  virtual bool set_task_vector(int task, const float* w, int K) { return false; }
 };
 
 class Backend {

@@ -106,6 +106,13 @@ class Mt10Learner : public Learner {
     return std::vector<float>(agent_.w_actor(), agent_.w_actor() + (size_t)T_ * *K);
   }
 
+  bool set_task_vector(int task, const float* w, int K) override {
+    if (K <= 0 || K != agent_.w_cols() || task < 0 || task >= T_) return false;
+    std::copy(w, w + K, agent_.w_actor() + (size_t)task * K);
+    agent_.invalidate();
+    return true;
+  }
+
   void act(const float* obs, const int32_t* task, int n, bool deterministic,
            float* actions) override {
     const int O = agent_.config().obs_dim, A = agent_.config().act_dim;

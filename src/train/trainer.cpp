@@ -10,6 +10,7 @@
 
 #include "train/eval.h"
 #include "run/progress.h"
+#include "train/render_clips.h"
 #include "util/error.h"
 #include "util/bytes.h"
 #include "util/fs.h"
@@ -116,6 +117,8 @@ void TrainerState::load(util::ByteReader& r) {
 Trainer::Trainer(Setup& s, bool resume, const std::string& from_ckpt)
     : s_(s), c_(s.train), run_dir_(s.train.run_dir), ckpt_dir_(s.train.run_dir + "/ckpt") {
   omp_set_num_threads(c_.threads);
+  // rendered clips need GL, ffmpeg and scenes: known now, not at the first clip
+  check_video_ready(c_);
   task_names_ = s_.backend->task_names();
   envs_ = s_.backend->make_envs(c_, "train", 0, Backend::Copies{});
   learner_ = s_.backend->make_learner(c_);
@@ -350,6 +353,11 @@ void Trainer::run_eval() {
   for (size_t t = 0; t < task_names_.size(); ++t)
     logs_.scalar("eval/success/" + task_names_[t], st_.env_steps, (float)r.success[t]);
   logs_.flush();
+  // a clip per task at the evaluations that passed a multiple of video_every (st_.last_eval_step
+  // is the previous evaluation's step here; -1 before the first)
+  if (c_.video_every > 0 &&
+      st_.env_steps / c_.video_every > std::max<int64_t>(st_.last_eval_step, 0) / c_.video_every)
+    render_training_clips(*learner_, c_, task_names_, st_.env_steps);
   t_eval_ += util::now_seconds() - t0;
 }
 
