@@ -2,7 +2,10 @@
 # Installs every Debian package that the build, the tests and the benchmarks use (Debian 12).
 set -euo pipefail
 pkgs=(build-essential cmake git libmujoco-dev libeigen3-dev libopenblas-dev libcxxopts-dev
-      doctest-dev nlohmann-json3-dev python3 python3-numpy)
+      doctest-dev nlohmann-json3-dev python3 python3-numpy
+      # rendering (optional for the build): headless EGL with Mesa's software renderer,
+      # zlib for PNG frames, ffmpeg for MP4 / GIF
+      libegl-dev libegl-mesa0 libgl1-mesa-dri zlib1g-dev ffmpeg)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -77,19 +77,21 @@ int cmd_render(int argc, char** argv) {
   cxxopts::Options opts("paco_mt10 render",
                         "Render deterministic episodes (headless) to an MP4, a GIF or PNG frames.");
   opts.add_options()
-      ("ckpt", "checkpoint whose policy acts (deterministic actions)", cxxopts::value<std::string>())
+      ("ckpt", "checkpoint whose policy acts (deterministic actions)",
+       cxxopts::value<std::string>())
       ("run", "run folder: its latest checkpoint", cxxopts::value<std::string>())
       ("scripted", "the scripted experts act instead of a policy")
       ("task", "a task name, or all (tiled into a grid)",
        cxxopts::value<std::string>()->default_value("all"))
       ("episodes", "episodes per task, one after another",
        cxxopts::value<int>()->default_value("1"))
-      ("w", "a task vector w for the policy (comma-separated, K values; every rendered task "
-            "acts with it)", cxxopts::value<std::string>())
+      ("task-vector", "--w a,b,...: a task vector w for the policy (comma-separated, K values; "
+                      "every rendered task acts with it)", cxxopts::value<std::string>())
       ("out", "output: F.mp4 (H.264), F.gif, or DIR/ (PNG frames)", cxxopts::value<std::string>())
       ("size", "one task's frame, WxH", cxxopts::value<std::string>()->default_value("480x480"))
       ("camera", "camera name: corner, topview, behindGripper (our scenes), free; with --assets "
-                 "the genuine scenes' cameras", cxxopts::value<std::string>()->default_value("corner"))
+                 "the genuine scenes' cameras",
+       cxxopts::value<std::string>()->default_value("corner"))
       ("assets", "a Meta-World V2 assets folder: render on the genuine scenes ('ours': our "
                  "scenes; default: the scenes the checkpoint was trained on)",
        cxxopts::value<std::string>())
@@ -104,6 +106,14 @@ int cmd_render(int argc, char** argv) {
       ("threads", "OpenMP threads (simulation and policy)",
        cxxopts::value<int>()->default_value("1"))
       ("h,help", "show the flags");
+  // cxxopts takes no one-letter long flags: --w is --task-vector
+  std::vector<std::string> spelled(argv, argv + argc);
+  std::vector<char*> args;
+  for (auto& p : spelled) {
+    if (p == "--w" || p.rfind("--w=", 0) == 0) p = "--task-vector" + p.substr(3);
+    args.push_back(&p[0]);
+  }
+  argv = args.data();
   cxxopts::ParseResult a;
   try {
     a = opts.parse(argc, argv);
@@ -137,7 +147,7 @@ int cmd_render(int argc, char** argv) {
     const int m = a["max-steps"].as<int>();
     if (m < 1 || m > 500) util::fail("render: --max-steps must be in 1..500 (got %d)", m);
   }
-  if (a.count("w") && a.count("scripted"))
+  if (a.count("task-vector") && a.count("scripted"))
     util::fail("render: --w sets a policy's task vector; it needs --ckpt or --run");
   // what cannot work is said before anything is loaded
   if (!render::available()) util::fail("render: %s", render::missing_reason().c_str());
@@ -198,10 +208,10 @@ int cmd_render(int argc, char** argv) {
     const std::vector<std::string> names = policy.setup->backend->task_names();
     const std::vector<int> picked = pick_tasks(a["task"].as<std::string>(), names);
     // a given w replaces the rendered tasks' own
-    if (a.count("w")) {
+    if (a.count("task-vector")) {
       int K = 0;
       policy.learner->task_vectors(&K);
-      const std::vector<float> w = parse_floats(a["w"].as<std::string>(), "--w");
+      const std::vector<float> w = parse_floats(a["task-vector"].as<std::string>(), "--w");
       if (K == 0) util::fail("render: --w: the checkpoint's method (%s) has no task vector w",
                              c.preset.c_str());
       if ((int)w.size() != K)
@@ -210,7 +220,7 @@ int cmd_render(int argc, char** argv) {
     }
     for (int t : picked) {
       task_ids.push_back((int32_t)t);
-      labels.push_back(names[t] + (a.count("w") ? " (given w)" : ""));
+      labels.push_back(names[t] + (a.count("task-vector") ? " (given w)" : ""));
     }
     const uint64_t seed = a.count("seed") ? a["seed"].as<uint64_t>() : (uint64_t)c.seed;
     const int max_steps = a.count("max-steps") ? a["max-steps"].as<int>()

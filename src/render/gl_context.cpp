@@ -68,12 +68,15 @@ std::unique_ptr<GlContext> GlContext::create() {
   Impl& c = *g->impl_;
   std::string why;
   c.display = open_display(&why);
-  if (c.display == EGL_NO_DISPLAY) util::fail("render: cannot open a headless GL display: %s", why.c_str());
+  if (c.display == EGL_NO_DISPLAY)
+    util::fail("render: cannot open a headless GL display: %s", why.c_str());
   // RGBA8 + depth 24 + stencil 8; MuJoCo renders into its own framebuffer object
-  const EGLint attribs[] = {EGL_RED_SIZE,     8, EGL_GREEN_SIZE,   8, EGL_BLUE_SIZE,
-                            8,                EGL_ALPHA_SIZE,  8, EGL_DEPTH_SIZE,
-                            24,               EGL_STENCIL_SIZE, 8, EGL_SURFACE_TYPE,
-                            EGL_PBUFFER_BIT,  EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+  // clang-format off
+  const EGLint attribs[] = {EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8,
+                            EGL_ALPHA_SIZE, 8, EGL_DEPTH_SIZE, 24, EGL_STENCIL_SIZE, 8,
+                            EGL_SURFACE_TYPE, EGL_PBUFFER_BIT,
+                            EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+  // clang-format on
   EGLConfig config;
   EGLint count = 0;
   if (!eglChooseConfig(c.display, attribs, &config, 1, &count) || count < 1)
@@ -152,7 +155,9 @@ std::string missing_reason() {
 
 struct GlContext::Impl {};
 
-std::unique_ptr<GlContext> GlContext::create() { util::fail("render: %s", missing_reason().c_str()); }
+std::unique_ptr<GlContext> GlContext::create() {
+  util::fail("render: %s", missing_reason().c_str());
+}
 GlContext::~GlContext() = default;
 std::string GlContext::renderer() const { return "none"; }
 

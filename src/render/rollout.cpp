@@ -81,8 +81,8 @@ RolloutResult render_rollouts(env::VecEnv& venv, const std::vector<std::string>&
   res.frame_width = cols * o.width;
   res.frame_height = rows * o.height;
   std::vector<uint8_t> frame((size_t)res.frame_width * res.frame_height * 3, 0);  // (H, W, 3)
-  std::vector<uint8_t> tile((size_t)o.width * o.height * 3);                       // (h, w, 3)
-  std::vector<float> actions((size_t)n * env::VecEnv::kActDim);                    // (N, 4)
+  std::vector<uint8_t> tile((size_t)o.width * o.height * 3);                      // (h, w, 3)
+  std::vector<float> actions((size_t)n * env::VecEnv::kActDim);                   // (N, 4)
   // per instance: the running episode's step, last reward, return and first success step
   std::vector<int> step(n, 0), first_success(n, -1), episode(n, 0);
   std::vector<double> last_reward(n, 0.0), ret(n, 0.0);

@@ -18,7 +18,7 @@ struct RolloutOptions {
   int episodes = 1;               // episodes per instance (each max_steps steps)
   int stride = 1;                 // a frame every stride steps
   bool caption = true;
-  bool genuine_scenes = false;    // draw MuJoCo's default geom groups (the genuine scenes)
+  bool genuine_scenes = false;  // draw MuJoCo's default geom groups (the genuine scenes)
 };
 
 // actions (N, 4) in [-1, 1] for venv's current observations
@@ -29,12 +29,12 @@ using FrameFn = std::function<void(const uint8_t* rgb, int width, int height)>;
 struct RolloutResult {
   int frames = 0;
   int frame_width = 0, frame_height = 0;
-  std::vector<int> successes;    // (N) episodes with a success at any step
-  std::vector<double> returns;   // (N) mean episode return
-  double render_seconds = 0;     // drawing and reading back the tiles (wall clock)
-  double render_cpu_seconds = 0; // the same in CPU time of all the process's threads
-  double total_seconds = 0;      // everything (simulation and actions included)
-  std::string gl_renderer;       // the GL renderer string (e.g. llvmpipe)
+  std::vector<int> successes;     // (N) episodes with a success at any step
+  std::vector<double> returns;    // (N) mean episode return
+  double render_seconds = 0;      // drawing and reading back the tiles (wall clock)
+  double render_cpu_seconds = 0;  // the same in CPU time of all the process's threads
+  double total_seconds = 0;       // everything (simulation and actions included)
+  std::string gl_renderer;        // the GL renderer string (e.g. llvmpipe)
 };
 
 // the grid for n tiles: few blank tiles and a landscape frame (10 -> 5 x 2, 4 -> 2 x 2)

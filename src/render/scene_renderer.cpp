@@ -44,8 +44,8 @@ SceneRenderer::SceneRenderer(const mjModel* m, int width, int height, const std:
     if (id < 0) {
       std::string list;
       for (const auto& n : camera_names(m)) list += (list.empty() ? "" : ", ") + n;
-      util::fail("render: no camera '%s' in %s (cameras: %s)", camera.c_str(),
-                 scene_label.c_str(), list.c_str());
+      util::fail("render: no camera '%s' in %s (cameras: %s)", camera.c_str(), scene_label.c_str(),
+                 list.c_str());
     }
     camera_.type = mjCAMERA_FIXED;
     camera_.fixedcamid = id;
@@ -74,8 +74,8 @@ SceneRenderer::SceneRenderer(const mjModel* m, int width, int height, const std:
   mjr_makeContext(sized, &context_, font);
   mj_deleteModel(sized);
   if (context_.offWidth < width || context_.offHeight < height)
-    util::fail("render: offscreen buffer %dx%d is smaller than the frame %dx%d",
-               context_.offWidth, context_.offHeight, width, height);
+    util::fail("render: offscreen buffer %dx%d is smaller than the frame %dx%d", context_.offWidth,
+               context_.offHeight, width, height);
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
   flipped_.resize((size_t)width * height * 3);
 }

@@ -28,7 +28,8 @@ namespace render {
 namespace {
 
 bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 bool is_dir(const std::string& p) {
@@ -124,7 +125,8 @@ VideoFormat video_format(const std::string& out) {
   if (ends_with(out, ".mp4")) return VideoFormat::mp4;
   if (ends_with(out, ".gif")) return VideoFormat::gif;
   if (ends_with(out, "/") || is_dir(out)) return VideoFormat::png_dir;
-  util::fail("render: --out '%s' must end in .mp4, .gif or / (a folder of PNG frames)", out.c_str());
+  util::fail("render: --out '%s' must end in .mp4, .gif or / (a folder of PNG frames)",
+             out.c_str());
 }
 
 std::string find_ffmpeg() {
@@ -189,22 +191,24 @@ VideoWriter::VideoWriter(const std::string& out, int width, int height, int fps)
   if (!is_dir(dir)) util::fail("render: cannot write %s: no folder %s", out.c_str(), dir.c_str());
   const std::string ffmpeg = find_ffmpeg();
   if (ffmpeg.empty())
-    util::fail("render: %s output needs the ffmpeg program (Debian package ffmpeg)%s; or write "
-               "PNG frames with --out DIR/",
-               format_ == VideoFormat::mp4 ? "MP4" : "GIF",
-               std::getenv("PACO_FFMPEG") ? " ($PACO_FFMPEG is not an executable)" : "");
+    util::fail(
+        "render: %s output needs the ffmpeg program (Debian package ffmpeg)%s; or write "
+        "PNG frames with --out DIR/",
+        format_ == VideoFormat::mp4 ? "MP4" : "GIF",
+        std::getenv("PACO_FFMPEG") ? " ($PACO_FFMPEG is not an executable)" : "");
   // ffmpeg's arguments: raw RGB frames in, H.264 (even sizes, yuv420p) or a palette GIF out
   const std::string size = std::to_string(width) + "x" + std::to_string(height);
-  std::vector<std::string> args = {ffmpeg, "-hide_banner", "-loglevel", "error", "-nostdin", "-y",
-                                   "-f", "rawvideo", "-pix_fmt", "rgb24", "-video_size", size,
-                                   "-framerate", std::to_string(fps), "-i", "pipe:0"};
+  std::vector<std::string> args = {
+      ffmpeg,       "-hide_banner",      "-loglevel", "error", "-nostdin",    "-y",
+      "-f",         "rawvideo",          "-pix_fmt",  "rgb24", "-video_size", size,
+      "-framerate", std::to_string(fps), "-i",        "pipe:0"};
   if (format_ == VideoFormat::mp4) {
     for (const char* a : {"-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264", "-preset",
                           "medium", "-crf", "23", "-pix_fmt", "yuv420p", "-movflags", "+faststart"})
       args.push_back(a);
   } else {
-    for (const char* a : {"-vf", "split[a][b];[a]palettegen=stats_mode=diff[p];[b][p]paletteuse",
-                          "-loop", "0"})
+    for (const char* a :
+         {"-vf", "split[a][b];[a]palettegen=stats_mode=diff[p];[b][p]paletteuse", "-loop", "0"})
       args.push_back(a);
   }
   args.push_back(out);

@@ -44,9 +44,9 @@ class VideoWriter {
   std::string out_;
   VideoFormat format_;
   int width_, height_, frames_ = 0;
-  int pipe_fd_ = -1;        // ffmpeg's stdin
-  pid_t pid_ = -1;          // ffmpeg
-  std::string log_path_;    // ffmpeg's stderr
+  int pipe_fd_ = -1;      // ffmpeg's stdin
+  pid_t pid_ = -1;        // ffmpeg
+  std::string log_path_;  // ffmpeg's stderr
 };
 
 }  // namespace render

@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cstring>
-
 #include <nlohmann/json.hpp>
 
 #include "render/gl_context.h"
@@ -67,8 +66,9 @@ void check_video_ready(const TrainConfig& c) {
     util::fail("video_every: the '%s' backend has no scenes to render", c.backend.c_str());
   if (!render::available()) util::fail("video_every: %s", render::missing_reason().c_str());
   if (render::find_ffmpeg().empty())
-    util::fail("video_every: the clips are MP4 files and need the ffmpeg program (Debian "
-               "package ffmpeg)");
+    util::fail(
+        "video_every: the clips are MP4 files and need the ffmpeg program (Debian "
+        "package ffmpeg)");
 }
 
 std::vector<std::string> render_training_clips(Learner& learner, const TrainConfig& c,
@@ -80,8 +80,8 @@ std::vector<std::string> render_training_clips(Learner& learner, const TrainConf
     picked.push_back((int)t);
     ids.push_back((int32_t)t);
   }
-  auto venv = policy_envs(c, picked, names, (uint64_t)c.seed, std::min(c.episode_length, 500),
-                          c.threads);
+  auto venv =
+      policy_envs(c, picked, names, (uint64_t)c.seed, std::min(c.episode_length, 500), c.threads);
   // small clips: 256 x 256, every second step at 40 frames/s (real time: 80 steps/s)
   render::RolloutOptions o;
   o.width = o.height = 256;
@@ -103,8 +103,8 @@ std::vector<std::string> render_training_clips(Learner& learner, const TrainConf
     for (size_t t = 0; t < writers.size(); ++t) {
       const int x0 = (int)(t % cols) * o.width, y0 = (int)(t / cols) * o.height;
       for (int y = 0; y < o.height; ++y)
-        std::memcpy(&tile[(size_t)y * o.width * 3],
-                    rgb + ((size_t)(y0 + y) * frame_width + x0) * 3, (size_t)o.width * 3);
+        std::memcpy(&tile[(size_t)y * o.width * 3], rgb + ((size_t)(y0 + y) * frame_width + x0) * 3,
+                    (size_t)o.width * 3);
       writers[t]->add_frame(tile.data());
     }
   };
