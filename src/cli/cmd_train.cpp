@@ -11,6 +11,7 @@
 #include "paco/config.h"
 #include "run/logger.h"
 #include "run/run_lock.h"
+#include "train/render_clips.h"
 #include "train/trainer.h"
 #include "util/error.h"
 #include "util/fs.h"
@@ -118,6 +119,8 @@ int cmd_train(int argc, char** argv) {
                    s->table.value_text(f.key).c_str());
   }
   s->backend->validate();
+  // video_every's needs (GL, ffmpeg) before a run folder is made
+  check_video_ready(s->train);
   if (a.count("from-ckpt") && !resume) util::fail("--from-ckpt needs --resume DIR");
   // a new run records its scene folder as an absolute path: a resume from any folder finds it
   if (!resume && !s->train.assets.empty() && std::filesystem::path(s->train.assets).is_relative())

@@ -98,6 +98,16 @@ void SceneRenderer::render(mjData* d, const std::string& caption, uint8_t* rgb) 
       }
     }
   mjr_render(viewport, &scene_, &context_);
+  // a named camera whose image "up" points down in the world (the genuine scenes' corner: y axis
+  // -0.2 -0.2 -1) gives a picture on its head: turned 180 degrees (before the caption is drawn),
+  // it is the view from there upright
+  const size_t pixels = (size_t)width_ * height_;
+  if (camera_.type == mjCAMERA_FIXED && d->cam_xmat[9 * camera_.fixedcamid + 7] < 0) {
+    mjr_readPixels(flipped_.data(), nullptr, viewport, &context_);
+    for (size_t i = 0, j = pixels - 1; i < j; ++i, --j)
+      for (int k = 0; k < 3; ++k) std::swap(flipped_[3 * i + k], flipped_[3 * j + k]);
+    mjr_drawPixels(flipped_.data(), nullptr, viewport, &context_);
+  }
   if (!caption.empty())
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, caption.c_str(), nullptr, &context_);
   mjr_readPixels(flipped_.data(), nullptr, viewport, &context_);
