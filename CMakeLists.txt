@@ -81,8 +81,9 @@ function(paco_module name)
   target_include_directories(paco_${name} PUBLIC ${CMAKE_SOURCE_DIR}/src)
 endfunction()
 
-# the folders, lowest layer first: util <- env <- render; util <- nn, run; nn <- sac <- paco <- config (the trainer's
-# keys, whose preset key lists the learner's presets) <- train <- bench, analyse <- cli. The one
+# the folders, lowest layer first: util <- env (<- render), nn, run; nn <- sac <- paco <- config
+# (the trainer's keys, whose preset key lists the learner's presets) <- train <- bench, analyse <-
+# cli. The one
 # key table is in util, so the learner (paco) registers its keys without depending on config.
 foreach(m util env render nn sac paco config run train bench analyse cli)
   paco_module(${m})
