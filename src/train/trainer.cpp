@@ -10,6 +10,7 @@
 
 #include "train/eval.h"
 #include "run/progress.h"
+#include "train/render_clips.h"
 #include "util/error.h"
 #include "util/bytes.h"
 #include "util/fs.h"
@@ -109,6 +110,8 @@ void TrainerState::load(util::ByteReader& r) {
 Trainer::Trainer(Setup& s, bool resume, const std::string& from_ckpt)
     : setup_(s), config_(s.train), run_dir_(s.train.run_dir), ckpt_dir_(s.train.run_dir + "/ckpt") {
   omp_set_num_threads(config_.threads);
+  // rendered clips need GL, ffmpeg and scenes: known now, not at the first clip
+  check_video_ready(config_);
   task_names_ = setup_.backend->task_names();
   envs_ = setup_.backend->make_envs(config_, "train", 0, Backend::Copies{});
   learner_ = setup_.backend->make_learner(config_);
@@ -335,6 +338,11 @@ void Trainer::run_eval() {
   for (size_t t = 0; t < task_names_.size(); ++t)
     logs_.scalar("eval/success/" + task_names_[t], state_.env_steps, (float)r.success[t]);
   logs_.flush();
+  // a clip per task at the evaluations that passed a multiple of video_every (state_.last_eval_step
+  // is the previous evaluation's step here; -1 before the first)
+  if (config_.video_every > 0 &&
+      state_.env_steps / config_.video_every > std::max<int64_t>(state_.last_eval_step, 0) / config_.video_every)
+    render_training_clips(*learner_, config_, task_names_, state_.env_steps);
   phase_seconds_.eval += util::now_seconds() - t0;
 }
 
