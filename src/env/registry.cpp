@@ -35,6 +35,16 @@ std::unique_ptr<Task> make_hammer_task();
 std::unique_ptr<Task> make_hand_insert_task();
 std::unique_ptr<Task> make_handle_press_side_task();
 // (part 3)
+std::unique_ptr<Task> make_handle_press_task();
+std::unique_ptr<Task> make_handle_pull_side_task();
+std::unique_ptr<Task> make_handle_pull_task();
+std::unique_ptr<Task> make_lever_pull_task();
+std::unique_ptr<Task> make_pick_place_wall_task();
+std::unique_ptr<Task> make_pick_out_of_hole_task();
+std::unique_ptr<Task> make_push_back_task();
+std::unique_ptr<Task> make_plate_slide_task();
+std::unique_ptr<Task> make_plate_slide_side_task();
+std::unique_ptr<Task> make_plate_slide_back_task();
 // (part 4)
 
 // every Meta-World V2 task in MT50 order with its factory (nullptr: not implemented yet)
@@ -69,20 +79,20 @@ static const TaskRow kMT50Table[kMT50Count] = {
     {"hammer", make_hammer_task},            // 22 part 2
     {"handle-press-side", make_handle_press_side_task},  // 23 part 2
 
-    {"handle-press", nullptr},               // 24 part 3
-    {"handle-pull-side", nullptr},           // 25 part 3
-    {"handle-pull", nullptr},                // 26 part 3
-    {"lever-pull", nullptr},                 // 27 part 3
+    {"handle-press", make_handle_press_task},  // 24 part 3
+    {"handle-pull-side", make_handle_pull_side_task},  // 25 part 3
+    {"handle-pull", make_handle_pull_task},    // 26 part 3
+    {"lever-pull", make_lever_pull_task},  // 27 part 3
     {"peg-insert-side", make_peg_insert_side_task},  // 28 MT10
-    {"pick-place-wall", nullptr},            // 29 part 3
-    {"pick-out-of-hole", nullptr},           // 30 part 3
+    {"pick-place-wall", make_pick_place_wall_task},  // 29 part 3
+    {"pick-out-of-hole", make_pick_out_of_hole_task},  // 30 part 3
     {"reach", make_reach_task},              // 31 MT10
-    {"push-back", nullptr},                  // 32 part 3
+    {"push-back", make_push_back_task},  // 32 part 3
     {"push", make_push_task},                // 33 MT10
     {"pick-place", make_pick_place_task},    // 34 MT10
-    {"plate-slide", nullptr},                // 35 part 3
-    {"plate-slide-side", nullptr},           // 36 part 3
-    {"plate-slide-back", nullptr},           // 37 part 3
+    {"plate-slide", make_plate_slide_task},  // 35 part 3
+    {"plate-slide-side", make_plate_slide_side_task},  // 36 part 3
+    {"plate-slide-back", make_plate_slide_back_task},  // 37 part 3
 
     {"plate-slide-back-side", nullptr},      // 38 part 4
     {"peg-unplug-side", nullptr},            // 39 part 4
