@@ -20,7 +20,6 @@
 #include "env/reward_utils.h"
 #include "env/sawyer.h"
 #include "env/task_vectors.h"
-#include "genuine_assets.h"
 
 using namespace env;
 
@@ -69,8 +68,21 @@ StepInfo eval_now(SawyerEnv& e, const double act[4], double obs[39]) {
   return e.task().evaluate(e.sim(), act, obs);
 }
 
+// the shared reference folder: ../shared beside the checkout, or PACO_SHARED (a checkout in a
+// git worktree may have no ../shared)
+std::string shared_dir() {
+  const std::string beside = std::string(PACO_SOURCE_DIR) + "/../shared";
+  std::ifstream f(beside + "/spec/mt50_seed0_task_vectors.csv");
+  const char* env = std::getenv("PACO_SHARED");
+  return f.good() || !env ? beside : std::string(env);
+}
+
 // the genuine scenes' folder, or "" (then the genuine checks skip)
-std::string genuine() { return test_util::genuine_assets("sawyer_xyz/sawyer_plate_slide.xml"); }
+std::string genuine() {
+  const std::string dir = shared_dir() + "/metaworld_v2_assets";
+  std::ifstream f(dir + "/sawyer_xyz/sawyer_plate_slide.xml");
+  return f.good() ? dir : std::string();
+}
 
 // expert episodes per task (PACO_P3_EPISODES overrides the fast default)
 int episodes() {
@@ -85,7 +97,7 @@ std::vector<double> vectors(const std::string& name, int n, uint32_t seed);
 // the task's MT50(seed=0) vectors from the CSV beside the spec (index 0..n-1, 6 numbers each,
 // empty slots 0), or fresh draws (seed 0) when the CSV is absent
 std::vector<double> mt50_vectors(const std::string& name, int n) {
-  std::ifstream f(std::string(PACO_SOURCE_DIR) + "/../shared/spec/mt50_seed0_task_vectors.csv");
+  std::ifstream f(shared_dir() + "/spec/mt50_seed0_task_vectors.csv");
   if (!f.good()) return vectors(name, n, 0);
   std::vector<double> out((size_t)n * 6, 0.0);
   int found = 0;

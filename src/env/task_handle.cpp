@@ -171,15 +171,22 @@ class HandlePullTask : public Task {
   void expert(const double obs[39], double act[4]) const override {
     const double* hand = obs;
     const double* h = obs + 4;
-    // our own waypoints (V2's policy subtracts a scalar in its middle branch): to a point 4 cm
-    // in front of the grip's right end at its height, then up with the closed fingers under it
-    double aim[3] = {h[0], h[1] - 0.04, h[2]};
-    double to[3] = {aim[0], aim[1], aim[2]};
-    bool aligned = std::hypot(hand[0] - aim[0], hand[1] - aim[1]) <= 0.02 &&
-                   std::fabs(hand[2] - aim[2]) <= 0.02;
-    if (aligned) to[2] = aim[2] + 0.1;
+    // our own waypoints (V2's policy subtracts a scalar in its middle branch): above the grip's
+    // right end (clear of the arm), down with the fingers open so they straddle the grip, close
+    // them on it, then lift slowly (the slide's damping of 30 resists a fast pull)
+    double to[3] = {h[0], h[1], h[2] + 0.12};
+    bool over = std::hypot(hand[0] - h[0], hand[1] - h[1]) <= 0.02;
+    // the pads (above the fingertips) should cover the grip's axis, 1.4 cm below the point
+    const double grasp_z = h[2] + 0.012;
+    bool at_grip = hand[2] - grasp_z <= 0.01;
+    act[3] = -1.0;
+    if (over && at_grip) {
+      act[3] = 1.0;
+      to[2] = obs[3] < 0.6 ? hand[2] + 0.002 : grasp_z;
+    } else if (over) {
+      to[2] = grasp_z;
+    }
     for (int k = 0; k < 3; ++k) act[k] = 25.0 * (to[k] - hand[k]);
-    act[3] = 1.0;
   }
 
   EpisodeState episode_state() override {
@@ -253,13 +260,21 @@ class HandlePullSideTask : public Task {
   void expert(const double obs[39], double act[4]) const override {
     const double* hand = obs;
     const double* h = obs + 4;
+    // above the arm's middle, down to its height, close the fingers across it, then lift it at
+    // 2 mm a step once they hold it (V2's policy lifts at full speed and lets go whenever the
+    // hand runs 3 cm ahead of the handle; the slide's damping of 30 makes a fast lift slip)
+    const double grasp_z = h[2];
     double xy = std::hypot(hand[0] - h[0], hand[1] - h[1]);
-    double dz = std::fabs(hand[2] - h[2]);
-    // above the arm's middle, down to it, close the fingers across the arm and lift
+    double dz = std::fabs(hand[2] - grasp_z);
+    bool held = xy <= 0.04 && dz <= 0.03 && obs[3] < 0.75;
     double to[3] = {h[0], h[1], h[2] + 0.1};
-    if (xy <= 0.04) to[2] = dz > 0.03 ? h[2] : h[2] + 1.0;
+    if (held) {
+      to[2] = hand[2] + 0.008;
+    } else if (xy <= 0.04) {
+      to[2] = grasp_z;
+    }
     for (int k = 0; k < 3; ++k) act[k] = 25.0 * (to[k] - hand[k]);
-    act[3] = (xy > 0.04 || dz > 0.04) ? 0.0 : 0.6;
+    act[3] = held ? 1.0 : (xy > 0.04 || dz > 0.01) ? 0.0 : 1.0;
   }
 
   EpisodeState episode_state() override {

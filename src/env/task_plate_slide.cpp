@@ -139,8 +139,10 @@ class PlateSlideTask : public Task {
     } else {
       // behind the plate's near edge, down, drag it out of the cage toward the robot, then
       // sweep it in x to the goal
+      // (V2's policy re-aims above once 1 cm off; ours allows 2 cm, as our open finger lands
+      // on the plate and pushes the hand back a little)
       double aim[3] = {p[0], p[1] - 0.065, p[2] + 0.025};
-      if (std::hypot(hand[0] - aim[0], hand[1] - aim[1]) > 0.01) {
+      if (std::hypot(hand[0] - aim[0], hand[1] - aim[1]) > 0.02) {
         to[0] = aim[0], to[1] = aim[1], to[2] = aim[2] + 0.1;
       } else if (std::fabs(hand[2] - aim[2]) > 0.04) {
         to[0] = aim[0], to[1] = aim[1], to[2] = aim[2];
