@@ -171,21 +171,19 @@ class HandlePullTask : public Task {
   void expert(const double obs[39], double act[4]) const override {
     const double* hand = obs;
     const double* h = obs + 4;
-    // our own waypoints (V2's policy subtracts a scalar in its middle branch): above the grip's
-    // right end (clear of the arm), down with the fingers open so they straddle the grip, close
-    // them on it, then lift slowly (the slide's damping of 30 resists a fast pull)
-    double to[3] = {h[0], h[1], h[2] + 0.12};
-    bool over = std::hypot(hand[0] - h[0], hand[1] - h[1]) <= 0.02;
-    // the pads (above the fingertips) should cover the grip's axis, 1.4 cm below the point
-    const double grasp_z = h[2] + 0.012;
-    bool at_grip = hand[2] - grasp_z <= 0.01;
-    act[3] = -1.0;
-    if (over && at_grip) {
-      act[3] = 1.0;
-      to[2] = obs[3] < 0.6 ? hand[2] + 0.002 : grasp_z;
-    } else if (over) {
-      to[2] = grasp_z;
+    // V2's waypoints, its quirk kept: 4 cm in front of the grip's right end; there, if the
+    // height is off, V2 returns the scalar aim.z as the target, so every coordinate is driven
+    // toward aim.z (the hand backs off in y and the first branch takes over again); else up
+    double aim[3] = {h[0], h[1] - 0.04, h[2]};
+    double to[3] = {aim[0], aim[1], aim[2]};
+    if (std::hypot(hand[0] - aim[0], hand[1] - aim[1]) <= 0.02) {
+      if (std::fabs(hand[2] - aim[2]) > 0.02) {
+        to[0] = to[1] = to[2] = aim[2];
+      } else {
+        to[2] = aim[2] + 0.1;
+      }
     }
+    act[3] = 1.0;
     for (int k = 0; k < 3; ++k) act[k] = 25.0 * (to[k] - hand[k]);
   }
 

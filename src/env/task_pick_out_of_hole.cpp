@@ -81,19 +81,27 @@ class PickOutOfHoleTask : public Task {
     double aim[3] = {puck[0], puck[1], puck[2] + 0.02};
     double xy = std::hypot(hand[0] - aim[0], hand[1] - aim[1]);
     double dz = std::fabs(hand[2] - aim[2]);
-    // above the puck, down into the hole, a light squeeze, up to the goal's height, to the goal
+    // above the puck, down into the hole (the fingertips reach its floor), wait there until the
+    // fingers have closed on the puck, up to the goal's height, then to the goal. V2's policy
+    // squeezes with 0.1 and lifts at once, so the hand bobs until the slow fingers close; ours
+    // squeezes with 1 (the reward's C_e saturates at 0.1 either way) and waits
+    bool in_hole = puck[2] < 0.03;
     double to[3];
+    bool squeeze = !(xy > 0.02 || dz > 0.15);
     if (xy > 0.02) {
       to[0] = aim[0], to[1] = aim[1], to[2] = aim[2] + 0.15;
-    } else if (dz > 0.01) {
+    } else if (dz > 0.01 && in_hole && obs[3] > 0.5) {
       to[0] = aim[0], to[1] = aim[1], to[2] = aim[2];
+      squeeze = false;
+    } else if (in_hole && obs[3] > 0.5) {
+      to[0] = hand[0], to[1] = hand[1], to[2] = hand[2];
     } else if (std::fabs(hand[2] - g[2]) > 0.04) {
       to[0] = hand[0], to[1] = hand[1], to[2] = g[2];
     } else {
       to[0] = g[0], to[1] = g[1], to[2] = g[2];
     }
     for (int k = 0; k < 3; ++k) act[k] = 25.0 * (to[k] - hand[k]);
-    act[3] = (xy > 0.02 || dz > 0.15) ? 0.0 : 0.1;
+    act[3] = squeeze ? 1.0 : 0.0;
   }
 
   EpisodeState episode_state() override {
