@@ -36,6 +36,13 @@ std::unique_ptr<Task> make_hand_insert_task();
 std::unique_ptr<Task> make_handle_press_side_task();
 // (part 3)
 // (part 4)
+std::unique_ptr<Task> make_plate_slide_back_side_task();
+std::unique_ptr<Task> make_push_wall_task();
+std::unique_ptr<Task> make_soccer_task();
+std::unique_ptr<Task> make_reach_wall_task();
+std::unique_ptr<Task> make_shelf_place_task();
+std::unique_ptr<Task> make_sweep_task();
+std::unique_ptr<Task> make_sweep_into_task();
 
 // every Meta-World V2 task in MT50 order with its factory (nullptr: not implemented yet)
 struct TaskRow {
@@ -84,16 +91,16 @@ static const TaskRow kMT50Table[kMT50Count] = {
     {"plate-slide-side", nullptr},           // 36 part 3
     {"plate-slide-back", nullptr},           // 37 part 3
 
-    {"plate-slide-back-side", nullptr},      // 38 part 4
+    {"plate-slide-back-side", make_plate_slide_back_side_task},  // 38 part 4
     {"peg-unplug-side", nullptr},            // 39 part 4
-    {"soccer", nullptr},                     // 40 part 4
+    {"soccer", make_soccer_task},            // 40 part 4
     {"stick-push", nullptr},                 // 41 part 4
     {"stick-pull", nullptr},                 // 42 part 4
-    {"push-wall", nullptr},                  // 43 part 4
-    {"reach-wall", nullptr},                 // 44 part 4
-    {"shelf-place", nullptr},                // 45 part 4
-    {"sweep-into", nullptr},                 // 46 part 4
-    {"sweep", nullptr},                      // 47 part 4
+    {"push-wall", make_push_wall_task},      // 43 part 4
+    {"reach-wall", make_reach_wall_task},    // 44 part 4
+    {"shelf-place", make_shelf_place_task},  // 45 part 4
+    {"sweep-into", make_sweep_into_task},    // 46 part 4
+    {"sweep", make_sweep_task},              // 47 part 4
     {"window-open", make_window_open_task},  // 48 MT10
     {"window-close", make_window_close_task},  // 49 MT10
 };

@@ -1,0 +1,154 @@
+// soccer-v2 (MT50 spec P4.3): shove the ball with the closed fingers into a goal on the table.
+#include <algorithm>
+#include <cmath>
+
+#include "env/registry.h"
+#include "env/reward_soft_caging.h"
+#include "env/reward_utils.h"
+#include "util/error.h"
+
+namespace env {
+
+namespace {
+
+const TaskSpec kSoccerSpec = {
+    "soccer", "soccer.xml", "sawyer_soccer.xml", {0, 0.6, 0.2},
+    6, {-0.1f, 0.6f, 0.03f, -0.1f, 0.8f, 0.0f}, {0.1f, 0.7f, 0.03f, 0.1f, 0.9f, 0.0f},
+    0.15, {-0.1, 0.8, 0.0}, {0.1, 0.9, 0.0}};
+
+// the class constant V2's caging reward uses: half the ball's real radius (0.026)
+constexpr double kObjRadius = 0.013;
+
+// a rotation matrix (row-major) to (x, y, z, w) by the trace/diagonal method: the component
+// picked by the largest of (trace, m00, m11, m22) comes out positive (MT50 spec P4.0.1)
+void mat_to_quat_xyzw(const double* m, double q[4]) {
+  double tr = m[0] + m[4] + m[8];
+  if (tr >= m[0] && tr >= m[4] && tr >= m[8]) {
+    double w = std::sqrt(1 + tr) / 2;
+    q[0] = (m[7] - m[5]) / (4 * w), q[1] = (m[2] - m[6]) / (4 * w);
+    q[2] = (m[3] - m[1]) / (4 * w), q[3] = w;
+  } else if (m[0] >= m[4] && m[0] >= m[8]) {
+    double x = std::sqrt(1 + m[0] - m[4] - m[8]) / 2;
+    q[0] = x, q[1] = (m[1] + m[3]) / (4 * x);
+    q[2] = (m[2] + m[6]) / (4 * x), q[3] = (m[7] - m[5]) / (4 * x);
+  } else if (m[4] >= m[8]) {
+    double y = std::sqrt(1 + m[4] - m[0] - m[8]) / 2;
+    q[0] = (m[1] + m[3]) / (4 * y), q[1] = y;
+    q[2] = (m[5] + m[7]) / (4 * y), q[3] = (m[2] - m[6]) / (4 * y);
+  } else {
+    double z = std::sqrt(1 + m[8] - m[0] - m[4]) / 2;
+    q[0] = (m[2] + m[6]) / (4 * z), q[1] = (m[5] + m[7]) / (4 * z);
+    q[2] = z, q[3] = (m[3] - m[1]) / (4 * z);
+  }
+}
+
+class SoccerTask : public Task {
+ public:
+  const TaskSpec& spec() const override { return kSoccerSpec; }
+
+  void bind(const Sim& sim) override {
+    ball_body_ = sim.body("soccer_ball");
+    goal_body_ = sim.body("goal_whole");
+    ball_joint_ = sim.m->body_jntadr[ball_body_];
+    if (ball_joint_ < 0) util::fail("%s: body soccer_ball has no joint", sim.scene.c_str());
+  }
+
+  void reset(Sim& sim, const double* vec) override {
+    // the goal at v[3:6]; the ball at (v0, v1, 0.03): V2 keeps the previous obj_init_pos z,
+    // always init_config's 0.03, so the ball drops 4 mm onto the table (reproduced on purpose)
+    for (int k = 0; k < 3; ++k) {
+      target_[k] = vec[3 + k];
+      sim.m->body_pos[3 * goal_body_ + k] = target_[k];
+    }
+    ep_.obj_init[0] = vec[0], ep_.obj_init[1] = vec[1], ep_.obj_init[2] = 0.03;
+    sim.set_free_joint_pos(ball_joint_, ep_.obj_init);
+    sim.forward();
+  }
+
+  void object_obs(const Sim& sim, double pos[3], double quat[4]) const override {
+    // the ball's centre and its orientation (x, y, z, w), which rolls with it
+    const double* p = sim.body_pos(ball_body_);
+    pos[0] = p[0], pos[1] = p[1], pos[2] = p[2];
+    mat_to_quat_xyzw(sim.d->xmat + 9 * ball_body_, quat);
+  }
+
+  StepInfo evaluate(const Sim& sim, const double act[4], const double obs[39]) override {
+    (void)act;
+    const double* p = obs + 4;
+    const double* g = target_;
+    const double* o0 = ep_.obj_init;
+    double tcp[3];
+    sim.tcp_center(tcp);
+    // x-weighted distances; V2's margin is the ball's displacement from its start (in effect a
+    // bug: in_place stays near 0 until the ball has travelled; reproduced on purpose)
+    auto scaled = [](const double* a, const double* b) {
+      double dx = 3 * (a[0] - b[0]), dy = a[1] - b[1], dz = a[2] - b[2];
+      return std::sqrt(dx * dx + dy * dy + dz * dz);
+    };
+    double d = scaled(p, g);
+    double in_place = tolerance(d, 0, 0.07, scaled(p, o0), Sigmoid::long_tail);
+    // past the line 10 cm before the goal but more than 10 cm off its x: penalised
+    double y_line = g[1] - 0.1;
+    if (p[1] > y_line && std::fabs(p[0] - g[0]) > 0.10)
+      in_place = std::min(std::max(in_place - 2 * (p[1] - y_line) / (1 - y_line), 0.0), 1.0);
+    double og = soft_caging(sim, p, o0, kObjRadius, 0.023, 0.005);
+    StepInfo info;
+    info.reward = d < 0.07 ? 10.0 : 3 * og + 6.5 * in_place;
+    double obj_to_target = dist3(p, g);
+    info.success = obj_to_target <= 0.07;
+    info.near_object = dist3(tcp, p) <= 0.03;
+    // V2 names the touching test without calling it: that part is always true
+    info.grasp_success = obs[3] > 0 && p[2] - 0.02 > o0[2];
+    info.grasp_reward = og;
+    info.in_place_reward = in_place;
+    info.obj_to_target = obj_to_target;
+    return info;
+  }
+
+  void expert(const double obs[39], double act[4]) const override {
+    const double* hand = obs;
+    const double* ball = obs + 4;
+    const double* goal = obs + 36;
+    // where the ball should go next: the goal itself once the line to it passes through the
+    // mouth (x +-0.09 at 6.4 cm before the goal), else across toward the goal's x first
+    double dx = goal[0] - ball[0];
+    double gap_y = goal[1] - 0.064 - ball[1];
+    double aim[2] = {goal[0], goal[1]};
+    if (std::fabs(dx) > 0.02 + 0.35 * std::max(gap_y, 0.0)) aim[1] = ball[1] + 0.03;
+    double u[2] = {aim[0] - ball[0], aim[1] - ball[1]};
+    double n = std::hypot(u[0], u[1]);
+    u[0] /= n, u[1] /= n;
+    // the hand's spot behind the ball on that line, and where the hand is relative to it
+    double behind[2] = {ball[0] - 0.05 * u[0], ball[1] - 0.05 * u[1]};
+    double rx = hand[0] - ball[0], ry = hand[1] - ball[1];
+    double along = rx * u[0] + ry * u[1];
+    double lateral = std::fabs(rx * u[1] - ry * u[0]);
+    double to[3];
+    if (along < -0.02 && lateral < 0.015 && hand[2] < 0.08) {
+      // pushing: drive through the ball along the line
+      to[0] = ball[0] + 0.06 * u[0], to[1] = ball[1] + 0.06 * u[1], to[2] = 0.06;
+    } else if (std::hypot(hand[0] - behind[0], hand[1] - behind[1]) > 0.015) {
+      // to the spot behind the ball, high enough to pass over it
+      to[0] = behind[0], to[1] = behind[1], to[2] = 0.13;
+    } else {
+      // down behind the ball
+      to[0] = behind[0], to[1] = behind[1], to[2] = 0.06;
+    }
+    for (int k = 0; k < 3; ++k) act[k] = 10 * (to[k] - hand[k]);
+    act[3] = 1;
+  }
+
+  EpisodeState episode_state() override { return {ep_.obj_init, 3}; }
+
+ private:
+  struct Episode {
+    double obj_init[3];  // obj_init_pos (z 0.03)
+  } ep_{};
+  int ball_body_ = -1, goal_body_ = -1, ball_joint_ = -1;
+};
+
+}  // namespace
+
+std::unique_ptr<Task> make_soccer_task() { return std::make_unique<SoccerTask>(); }
+
+}  // namespace env
