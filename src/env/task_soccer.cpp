@@ -109,32 +109,18 @@ class SoccerTask : public Task {
     const double* hand = obs;
     const double* ball = obs + 4;
     const double* goal = obs + 36;
-    // where the ball should go next: the goal itself once the line to it passes through the
-    // mouth (x +-0.09 at 6.4 cm before the goal), else across toward the goal's x first
-    double dx = goal[0] - ball[0];
-    double gap_y = goal[1] - 0.064 - ball[1];
-    double aim[2] = {goal[0], goal[1]};
-    if (std::fabs(dx) > 0.02 + 0.35 * std::max(gap_y, 0.0)) aim[1] = ball[1] + 0.03;
-    double u[2] = {aim[0] - ball[0], aim[1] - ball[1]};
-    double n = std::hypot(u[0], u[1]);
-    u[0] /= n, u[1] /= n;
-    // the hand's spot behind the ball on that line, and where the hand is relative to it
-    double behind[2] = {ball[0] - 0.05 * u[0], ball[1] - 0.05 * u[1]};
-    double rx = hand[0] - ball[0], ry = hand[1] - ball[1];
-    double along = rx * u[0] + ry * u[1];
-    double lateral = std::fabs(rx * u[1] - ry * u[0]);
-    double to[3];
-    if (along < -0.02 && lateral < 0.015 && hand[2] < 0.08) {
-      // pushing: drive through the ball along the line
-      to[0] = ball[0] + 0.06 * u[0], to[1] = ball[1] + 0.06 * u[1], to[2] = 0.06;
-    } else if (std::hypot(hand[0] - behind[0], hand[1] - behind[1]) > 0.015) {
-      // to the spot behind the ball, high enough to pass over it
-      to[0] = behind[0], to[1] = behind[1], to[2] = 0.13;
-    } else {
-      // down behind the ball
-      to[0] = behind[0], to[1] = behind[1], to[2] = 0.06;
+    // the spec's waypoints: a push point beside the ball (toward the goal's x) until the ball
+    // is within 5 cm of it, then behind it; the closed fingers shove the ball
+    double b[3] = {ball[0], ball[1], ball[2] + 0.03};
+    double desired_z = std::hypot(hand[0] - b[0], hand[1] - b[1]) < 0.02 ? 0.1 : 0.03;
+    double push[3] = {b[0], b[1] - 0.03, desired_z};
+    if (b[0] - goal[0] < -0.05) {
+      push[0] = b[0] - 0.03, push[1] = b[1];
+    } else if (b[0] - goal[0] > 0.05) {
+      push[0] = b[0] + 0.03, push[1] = b[1];
     }
-    for (int k = 0; k < 3; ++k) act[k] = 10 * (to[k] - hand[k]);
+    const double* to = dist3(hand, push) > 0.01 ? push : b;
+    for (int k = 0; k < 3; ++k) act[k] = 25 * (to[k] - hand[k]);
     act[3] = 1;
   }
 
