@@ -39,6 +39,8 @@ std::unique_ptr<Task> make_handle_press_side_task();
 std::unique_ptr<Task> make_plate_slide_back_side_task();
 std::unique_ptr<Task> make_push_wall_task();
 std::unique_ptr<Task> make_soccer_task();
+std::unique_ptr<Task> make_stick_pull_task();
+std::unique_ptr<Task> make_stick_push_task();
 std::unique_ptr<Task> make_reach_wall_task();
 std::unique_ptr<Task> make_shelf_place_task();
 std::unique_ptr<Task> make_sweep_task();
@@ -94,8 +96,8 @@ static const TaskRow kMT50Table[kMT50Count] = {
     {"plate-slide-back-side", make_plate_slide_back_side_task},  // 38 part 4
     {"peg-unplug-side", nullptr},            // 39 part 4
     {"soccer", make_soccer_task},            // 40 part 4
-    {"stick-push", nullptr},                 // 41 part 4
-    {"stick-pull", nullptr},                 // 42 part 4
+    {"stick-push", make_stick_push_task},    // 41 part 4
+    {"stick-pull", make_stick_pull_task},    // 42 part 4
     {"push-wall", make_push_wall_task},      // 43 part 4
     {"reach-wall", make_reach_wall_task},    // 44 part 4
     {"shelf-place", make_shelf_place_task},  // 45 part 4
