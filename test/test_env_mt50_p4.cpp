@@ -170,6 +170,7 @@ const ExpertCase kExpertCases[] = {
     {"reach-wall", 0.9}, {"push-wall", 0.9},   {"sweep", 0.9},
     {"sweep-into", 0.9}, {"plate-slide-back-side", 0.9}, {"shelf-place", 0.9},
     {"soccer", 0.9},     {"stick-push", 0.9}, {"stick-pull", 0.9},
+    {"peg-unplug-side", 0.9},
 };
 // PACO_P4_ONLY=name runs the expert checks of that task alone
 bool selected(const char* name) {

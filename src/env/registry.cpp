@@ -36,6 +36,7 @@ std::unique_ptr<Task> make_hand_insert_task();
 std::unique_ptr<Task> make_handle_press_side_task();
 // (part 3)
 // (part 4)
+std::unique_ptr<Task> make_peg_unplug_side_task();
 std::unique_ptr<Task> make_plate_slide_back_side_task();
 std::unique_ptr<Task> make_push_wall_task();
 std::unique_ptr<Task> make_soccer_task();
@@ -94,7 +95,7 @@ static const TaskRow kMT50Table[kMT50Count] = {
     {"plate-slide-back", nullptr},           // 37 part 3
 
     {"plate-slide-back-side", make_plate_slide_back_side_task},  // 38 part 4
-    {"peg-unplug-side", nullptr},            // 39 part 4
+    {"peg-unplug-side", make_peg_unplug_side_task},  // 39 part 4
     {"soccer", make_soccer_task},            // 40 part 4
     {"stick-push", make_stick_push_task},    // 41 part 4
     {"stick-pull", make_stick_pull_task},    // 42 part 4
