@@ -93,7 +93,7 @@ class Mt10Learner : public Learner {
   }
 
   bool set_task_vector(int task, const float* w, int K) override {
-    if (K <= 0 || K != agent_.w_cols() || task < 0 || task >= T_) return false;
+    if (K <= 0 || K != agent_.w_cols() || task < 0 || task >= num_tasks_) return false;
     std::copy(w, w + K, agent_.w_actor() + (size_t)task * K);
     agent_.invalidate();
     return true;
