@@ -160,6 +160,9 @@ add_test(NAME peers
                  ${CMAKE_BINARY_DIR}/paco_mt10 ${CMAKE_SOURCE_DIR}
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 
+#---- our scenes and code share no line with Meta-World's genuine scene files ----
+add_test(NAME originality COMMAND bash ${CMAKE_SOURCE_DIR}/test/originality_test.sh ${CMAKE_SOURCE_DIR})
+
 #---- the tile kernels' fallbacks (AVX2, plain), compiled and tested on any x86 machine ----
 foreach(isa avx2 generic)
   add_executable(tile_gemm_${isa} test/tile_gemm_isa.cpp src/nn/tile_gemm.cpp src/nn/bf16_gemm.cpp

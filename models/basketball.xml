@@ -30,7 +30,7 @@
         <geom type="cylinder" size="0.007 0.108" pos="0 0 0.118" class="bball_solid"/>
         <geom type="cylinder" size="0.013 0.005" pos="0 0 0.005" class="bball_solid"/>
       </body>
-      <body name="hooplink" pos="0 -0.083 0.25">
+      <body pos="0 -0.083 0.25" name="hooplink">
         <!-- the bracket to the backboard face -->
         <geom type="box" size="0.01 0.014 0.004" pos="0 0.06 0" class="bball_solid"/>
         <!-- the ring: 8 capsules tangent to a 4.4 cm circle, clear inside radius about 3.4 cm

@@ -8,7 +8,7 @@
     <!-- the block, a 4 cm cube of 10 g with an inertia so large it practically cannot turn -->
     <body name="obj" pos="0 0.6 0.02">
       <joint name="objjoint" type="free" damping="0" armature="0"/>
-      <inertial pos="0 0 0" mass="0.01" diaginertia="100000 100000 100000"/>
+      <inertial pos="0 0 0" mass="0.01" diaginertia="1e5 1e5 1e5"/>
       <geom name="objGeom" type="box" size="0.02 0.02 0.02" group="0" contype="1"
             conaffinity="1" condim="4" friction="2 0.1 0.002" solimp="0.99 0.99 0.01"
             solref="0.01 1" rgba="0.2 0.5 0.9 1"/>

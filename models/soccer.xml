@@ -6,7 +6,7 @@
     <include file="common/table.xml"/>
     <include file="common/gripper.xml"/>
     <!-- the ball: radius 2.6 cm, 40 g (a solid sphere's inertia) -->
-    <body name="soccer_ball" pos="0 0.6 0.03">
+    <body pos="0 0.6 0.03" name="soccer_ball">
       <joint name="soccer_ball_free" type="free" damping="0" armature="0"/>
       <body name="soccer_ball1">
         <inertial pos="0 0 0" mass="0.04" diaginertia="1.08e-5 1.08e-5 1.08e-5"/>

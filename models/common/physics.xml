@@ -1,6 +1,6 @@
 <!-- physics settings shared by every paco-mt10 scene (Meta-World V2 values, spec §1.1) -->
 <mujoco>
-  <compiler angle="radian" inertiafromgeom="auto" inertiagrouprange="4 5"/>
+  <compiler inertiagrouprange="4 5" inertiafromgeom="auto" angle="radian"/>
   <option timestep="0.0025" solver="Newton" iterations="50" tolerance="1e-10" jacobian="dense"
           cone="elliptic"/>
   <visual>

@@ -12,7 +12,7 @@
 
   <worldbody>
     <!-- the wrench turned +90 deg about z (local -y is world +x); 0.22 kg -->
-    <body name="RoundNut" pos="0.1 0.6 0.02" quat="1 0 0 1">
+    <body pos="0.1 0.6 0.02" quat="1 0 0 1" name="RoundNut">
       <joint name="RoundNut_free" type="free" damping="0" armature="0"/>
       <site name="RoundNut" pos="0 0 0" size="0.005" group="3" rgba="0 0.8 0 1"/>
       <body name="asmbly_peg">

@@ -5,7 +5,7 @@
      other. (One file with both: MuJoCo includes a file only once per scene.) Needs
      bin_classes.xml; included inside <worldbody>. -->
 <mujoco>
-  <body name="bin_start" pos="-0.12 0.7 0">
+  <body pos="-0.12 0.7 0" name="bin_start">
     <geom type="box" size="0.1 0.005 0.03" pos="0 0.095 0.03" class="bin_solid"/>
     <geom type="box" size="0.1 0.005 0.03" pos="0 -0.095 0.03" class="bin_solid"/>
     <geom type="box" size="0.005 0.09 0.03" pos="0.095 0 0.03" class="bin_solid"/>

@@ -25,7 +25,7 @@
       <geom class="door_solid" name="cabinet_back" pos="0 0.094 0" size="0.188 0.012 0.126"/>
 
       <!-- the door panel, hinged on its -x edge; opening is a negative angle -->
-      <body name="door_link" pos="-0.185 -0.1 0">
+      <body pos="-0.185 -0.1 0" name="door_link">
         <joint name="doorjoint" type="hinge" axis="0 0 1" limited="true" range="-2 0"
                damping="2" armature="0.001"/>
         <geom class="door_solid" name="door_panel" pos="0.185 0 0" size="0.18 0.01 0.123"/>

@@ -24,7 +24,7 @@
       </body>
 
       <!-- the door, fixed shut: panel, lock base and the box handle -->
-      <body name="door_link" pos="-0.185 -0.1 0">
+      <body pos="-0.185 -0.1 0" name="door_link">
         <geom class="doorlock_solid" name="door_panel" pos="0.185 0 0" size="0.184 0.01 0.124"/>
         <geom class="doorlock_solid" name="lock_base" pos="0.185 -0.009 0.061"
               size="0.047 0.013 0.047"/>
@@ -38,7 +38,7 @@
               size="0.054 0.023 0.023" rgba="0.75 0.75 0.75 1"/>
 
         <!-- the lock arm (1 g): a positive angle swings its tip down -->
-        <body name="lock_link" pos="0.185 -0.018 0.061">
+        <body pos="0.185 -0.018 0.061" name="lock_link">
           <joint name="lock_hinge" type="hinge" axis="0 1 0" limited="true" range="0 1.57"
                  damping="2" armature="0.001"/>
           <geom class="doorlock_solid" name="lock_arm" pos="0.042 -0.024 0"

@@ -13,7 +13,7 @@
     <!-- the task moves this body to the sampled position P (on the table, z = 0) -->
     <body name="drawer" pos="0 0.9 0">
       <!-- static case, z from 0 to 0.168, open toward -y -->
-      <body name="drawercase_link" pos="0 0 0.084">
+      <body pos="0 0 0.084" name="drawercase_link">
         <geom class="drawer_solid" name="case_left" pos="-0.11 0 0" size="0.008 0.1 0.084"
               mass="0.05"/>
         <geom class="drawer_solid" name="case_right" pos="0.11 0 0" size="0.008 0.1 0.084"
@@ -26,7 +26,7 @@
               mass="0.05"/>
 
         <!-- the drawer, sliding along y; pulling it out is a negative slide value -->
-        <body name="drawer_link" pos="0 -0.01 0.006">
+        <body pos="0 -0.01 0.006" name="drawer_link">
           <joint name="goal_slidey" type="slide" axis="0 1 0" limited="true" range="-0.16 0"
                  damping="2" armature="0.001"/>
           <geom class="drawer_solid" name="drawer_front" pos="0 -0.082 0.008"

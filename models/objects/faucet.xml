@@ -19,7 +19,7 @@
           <geom class="faucet_solid" name="faucet_foot" pos="0 0 0.009" size="0.046 0.009"/>
           <geom class="faucet_solid" name="faucet_column" pos="0 0 0.061" size="0.017 0.044"/>
           <!-- the turning part: hub, neck and lever (axes along local y: zaxis 0 1 0) -->
-          <body name="faucet_link2" pos="0 0 0.124">
+          <body pos="0 0 0.124" name="faucet_link2">
             <joint name="knob_Joint_1" type="hinge" axis="0 0 1" limited="true"
                    range="-1.57 1.57" damping="2" armature="0.001"/>
             <geom class="faucet_solid" name="faucet_hub" pos="0 0 0.001" size="0.032 0.02"/>

@@ -12,7 +12,7 @@
 
   <worldbody>
     <!-- the hammer, 1.1 kg (explicit masses); the task places it from the task vector -->
-    <body name="hammerbody" pos="0 0.6 0.02">
+    <body pos="0 0.6 0.02" name="hammerbody">
       <joint name="hammer_free" type="free" damping="0" armature="0"/>
       <body name="hammer">
         <geom class="hammer_solid" name="HammerHandle" type="capsule" size="0.02 0.14"
@@ -45,7 +45,7 @@
               size="0.042 0.1 0.014" rgba="0.6 0.45 0.3 1"/>
       </body>
       <!-- the nail in front of the slot; driven in is +y (at 0.1 its head meets the block) -->
-      <body name="nail_link" pos="0 -0.21 0.11">
+      <body pos="0 -0.21 0.11" name="nail_link">
         <joint name="NailSlideJoint" type="slide" axis="0 1 0" limited="true" range="0 0.1"
                damping="2" armature="0.001"/>
         <geom class="hammer_solid" name="nail_head" type="cylinder" size="0.03 0.009"

@@ -50,7 +50,7 @@
 
   <!-- the handle: an arm out of the slot toward -y with a grip bar across its end; pressed down
        is negative. Mass 2 g (1 g per geom), damping 30: it barely drifts under gravity -->
-  <body name="handle_link" pos="0 -0.05 0.15">
+  <body pos="0 -0.05 0.15" name="handle_link">
     <joint name="handle_slide" type="slide" axis="0 0 1" limited="true" range="-0.1 0"
            damping="30" armature="0.001"/>
     <geom name="handle_arm" type="box" pos="0 -0.081 0" size="0.032 0.075 0.011" mass="0.001"

@@ -16,7 +16,7 @@
           contype="1" conaffinity="1" condim="3" solimp="0.99 0.99 0.01" solref="0.01 1"
           rgba="0.35 0.35 0.4 1"/>
   </body>
-  <body name="lever_link1" pos="0.12 0 0.25">
+  <body pos="0.12 0 0.25" name="lever_link1">
     <joint name="LeverAxis" type="hinge" axis="1 0 0" limited="true" range="0 1.57"
            damping="2" armature="0.001"/>
     <!-- hub, axle, rod along the arm (-y) and the knob; 1 g each -->

@@ -1,7 +1,7 @@
 <!-- the stick of stick-push / stick-pull (MT50 spec P4.4): a free 10 x 4 x 4 cm box along x,
      20 g, site `stick_end` at the centre of its +x end face. Included inside <worldbody>. -->
 <mujoco>
-  <body name="stick" pos="-0.15 0.75 0.02">
+  <body pos="-0.15 0.75 0.02" name="stick">
     <joint name="stick_free" type="free" damping="0" armature="0"/>
     <body name="stick_link">
       <geom name="stick_geom" type="box" size="0.05 0.02 0.02" mass="0.02" group="4"

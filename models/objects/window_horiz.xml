@@ -50,7 +50,7 @@
       </body>
 
       <!-- the fixed pane: spans x in [W.x + 0.01, W.x + 0.19], behind the sliding one -->
-      <body name="windowb_b" pos="0.1 0.013 0">
+      <body pos="0.1 0.013 0" name="windowb_b">
         <geom class="window_solid" pos="-0.09 0 0" size="0.01 0.012 0.15"/>
         <geom class="window_solid" pos="0.09 0 0" size="0.01 0.012 0.15"/>
         <geom class="window_solid" pos="0 0 0.14" size="0.08 0.012 0.01"/>
