@@ -5,7 +5,9 @@
     /usr/bin/python3 run/eval_table.py --out table.md FILE...
 
 One row per file: its label (the file name, or LABEL=FILE), the scenes it was evaluated on
-(`assets`) and trained on, the episodes per task, mean success and success per task.
+(`assets`) and trained on, the episodes per task, mean success and success per task (the MT10
+tasks in MT10 order; files of other benchmarks: the tasks in their benchmark order, from
+`task_order`, those of later files that the first lacks after them).
 Standard library only (Debian's /usr/bin/python3).
 """
 import argparse
@@ -24,6 +26,24 @@ def scenes(value):
     return "ours" if value in ("", "ours") else "genuine"
 
 
+def task_order(d):
+    # the benchmark's order (task_order, or the task vectors' order), else the names as stored
+    if isinstance(d.get("task_order"), list):
+        return d["task_order"]
+    tv = d.get("task_vectors")
+    if isinstance(tv, dict) and isinstance(tv.get("tasks"), list):
+        return tv["tasks"]
+    return list(d["tasks"])
+
+
+def columns(rows):
+    # MT10's ten in MT10 order when every file has only MT10 tasks, else every file's in order
+    names = []
+    for _, d in rows:
+        names += [t for t in task_order(d) if t not in names]
+    return TASKS if all(t in TASKS for t in names) else names
+
+
 def load(arg):
     label, _, path = arg.rpartition("=") if "=" in arg else ("", "", arg)
     with open(path) as f:
@@ -39,12 +59,13 @@ def main():
     p.add_argument("--out", help="also write the table here")
     a = p.parse_args()
     rows = [load(f) for f in a.files]
-    head = ["run", "evaluated on", "trained on", "episodes/task", "mean"] + TASKS
-    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * 4 + "---:|" * (1 + len(TASKS))]
+    tasks = columns(rows)
+    head = ["run", "evaluated on", "trained on", "episodes/task", "mean"] + tasks
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * 4 + "---:|" * (1 + len(tasks))]
     for label, d in rows:
         cells = [label, scenes(d.get("assets")), scenes(d.get("trained_on_assets")),
                  str(d.get("episodes_per_task", "?")), f"{d['success_mean']:.3f}"]
-        cells += [f"{d['tasks'][t]['success']:.2f}" if t in d["tasks"] else "-" for t in TASKS]
+        cells += [f"{d['tasks'][t]['success']:.2f}" if t in d["tasks"] else "-" for t in tasks]
         lines.append("| " + " | ".join(cells) + " |")
     text = "\n".join(lines) + "\n"
     sys.stdout.write(text)

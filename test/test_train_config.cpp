@@ -61,6 +61,8 @@ std::unique_ptr<app::Setup> round_trip(const app::Setup& s, const std::string& d
 // a valid value of the field other than its current one, as text
 std::string other_value(const app::ConfigTable& t, const app::ConfigField& f) {
   using Type = app::ConfigField::Type;
+  // a text key whose texts are checked: another valid benchmark
+  if (f.key == "benchmark") return "mt1:reach";
   const nlohmann::json v = t.value_json(f);
   const bool ranged = f.lo <= f.hi;
   switch (f.type) {

@@ -2,8 +2,9 @@
 // checkpoint's actor answering action requests over stdin/stdout, so that an environment outside
 // this program (Meta-World 3 in Python) can be driven by exactly the policy `eval` runs.
 // Protocol (little-endian, no framing beyond this): a request is int32 n (1..4096), then n int32
-// task indices (MT10 order), then n x obs_dim float32 observations; the answer is n x act_dim
-// float32 actions (deterministic: tanh of the mean). EOF on stdin ends the server.
+// task indices (in the checkpoint's benchmark order: MT10's by default), then n x obs_dim
+// float32 observations; the answer is n x act_dim float32 actions (deterministic: tanh of the
+// mean). EOF on stdin ends the server.
 #include <cxxopts.hpp>
 #include <nlohmann/json.hpp>
 
@@ -14,6 +15,7 @@
 
 #include "run/checkpoint.h"
 #include "cli/commands.h"
+#include "train/from_checkpoint.h"
 #include "train/trainer.h"
 #include "util/error.h"
 
@@ -39,15 +41,7 @@ int cmd_act_server(int argc, char** argv) {
 
   // the learner as eval builds it: the run's resolved config from the checkpoint, then its state
   CheckpointReader r(ckpt);
-  nlohmann::json cj;
-  try {
-    cj = nlohmann::json::parse(r.section("config").get_string());
-  } catch (const nlohmann::json::exception&) {
-    util::fail("%s: config section is not valid JSON", ckpt.c_str());
-  }
-  auto s = make_setup(cj.value("backend", std::string("mt10")), "paco", "paper");
-  cj.erase("build");
-  s->table.apply_json(cj, ckpt + " [config]");
+  auto s = checkpoint_setup(r);
   s->table.set_text("threads", "1", "act-server");
   auto learner = s->backend->make_learner(s->train);
   learner->load(r, false);

@@ -11,6 +11,7 @@
 #include "analyse/w_space.h"
 #include "cli/commands.h"
 #include "env/registry.h"
+#include "train/benchmark_key.h"
 #include "train/eval.h"
 #include "train/from_checkpoint.h"
 #include "util/error.h"
@@ -47,8 +48,9 @@ void read_eval_history(const std::string& path, analyse::WSpace* ws) {
 }
 
 // the task vectors of a checkpoint's learner as one snapshot
-void read_checkpoint(const std::string& ckpt, analyse::WSpace* ws) {
-  RestoredLearner r = restore_learner(ckpt);
+void read_checkpoint(const std::string& ckpt, const std::string& asked_benchmark,
+                     analyse::WSpace* ws) {
+  RestoredLearner r = restore_learner(ckpt, asked_benchmark);
   const std::vector<std::string> names = r.setup->backend->task_names();
   nlohmann::json rec;
   rec["env_steps"] = (int64_t)r.header.env_steps;
@@ -76,6 +78,8 @@ int cmd_analyse(int argc, char** argv) {
        cxxopts::value<std::string>())
       ("title", "title of the figures (default: the run's or file's name)",
        cxxopts::value<std::string>())
+      ("benchmark", "the benchmark the run or checkpoint must have been trained on (another "
+                    "is refused)", cxxopts::value<std::string>())
       ("h,help", "show the flags");
   cxxopts::ParseResult a;
   try {
@@ -93,16 +97,34 @@ int cmd_analyse(int argc, char** argv) {
     util::fail("analyse: give exactly one of --run DIR, --ckpt FILE or --eval-json FILE");
   analyse::WSpace ws;
   std::string source, out;
+  const std::string asked = a.count("benchmark") ? a["benchmark"].as<std::string>() : "";
+  if (!asked.empty() && a.count("eval-json"))
+    util::fail("analyse: --benchmark checks a run or a checkpoint (--run or --ckpt)");
   if (a.count("run")) {
     source = a["run"].as<std::string>();
     out = source + "/analysis";
+    // the run's benchmark (config.json) against the one asked for
+    if (!asked.empty()) {
+      const std::string path = source + "/config.json";
+      if (!util::file_exists(path)) util::fail("%s: missing (is %s a run folder?)", path.c_str(),
+                                               source.c_str());
+      std::ifstream in(path);
+      nlohmann::json cj;
+      try {
+        in >> cj;
+      } catch (const nlohmann::json::exception&) {
+        util::fail("%s: not valid JSON", path.c_str());
+      }
+      if (!cj.is_object()) util::fail("%s: not a JSON object", path.c_str());
+      require_same_benchmark(source, benchmark_of_text(benchmark_in_config(cj)), asked);
+    }
     const std::string jsonl = source + "/eval.jsonl";
     if (util::file_exists(jsonl)) read_eval_history(jsonl, &ws);
-    if (ws.history.empty()) read_checkpoint(latest_checkpoint_of_run(source), &ws);
+    if (ws.history.empty()) read_checkpoint(latest_checkpoint_of_run(source), asked, &ws);
   } else if (a.count("ckpt")) {
     source = a["ckpt"].as<std::string>();
     out = source + ".analysis";
-    read_checkpoint(source, &ws);
+    read_checkpoint(source, asked, &ws);
   } else {
     source = a["eval-json"].as<std::string>();
     out = source + ".analysis";

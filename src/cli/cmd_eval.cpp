@@ -8,6 +8,7 @@
 #include "run/checkpoint.h"
 #include "cli/commands.h"
 #include "train/eval.h"
+#include "train/from_checkpoint.h"
 #include "run/logger.h"
 #include "train/trainer.h"
 #include "util/error.h"
@@ -23,6 +24,8 @@ int cmd_eval(int argc, char** argv) {
       ("episodes", "episodes per task (default: the run's eval_episodes)",
        cxxopts::value<int>())
       ("threads", "OpenMP threads", cxxopts::value<int>())
+      ("benchmark", "the benchmark the checkpoint must have been trained on (default: its own; "
+       "another is refused)", cxxopts::value<std::string>())
       ("index", "evaluation stream index (different index: different goals/starts)",
        cxxopts::value<uint64_t>()->default_value("1000000"))
       ("json", "output JSON (default: RUN/eval_final.json, or beside the checkpoint; with "
@@ -69,17 +72,9 @@ int cmd_eval(int argc, char** argv) {
   // a bad output path fails now, not after the evaluation
   util::check_output_path(out, "eval");
 
-  // the checkpoint carries its run's resolved config
+  // the checkpoint carries its run's resolved config and its benchmark
   CheckpointReader r(ckpt);
-  nlohmann::json cj;
-  try {
-    cj = nlohmann::json::parse(r.section("config").get_string());
-  } catch (const nlohmann::json::exception& e) {
-    util::fail("%s: config section is not valid JSON", ckpt.c_str());
-  }
-  auto s = make_setup(cj.value("backend", std::string("mt10")), "paco", "paper");
-  cj.erase("build");
-  s->table.apply_json(cj, ckpt + " [config]");
+  auto s = checkpoint_setup(r, a.count("benchmark") ? a["benchmark"].as<std::string>() : "");
   if (a.count("episodes")) s->table.set_text("eval_episodes", std::to_string(a["episodes"].as<int>()), "--episodes");
   if (a.count("threads")) s->table.set_text("threads", std::to_string(a["threads"].as<int>()), "--threads");
   const std::string trained_on = s->train.assets;
@@ -94,6 +89,8 @@ int cmd_eval(int argc, char** argv) {
   const nlohmann::json tv = task_vectors_json(*learner, s->backend->task_names());
   if (!tv.is_null()) j["task_vectors"] = tv;
   j["checkpoint"] = ckpt;
+  j["benchmark"] = s->train.benchmark;
+  j["task_order"] = s->backend->task_names();  // "tasks" is keyed by name
   j["success_definition"] = "success at any step within episode_length steps";
   j["episode_length"] = s->train.episode_length;
   j["deterministic"] = true;

@@ -119,6 +119,8 @@ int cmd_export(int argc, char** argv) {
       ("record-steps", "vector steps to record (each one row per task)",
        cxxopts::value<int>()->default_value("20"))
       ("threads", "OpenMP threads", cxxopts::value<int>()->default_value("1"))
+      ("benchmark", "the benchmark the checkpoint must have been trained on (another is "
+                    "refused)", cxxopts::value<std::string>())
       ("h,help", "show the flags");
   cxxopts::ParseResult a;
   try {
@@ -142,7 +144,8 @@ int cmd_export(int argc, char** argv) {
   const std::string ckpt =
       a.count("run") ? latest_checkpoint_of_run(a["run"].as<std::string>()) : a["ckpt"].as<std::string>();
   omp_set_num_threads(a["threads"].as<int>());
-  RestoredLearner r = restore_learner(ckpt);
+  RestoredLearner r =
+      restore_learner(ckpt, a.count("benchmark") ? a["benchmark"].as<std::string>() : "");
   const paco::Agent* agent = r.learner->paco_agent();
   if (!agent) util::fail("export: %s holds no PaCo-SAC actor (backend %s)", ckpt.c_str(),
                          r.setup->train.backend.c_str());
@@ -153,6 +156,7 @@ int cmd_export(int argc, char** argv) {
   d["checkpoint"] = ckpt;
   d["preset"] = r.setup->train.preset;
   d["env_steps"] = (int64_t)r.header.env_steps;
+  d["benchmark"] = r.setup->train.benchmark;
   d["tasks"] = r.setup->backend->task_names();
   d["obs_dim"] = c.obs_dim;
   d["act_dim"] = c.act_dim;

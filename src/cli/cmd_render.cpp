@@ -21,9 +21,11 @@
 #include "render/rollout.h"
 #include "render/video_writer.h"
 #include "run/checkpoint.h"
+#include "train/benchmark_key.h"
 #include "train/render_clips.h"
 #include "util/error.h"
 #include "util/fs.h"
+#include "util/text.h"
 
 namespace app {
 
@@ -66,9 +68,10 @@ std::vector<int> pick_tasks(const std::string& task, const std::vector<std::stri
   if (name.size() > 3 && name.compare(name.size() - 3, 3, "-v2") == 0) name.resize(name.size() - 3);
   for (size_t t = 0; t < names.size(); ++t)
     if (names[t] == name) return {(int)t};
-  std::string list;
-  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-  util::fail("render: --task '%s' is not one of: all, %s", task.c_str(), list.c_str());
+  std::vector<std::string> near = names;
+  near.insert(near.begin(), "all");
+  util::fail("render: --task '%s' is not a task of the benchmark (all, or one of its %zu tasks)%s",
+             task.c_str(), names.size(), util::did_you_mean(name, near).c_str());
 }
 
 }  // namespace
@@ -81,7 +84,10 @@ int cmd_render(int argc, char** argv) {
        cxxopts::value<std::string>())
       ("run", "run folder: its latest checkpoint", cxxopts::value<std::string>())
       ("scripted", "the scripted experts act instead of a policy")
-      ("task", "a task name, or all (tiled into a grid)",
+      ("benchmark", "mt10, mt50, mt1:<task> or a comma list of task names: the tasks --task "
+                    "picks from (default: mt10 for --scripted, else the checkpoint's; a "
+                    "checkpoint of another benchmark is refused)", cxxopts::value<std::string>())
+      ("task", "a task of the benchmark, or all (its tasks tiled into a grid)",
        cxxopts::value<std::string>()->default_value("all"))
       ("episodes", "episodes per task, one after another",
        cxxopts::value<int>()->default_value("1"))
@@ -165,14 +171,15 @@ int cmd_render(int argc, char** argv) {
   bool genuine = false;
   std::string source;
   if (a.count("scripted")) {
-    std::vector<std::string> names;
-    for (int t : env::available_tasks()) names.push_back(env::kMT10Names[t]);
-    const std::vector<int> picked = pick_tasks(a["task"].as<std::string>(), names);
     env::VecEnvConfig vc;
-    // the streams `scripted --seed S` gives each task (stream id = MT10 index)
+    vc.benchmark =
+        benchmark_of_text(a.count("benchmark") ? a["benchmark"].as<std::string>() : "mt10");
+    const std::vector<std::string>& names = vc.benchmark.tasks();
+    const std::vector<int> picked = pick_tasks(a["task"].as<std::string>(), names);
+    // the streams `scripted --benchmark B --seed S` gives each task (stream id = its position)
     for (int t : picked) {
       vc.tasks.push_back(names[t]);
-      vc.stream_ids.push_back((uint64_t)env::mt10_index(names[t]));
+      vc.stream_ids.push_back((uint64_t)t);
       labels.push_back(names[t]);
     }
     vc.seed = a.count("seed") ? a["seed"].as<uint64_t>() : 0;
@@ -201,7 +208,7 @@ int cmd_render(int argc, char** argv) {
     } else {
       ckpt = a["ckpt"].as<std::string>();
     }
-    policy = load_policy(ckpt);
+    policy = load_policy(ckpt, a.count("benchmark") ? a["benchmark"].as<std::string>() : "");
     TrainConfig& c = policy.setup->train;
     if (a.count("assets"))
       c.assets = a["assets"].as<std::string>() == "ours" ? "" : a["assets"].as<std::string>();

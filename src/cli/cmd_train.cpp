@@ -2,6 +2,7 @@
 // RUN/config.json, print it, and run the training loop; --resume DIR continues a run.
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "paco/config.h"
 #include "run/logger.h"
 #include "run/run_lock.h"
+#include "train/benchmark_key.h"
 #include "train/render_clips.h"
 #include "train/trainer.h"
 #include "util/error.h"
@@ -20,6 +22,7 @@ namespace app {
 
 // flags that are plain aliases of config keys
 static const std::vector<std::pair<const char*, const char*>> kKeyFlags = {
+    {"benchmark", "benchmark"},
     {"seed", "seed"},
     {"threads", "threads"},
     {"run-dir", "run_dir"},
@@ -39,9 +42,37 @@ static const std::vector<std::pair<const char*, const char*>> kKeyFlags = {
     {"dump-params", "dump_params"},
 };
 
+namespace {
+
+// the benchmark a new run asks for, before its setup is made (the preset and profile are resolved
+// for its number of tasks): the --config file's key, then --benchmark, then --set benchmark=...,
+// the last one given wins; mt10 where none is
+std::string requested_benchmark(const cxxopts::ParseResult& a) {
+  std::string b = "mt10";
+  if (a.count("config")) {
+    const std::string path = a["config"].as<std::string>();
+    std::ifstream in(path);
+    nlohmann::json j;
+    // an unreadable or invalid file fails below, in apply_file, with its own line
+    try {
+      if (in) in >> j;
+    } catch (const std::exception&) {
+    }
+    if (j.is_object()) b = benchmark_in_config(j);
+  }
+  if (a.count("benchmark")) b = a["benchmark"].as<std::string>();
+  if (a.count("set"))
+    for (auto& kv : a["set"].as<std::vector<std::string>>())
+      if (kv.rfind("benchmark=", 0) == 0) b = kv.substr(10);
+  return b;
+}
+
+}  // namespace
+
 int cmd_train(int argc, char** argv) {
   cxxopts::Options opts("paco_mt10 train",
-                        "Train on MT10 (default: PaCo, MT10-rand, the paper's settings).");
+                        "Train on MT10 (default: PaCo, MT10-rand, the paper's settings), or on "
+                        "another benchmark (--benchmark mt50 | mt1:<task> | a,b,c).");
   opts.add_options()
       ("preset", "experiment preset (listed below)",
        cxxopts::value<std::string>()->default_value("paco"))
@@ -73,11 +104,13 @@ int cmd_train(int argc, char** argv) {
   bool resume = a.count("resume") > 0;
   std::unique_ptr<Setup> s;
   uint64_t learning_hash = 0;
+  std::string resumed_benchmark;  // on --resume: the run's benchmark
   if (resume) {
     std::string dir = a["resume"].as<std::string>();
     if (a.count("preset") || a.count("profile") || a.count("config") || a.count("backend"))
       util::fail("--resume: --preset/--profile/--config/--backend come from %s/config.json", dir.c_str());
     s = load_run_setup(dir);
+    resumed_benchmark = s->train.benchmark;
     s->table.set_text("run_dir", dir, "--resume");
     // one-shot testing flags of the first run do not carry over
     s->train.stop_after = 0;
@@ -85,7 +118,7 @@ int cmd_train(int argc, char** argv) {
     learning_hash = s->table.learning_hash();
   } else {
     s = make_setup(a["backend"].as<std::string>(), a["preset"].as<std::string>(),
-                   a["profile"].as<std::string>());
+                   a["profile"].as<std::string>(), requested_benchmark(a));
     if (a.count("config")) s->table.apply_file(a["config"].as<std::string>());
   }
   if (a.count("help")) {
@@ -109,6 +142,12 @@ int cmd_train(int argc, char** argv) {
   if (a.count("no-tensorboard")) s->train.tensorboard = false;
   if (a.count("set"))
     for (auto& kv : a["set"].as<std::vector<std::string>>()) s->table.apply_assignment(kv);
+  // the benchmark in its canonical spelling (config.json, the learning hash); a resumed run keeps
+  // its own, in a line of its own
+  s->table.set_text("benchmark", benchmark_of(s->train).text(), "benchmark");
+  if (resume)
+    require_same_benchmark(s->train.run_dir + " (--resume)",
+                           benchmark_of_text(resumed_benchmark), s->train.benchmark);
   // on resume only run-control keys may change (the rest must match the checkpoint)
   if (resume && s->table.learning_hash() != learning_hash) {
     auto before = load_run_setup(s->train.run_dir);
@@ -145,8 +184,8 @@ int cmd_train(int argc, char** argv) {
   std::string text = resolved.dump(2) + "\n";
   util::write_file_atomic(c.run_dir + (resume ? "/config.resume.json" : "/config.json"), text.data(),
                     text.size());
-  std::printf("%s %s (%s profile%s) into %s\n%s", resume ? "resuming" : "training",
-              c.preset.c_str(), c.profile.c_str(),
+  std::printf("%s %s on %s (%s profile%s) into %s\n%s", resume ? "resuming" : "training",
+              c.preset.c_str(), benchmark_label(benchmark_of(c)).c_str(), c.profile.c_str(),
               c.profile == "paper" ? ": the paper's settings" : ": NOT the paper's setting",
               c.run_dir.c_str(), text.c_str());
   std::fflush(stdout);

@@ -18,56 +18,69 @@ namespace app {
 // ---- profiles ----
 
 const std::vector<Profile>& profiles() {
+  // the run lengths per task ("<n>T"): the paper's 20M env steps of MT10 are 2M per task, and its
+  // MT50 runs are 100M, 2M per task again
   static const std::vector<Profile> p = {
       {"paper",
-       "the paper's setting: 20M env steps, 3 x 400 nets, batch 128 per task",
-       {{"env_steps", "20000000"},
+       "the paper's setting: 2M env steps per task (20M at MT10, 100M at MT50), 3 x 400 nets, "
+       "batch 128 per task",
+       {{"env_steps", "2000000T"},
         {"warmup_vec_steps", "1500"},
-        {"eval_every", "200000"},
+        {"eval_every", "20000T"},
         {"eval_episodes", "10"},
-        {"ckpt_every", "1000000"},
-        {"log_every", "10000"},
+        {"ckpt_every", "100000T"},
+        {"log_every", "1000T"},
         {"note", ""}}},
-      // smaller nets and batch so 1M env steps fit in an hour on 2 cores
+      // smaller nets and batch so 1M env steps of MT10 fit in an hour on 2 cores
       // (3 x 128 hidden instead of 3 x 400, 32 rows per task = batch 320 instead of 1280)
       {"small",
-       "1M env steps with 3 x 128 nets and batch 32 per task, for 2 cores; not the paper's "
-       "setting",
-       {{"env_steps", "1000000"},
+       "100k env steps per task (1M at MT10) with 3 x 128 nets and batch 32 per task, for 2 "
+       "cores; not the paper's setting",
+       {{"env_steps", "100000T"},
         {"warmup_vec_steps", "1500"},
-        {"eval_every", "100000"},
+        {"eval_every", "10000T"},
         {"eval_episodes", "10"},
-        {"ckpt_every", "100000"},
-        {"log_every", "10000"},
+        {"ckpt_every", "10000T"},
+        {"log_every", "1000T"},
         {"note", "small profile: not the paper's setting"},
         {"sac.hidden", "128"},
         {"sac.batch_per_task", "32"}}},
       {"tiny",
-       "a few seconds, for tests: 2000 env steps, 2 x 32 nets, 50-step episodes",
-       {{"env_steps", "2000"},
+       "a few seconds, for tests: 200 env steps per task (2000 at MT10), 2 x 32 nets, 50-step "
+       "episodes",
+       {{"env_steps", "200T"},
         {"warmup_vec_steps", "20"},
-        {"eval_every", "1000"},
+        {"eval_every", "100T"},
         {"eval_episodes", "1"},
-        {"ckpt_every", "500"},
-        {"log_every", "200"},
+        {"ckpt_every", "50T"},
+        {"log_every", "20T"},
         {"episode_length", "50"},
         {"note", "tiny profile for tests: not the paper's setting"},
         {"sac.hidden", "32"},
         {"sac.hidden_layers", "2"},
         {"sac.batch_per_task", "8"},
-        {"sac.replay_capacity", "20000"}}},
+        {"sac.replay_capacity", "2000T"}}},
   };
   return p;
 }
 
-void apply_profile(ConfigTable& t, const std::string& name) {
+std::string per_task_value(const std::string& value, int num_tasks) {
+  if (value == "T") return std::to_string(num_tasks);
+  // "<digits>T": that many per task
+  if (value.size() < 2 || value.back() != 'T') return value;
+  for (size_t i = 0; i + 1 < value.size(); ++i)
+    if (value[i] < '0' || value[i] > '9') return value;
+  return std::to_string(std::stoll(value.substr(0, value.size() - 1)) * (long long)num_tasks);
+}
+
+void apply_profile(ConfigTable& t, const std::string& name, int num_tasks) {
   t.set_text("profile", name, "--profile");
   for (auto& p : profiles()) {
     if (p.name != name) continue;
     for (auto& [key, value] : p.sets) {
       // learner keys only where the backend has them (the toy test backend has none)
       if (key.rfind("sac.", 0) == 0 && !t.find(key)) continue;
-      t.set_text(key, value, "profile " + name);
+      t.set_text(key, per_task_value(value, num_tasks), "profile " + name);
     }
   }
 }
@@ -83,6 +96,9 @@ void add_train_fields(ConfigTable& t, TrainConfig& c) {
                "the preset the learner keys started from (a label; --preset sets them)");
   t.add_choice("profile", &c.profile, profile_names,
                "the profile the run sizes started from (a label; --profile sets them)");
+  t.add_string("benchmark", &c.benchmark,
+               "the tasks: mt10, mt50, mt1:<task> or a comma list of task names (set it before "
+               "the preset and profile: --benchmark)");
   t.add_int("env_steps", &c.env_steps, 1, 1e12, "total env steps over all tasks");
   t.add_int("warmup_vec_steps", &c.warmup_vec_steps, 0, 1e9,
             "vector steps (one env step per task each) collected before the first update");
@@ -101,7 +117,8 @@ void add_train_fields(ConfigTable& t, TrainConfig& c) {
   t.add_int("threads", &c.threads, 1, 1024, "OpenMP threads");
   t.add_string("run_dir", &c.run_dir, "run folder (empty: runs/<date>-<preset>-s<seed>)");
   t.add_choice("variation", &c.variation, {"rand", "fixed", "fresh"},
-               "task vectors: MT10-rand, MT10-fixed (one per env for the run) or fresh draws");
+               "task vectors: rand (one of the task's 50 benchmark goals at each reset: "
+               "MT10-rand, MT50-rand), fixed (one of them per env for the run) or fresh draws");
   t.add_string("assets", &c.assets,
                "genuine Meta-World V2 assets dir (empty: our scenes); stored as an absolute path");
   t.add_int("episode_length", &c.episode_length, 1, 100000, "env steps per episode");
@@ -120,6 +137,8 @@ void add_train_fields(ConfigTable& t, TrainConfig& c) {
     t.mark_run_control(k);
   // the toy backend is a test fixture: the key works, --help and the docs leave it out
   t.mark_hidden("backend");
+  // runs from before the key were MT10 runs: their learning hash stays
+  t.mark_added_later("benchmark", "mt10");
 }
 
 nlohmann::json build_info(const TrainConfig& c) {
@@ -185,12 +204,15 @@ std::string config_markdown(const ConfigTable& t) {
           " | " + values_cell(f) + " | " + (f.run_control ? "may change" : "fixed") + " | " +
           cell(f.help) + " |\n";
   }
-  md += "\nPresets (`--preset NAME`: the paper's learner defaults, then what the preset sets; "
-        "T = the number of tasks):\n\n";
+  md += "\nPresets (`--preset NAME`: the paper's learner defaults for the benchmark, then what "
+        "the preset sets; T = the number of tasks; the defaults: K = 5, or K = 20 at T = 50 "
+        "(MT50, the paper's appendix), and a replay of 1e5 transitions per task, "
+        "`sac.replay_capacity` = 1e5 x T):\n\n";
   md += "| preset | meaning | sets |\n|---|---|---|\n";
   for (auto& p : paco::presets())
     md += "| `" + p.name + "` | " + cell(p.meaning) + " | " + sets_text(p.sets, "sac.") + " |\n";
-  md += "\nProfiles (`--profile NAME`: run sizes, applied after the preset):\n\n";
+  md += "\nProfiles (`--profile NAME`: run sizes, applied after the preset; `nT` = n per task, "
+        "n x T):\n\n";
   md += "| profile | meaning | sets |\n|---|---|---|\n";
   for (auto& p : profiles())
     md += "| `" + p.name + "` | " + cell(p.meaning) + " | " + sets_text(p.sets, "") + " |\n";

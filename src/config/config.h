@@ -23,7 +23,9 @@ struct TrainConfig {
   std::string backend = "mt10";            // mt10 (our MT10 + PaCo-SAC) | toy (tests only)
   std::string preset = "paco";             // name of the preset the values started from
   std::string profile = "paper";           // paper | small | tiny: sizes of the run
-  int64_t env_steps = 20000000;            // total env steps (all 10 tasks together)
+  // the tasks of the run (env::Benchmark): mt10 | mt50 | mt1:<task> | a comma list of names
+  std::string benchmark = "mt10";
+  int64_t env_steps = 20000000;            // total env steps (all tasks together)
   int64_t warmup_vec_steps = 1500;         // vector steps collected before the first update
   std::string warmup_policy = "initial";   // initial (the untrained stochastic actor) | uniform
   int64_t eval_every = 200000;             // env steps between evaluations (0: only at the end)
@@ -35,7 +37,7 @@ struct TrainConfig {
   int64_t seed = 1;                        // root seed of every random stream
   int32_t threads = 2;                     // OpenMP threads (env stepping and update)
   std::string run_dir;                     // empty: runs/<timestamp>-<preset>-s<seed>
-  std::string variation = "rand";          // rand (MT10-rand) | fixed (MT10-fixed) | fresh
+  std::string variation = "rand";          // rand (MT10/MT50-rand) | fixed | fresh
   std::string assets;                      // "" = our scenes; else a Meta-World V2 assets dir
   int32_t episode_length = 150;            // env steps per episode (time limit)
   int64_t log_every = 10000;               // env steps between train.csv rows
@@ -48,7 +50,9 @@ struct TrainConfig {
 };
 
 // a named run size: what it sets, as key=value pairs applied through the table ("sac.*" pairs
-// only where the backend has learner keys: the toy test backend has none)
+// only where the backend has learner keys: the toy test backend has none). A value "<n>T" is n
+// per task: n x the benchmark's number of tasks (the run lengths are per task, so MT50 runs as
+// long per task as MT10)
 struct Profile {
   std::string name;
   std::string meaning;  // one line
@@ -56,8 +60,12 @@ struct Profile {
 };
 // paper | small | tiny
 const std::vector<Profile>& profiles();
-// set the profile key and every key the profile sets; unknown name -> one-line util::Error
-void apply_profile(ConfigTable& t, const std::string& name);
+// set the profile key and every key the profile sets, "<n>T" values for num_tasks tasks (10 at
+// MT10); unknown name -> one-line util::Error
+void apply_profile(ConfigTable& t, const std::string& name, int num_tasks = 10);
+// a profile or preset value for num_tasks tasks: "<n>T" -> n x num_tasks, "T" -> num_tasks,
+// anything else as it is
+std::string per_task_value(const std::string& value, int num_tasks);
 
 // the trainer's keys as a table
 void add_train_fields(ConfigTable& t, TrainConfig& c);

@@ -68,8 +68,10 @@ void add_fields(util::ConfigTable& t, Config* c, const std::string& p) {
   t.add_float(p + "log_std_max", &c->log_std_max, util::kAnyLo, util::kAnyHi,
               "upper clip of the policy's log std");
   t.add_int(p + "replay_capacity", &c->replay_capacity, 1, 1e15,
-            "replay transitions in total, split evenly over the tasks");
+            "replay transitions in total, split evenly over the tasks (the presets: 1e5 per task)");
 }
+
+int paper_K(int num_tasks) { return num_tasks >= 50 ? 20 : 5; }
 
 // the presets: each starts from the paper defaults (Config{}) and changes only what it names
 const std::vector<Preset>& presets() {
@@ -138,11 +140,13 @@ const std::vector<std::string>& preset_names() {
 void apply_preset(const std::string& name, Config* cfg) {
   for (const auto& p : presets()) {
     if (name != p.name) continue;
-    // the paper defaults with the problem shape kept (presets with K = T need T)
+    // the paper defaults for T tasks with the problem shape kept (presets with K = T need T)
     Config c;
     c.num_tasks = cfg->num_tasks;
     c.obs_dim = cfg->obs_dim;
     c.act_dim = cfg->act_dim;
+    c.K = paper_K(c.num_tasks);
+    c.replay_capacity = kPaperReplayPerTask * c.num_tasks;
     util::ConfigTable t;
     add_fields(t, &c, "");
     for (const auto& [key, value] : p.sets)

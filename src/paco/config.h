@@ -69,10 +69,17 @@ struct Config {
   double log_std_max = 2.0;
 
   // replay
-  int64_t replay_capacity = 1000000;  // transitions in total, split evenly over tasks
+  int64_t replay_capacity = 1000000;  // transitions in total, split evenly over tasks (the
+                                      // presets: kPaperReplayPerTask x num_tasks)
 
   uint64_t seed = 1;
 };
+
+// the paper's learner defaults that depend on the number of tasks (the struct's values above are
+// MT10's): K = 5 parameter sets, 20 at MT50 (the paper's appendix, "PaCo (K=20)" on MT50-rand);
+// a replay of 1e5 transitions per task (MT10's 1e6 in all; MT50: 5e6)
+constexpr int64_t kPaperReplayPerTask = 100000;
+int paper_K(int num_tasks);
 
 // register every key of `cfg` (all but num_tasks, obs_dim, act_dim and seed, which the caller sets
 // from its environment and root seed) into `t` as prefix + name, pointing into *cfg
@@ -89,8 +96,8 @@ struct Preset {
 const std::vector<Preset>& presets();
 // the preset names, in the same order
 const std::vector<std::string>& preset_names();
-// set `cfg` to the paper defaults with the named preset applied (the problem shape is kept);
-// unknown name -> util::Error
+// set `cfg` to the paper defaults for cfg->num_tasks tasks (paper_K, kPaperReplayPerTask) with
+// the named preset applied (the problem shape is kept); unknown name -> util::Error
 void apply_preset(const std::string& name, Config* cfg);
 
 // every key in its type and range (prefix + name in messages), the problem shape, and the

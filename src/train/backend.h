@@ -1,5 +1,6 @@
 // What the trainer drives, as two small interfaces: the batched task environments and the learner
-// (actor + replay + update). The MT10 backend wraps env::VecEnv and the PaCo-SAC agent; the toy
+// (actor + replay + update). The MT10 backend (named for its first benchmark: it runs any of
+// env::Benchmark's, the `benchmark` key) wraps env::VecEnv and the PaCo-SAC agent; the toy
 // backend (a point-reaching task family and a linear learner) exists so the trainer's loop,
 // checkpoints and resume can be tested in milliseconds. A backend also owns its config keys
 // (joined to the trainer's table) and the learner side of the presets.
@@ -84,6 +85,10 @@ class Learner {
   virtual bool set_task_vector(int task, const float* w, int K) { return false; }
 };
 
+// A backend reads its tasks from the trainer's config it was made for (TrainConfig::benchmark,
+// which make_setup sets before the preset and profile): task_names(), make_envs() and
+// make_learner() all follow that key, the learner's shape (one-hot width, per-task parameters,
+// per-task alpha, batch = batch_per_task x T, replay rings) included.
 class Backend {
  public:
   virtual ~Backend() = default;
@@ -92,8 +97,10 @@ class Backend {
   // set the learner/env keys to a preset's (the profile is applied by the caller, through the
   // table, after this)
   virtual void apply_preset(const std::string& preset) = 0;
-  // check the learner/env keys together (after every override), one-line util::Error
+  // check the learner/env keys together (after every override), the benchmark included,
+  // one-line util::Error
   virtual void validate() {}
+  // the tasks in the order of the task ids (the benchmark's order)
   virtual std::vector<std::string> task_names() const = 0;
   // envs for training ("train") or evaluation ("eval", index = evaluation number): copies
   // [c.first, c.first + c.count) of `c.total` per task, task-major; copy k of task t has its own
@@ -106,7 +113,8 @@ class Backend {
   virtual std::unique_ptr<Learner> make_learner(const TrainConfig& c) = 0;
 };
 
-// "mt10" (the real one) or "toy" (tests)
-std::unique_ptr<Backend> make_backend(const std::string& name);
+// "mt10" (the real one) or "toy" (tests), reading its tasks from `train` (kept by reference: it
+// must outlive the backend, as a Setup's does)
+std::unique_ptr<Backend> make_backend(const std::string& name, const TrainConfig& train);
 
 }  // namespace app

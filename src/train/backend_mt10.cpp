@@ -1,11 +1,14 @@
 // The MT10 backend: env::VecEnv (one instance per task and copy, grouped by task) and the
-// PaCo-SAC agent (paco::Agent) with its replay (sac::Replay). Its keys are the learner's
-// (paco::Config, registered by pointer as "sac.<key>"), checked together by paco::validate().
+// PaCo-SAC agent (paco::Agent) with its replay (sac::Replay), on the tasks of the run's benchmark
+// (the `benchmark` key: MT10 by default, or MT50, MT1, any list) in the benchmark's order. Its
+// keys are the learner's (paco::Config, registered by pointer as "sac.<key>"), checked together
+// by paco::validate().
 #include <omp.h>
 
 #include <algorithm>
 
 #include "train/backend.h"
+#include "train/benchmark_key.h"
 #include "env/registry.h"
 #include "env/vec_env.h"
 #include "paco/agent.h"
@@ -17,19 +20,13 @@
 namespace app {
 namespace {
 
-// the available MT10 tasks (all ten once every env module is linked)
-std::vector<std::string> available_names() {
-  std::vector<std::string> n;
-  for (int i : env::available_tasks()) n.push_back(env::kMT10Names[i]);
-  return n;
-}
-
 class Mt10Envs : public TaskEnvs {
  public:
   Mt10Envs(const TrainConfig& c, const std::string& stream, uint64_t index,
            Backend::Copies copies) {
     env::VecEnvConfig vc;
-    auto names = available_names();
+    vc.benchmark = benchmark_of(c);
+    const std::vector<std::string>& names = vc.benchmark.tasks();
     for (size_t t = 0; t < names.size(); ++t)
       for (int k = copies.first; k < copies.first + copies.count; ++k) {
         vc.tasks.push_back(names[t]);
@@ -70,7 +67,7 @@ class Mt10Envs : public TaskEnvs {
 
  private:
   std::unique_ptr<env::VecEnv> env_;
-  std::vector<int32_t> task_;  // (N) task id (index into the available tasks)
+  std::vector<int32_t> task_;  // (N) task id (index into the benchmark's tasks)
 };
 
 class Mt10Learner : public Learner {
@@ -173,44 +170,59 @@ class Mt10Learner : public Learner {
 
 class Mt10Backend : public Backend {
  public:
-  Mt10Backend() { cfg_.num_tasks = (int)available_names().size(); }
+  explicit Mt10Backend(const TrainConfig& train) : train_(train) {}
 
   void add_fields(ConfigTable& t) override { paco::add_fields(t, &cfg_, "sac."); }
 
-  void apply_preset(const std::string& preset) override { paco::apply_preset(preset, &cfg_); }
+  // the paper's learner defaults for the benchmark's number of tasks, then the preset
+  void apply_preset(const std::string& preset) override {
+    cfg_.num_tasks = preset_tasks_ = benchmark_of(train_).size();
+    paco::apply_preset(preset, &cfg_);
+  }
 
   void validate() override {
+    const env::Benchmark b = benchmark_of(train_);
+    // the preset's K = T and the profile's per-task sizes were resolved for the preset's T
+    if (b.size() != preset_tasks_)
+      util::fail("config key 'benchmark' = '%s' (%d tasks) was set after the preset and profile "
+                 "were applied for %d tasks: give it as --benchmark (before the preset)",
+                 train_.benchmark.c_str(), b.size(), preset_tasks_);
     try {
-      paco::validate(learner_config(0), "sac.");
+      paco::validate(learner_config(train_, 0), "sac.");
     } catch (const util::Error& e) {
       util::fail("learner keys (sac.*): %s", e.what());
     }
   }
 
-  std::vector<std::string> task_names() const override { return available_names(); }
+  std::vector<std::string> task_names() const override { return benchmark_of(train_).tasks(); }
 
   std::unique_ptr<TaskEnvs> make_envs(const TrainConfig& c, const std::string& stream,
                                       uint64_t index, Copies copies) override {
     return std::make_unique<Mt10Envs>(c, stream, index, copies);
   }
   std::unique_ptr<Learner> make_learner(const TrainConfig& c) override {
-    return std::make_unique<Mt10Learner>(learner_config((uint64_t)c.seed));
+    return std::make_unique<Mt10Learner>(learner_config(c, (uint64_t)c.seed));
   }
 
  private:
-  paco::Config learner_config(uint64_t seed) const {
+  // the learner keys with the problem shape of c's benchmark
+  paco::Config learner_config(const TrainConfig& c, uint64_t seed) const {
     paco::Config l = cfg_;
-    l.num_tasks = (int)available_names().size();
+    l.num_tasks = benchmark_of(c).size();
     l.obs_dim = env::VecEnv::kObsDim;
     l.act_dim = env::VecEnv::kActDim;
     l.seed = seed;
     return l;
   }
+  const TrainConfig& train_;  // the setup's trainer keys (the benchmark)
   paco::Config cfg_;
+  int preset_tasks_ = 10;     // the number of tasks the preset and profile were applied for
 };
 
 }  // namespace
 
-std::unique_ptr<Backend> make_mt10_backend() { return std::make_unique<Mt10Backend>(); }
+std::unique_ptr<Backend> make_mt10_backend(const TrainConfig& train) {
+  return std::make_unique<Mt10Backend>(train);
+}
 
 }  // namespace app

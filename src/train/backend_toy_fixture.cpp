@@ -260,6 +260,7 @@ class ToyLearner : public Learner {
 
 class ToyBackend : public Backend {
  public:
+  explicit ToyBackend(const TrainConfig& train) : train_(train) {}
   void add_fields(ConfigTable& t) override {
     t.add_int("toy.batch_per_task", &config_.batch_per_task, 1, 1e6, "toy: rows per task per update");
     t.add_int("toy.replay_per_task", &config_.replay_per_task, 1, 1e8, "toy: replay rows per task");
@@ -270,6 +271,12 @@ class ToyBackend : public Backend {
       t.mark_hidden(k);
   }
   void apply_preset(const std::string& preset) override {}
+  // its ten point-reaching tasks are its own: the benchmark key stays at its default
+  void validate() override {
+    if (train_.benchmark != "mt10")
+      util::fail("config key 'benchmark' = '%s': the toy backend has its own ten tasks (leave "
+                 "the key at mt10)", train_.benchmark.c_str());
+  }
   std::vector<std::string> task_names() const override {
     std::vector<std::string> n;
     for (int i = 0; i < kTasks; ++i) n.push_back(util::fmt("toy%d", i));
@@ -285,11 +292,14 @@ class ToyBackend : public Backend {
   }
 
  private:
+  const TrainConfig& train_;  // the setup's trainer keys (the benchmark)
   ToyConfig config_;
 };
 
 }  // namespace
 
-std::unique_ptr<Backend> make_toy_backend() { return std::make_unique<ToyBackend>(); }
+std::unique_ptr<Backend> make_toy_backend(const TrainConfig& train) {
+  return std::make_unique<ToyBackend>(train);
+}
 
 }  // namespace app

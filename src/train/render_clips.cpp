@@ -8,29 +8,24 @@
 #include "render/gl_context.h"
 #include "render/video_writer.h"
 #include "run/checkpoint.h"
+#include "train/benchmark_key.h"
+#include "train/from_checkpoint.h"
 #include "util/error.h"
 #include "util/fs.h"
 #include "util/rng.h"
 
 namespace app {
 
-Policy load_policy(const std::string& ckpt) {
+Policy load_policy(const std::string& ckpt, const std::string& asked_benchmark) {
   if (!util::file_exists(ckpt)) util::fail("render: checkpoint %s: no such file", ckpt.c_str());
   CheckpointReader r(ckpt);
-  nlohmann::json cj;
-  try {
-    cj = nlohmann::json::parse(r.section("config").get_string());
-  } catch (const nlohmann::json::exception& e) {
-    util::fail("%s: config section is not valid JSON", ckpt.c_str());
-  }
+  const nlohmann::json cj = checkpoint_config(r);
   const std::string backend = cj.value("backend", std::string("mt10"));
   if (backend != "mt10")
     util::fail("render: %s was trained on the '%s' backend, which has no scenes to render",
                ckpt.c_str(), backend.c_str());
   Policy p;
-  p.setup = make_setup(backend, "paco", "paper");
-  cj.erase("build");
-  p.setup->table.apply_json(cj, ckpt + " [config]");
+  p.setup = checkpoint_setup(r, asked_benchmark);
   p.learner = p.setup->backend->make_learner(p.setup->train);
   p.learner->load(r, false);
   return p;
@@ -40,6 +35,7 @@ std::unique_ptr<env::VecEnv> policy_envs(const TrainConfig& c, const std::vector
                                          const std::vector<std::string>& names, uint64_t seed,
                                          int max_steps, int threads) {
   env::VecEnvConfig vc;
+  vc.benchmark = benchmark_of(c);
   for (int t : picked) {
     vc.tasks.push_back(names[t]);
     vc.stream_ids.push_back((uint64_t)t);

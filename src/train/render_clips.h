@@ -16,15 +16,17 @@
 namespace app {
 
 // a checkpoint's setup and its learner with the trained parameters (mt10 backend only: the toy
-// backend has no scenes); one-line util::Error for a missing or bad file
+// backend has no scenes); one-line util::Error for a missing or bad file, or one trained on
+// another benchmark than `asked_benchmark` (a benchmark text; "": the checkpoint's own)
 struct Policy {
   std::unique_ptr<Setup> setup;
   std::unique_ptr<Learner> learner;
 };
-Policy load_policy(const std::string& ckpt);
+Policy load_policy(const std::string& ckpt, const std::string& asked_benchmark = "");
 
-// one instance per picked task (indices into names, increasing), each on its own stream (the
-// task's index) under `seed`, with the run's variation and scenes (c.assets)
+// one instance per picked task (indices into names, the run's benchmark tasks, increasing), each
+// on its own stream (the task's index) under `seed`, with the run's benchmark goals, variation
+// and scenes (c.assets)
 std::unique_ptr<env::VecEnv> policy_envs(const TrainConfig& c, const std::vector<int>& picked,
                                          const std::vector<std::string>& names, uint64_t seed,
                                          int max_steps, int threads);

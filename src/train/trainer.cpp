@@ -8,7 +8,9 @@
 #include <cstdio>
 #include <fstream>
 
+#include "train/benchmark_key.h"
 #include "train/eval.h"
+#include "train/from_checkpoint.h"
 #include "run/progress.h"
 #include "train/render_clips.h"
 #include "util/error.h"
@@ -39,16 +41,25 @@ nlohmann::json Setup::resolved() const {
 }
 
 std::unique_ptr<Setup> make_setup(const std::string& backend_name, const std::string& preset,
-                                  const std::string& profile) {
+                                  const std::string& profile, const std::string& benchmark) {
   auto s = std::make_unique<Setup>();
-  s->backend = make_backend(backend_name);
   add_train_fields(s->table, s->train);
+  s->backend = make_backend(backend_name, s->train);
   s->backend->add_fields(s->table);
   s->table.set_text("backend", backend_name, "--backend");
+  // the benchmark first, in its canonical spelling: the preset (K = T, the replay per task) and
+  // the profile (run lengths per task) are resolved for its number of tasks
+  const env::Benchmark b = benchmark_of_text(benchmark);
+  s->table.set_text("benchmark", b.text(), "--benchmark");
   s->table.set_text("preset", preset, "--preset");
   s->backend->apply_preset(preset);
-  apply_profile(s->table, profile);
+  apply_profile(s->table, profile, b.size());
   return s;
+}
+
+std::string benchmark_in_config(const nlohmann::json& config) {
+  const auto it = config.find("benchmark");
+  return it != config.end() && it->is_string() ? it->get<std::string>() : "mt10";
 }
 
 std::unique_ptr<Setup> load_run_setup(const std::string& run_dir) {
@@ -64,7 +75,7 @@ std::unique_ptr<Setup> load_run_setup(const std::string& run_dir) {
   }
   if (!j.is_object() || !j.contains("backend") || !j["backend"].is_string())
     util::fail("%s: no \"backend\" key", path.c_str());
-  auto s = make_setup(j["backend"].get<std::string>(), "paco", "paper");
+  auto s = make_setup(j["backend"].get<std::string>(), "paco", "paper", benchmark_in_config(j));
   j.erase("build");
   s->table.apply_json(j, path);
   return s;
@@ -134,11 +145,17 @@ Trainer::Trainer(Setup& s, bool resume, const std::string& from_ckpt)
   LogPositions at;
   if (resume) {
     std::string path = from_ckpt.empty() ? read_latest(ckpt_dir_) : from_ckpt;
-    bool other_scenes = false;  // an older checkpoint of the same run would not help then
+    // an older checkpoint of the same run would not help then
+    bool other_scenes = false, other_benchmark = false;
     if (path.empty()) util::fail("%s: no checkpoint to resume from (no %s/latest)",
                                  run_dir_.c_str(), ckpt_dir_.c_str());
     try {
       CheckpointReader r(path);
+      // the benchmark first: its own line, not the general one below (and no older checkpoint
+      // of the run is offered: they share the benchmark)
+      const env::Benchmark trained = checkpoint_benchmark(r, checkpoint_config(r));
+      other_benchmark = trained != benchmark_of(config_);
+      require_same_benchmark(path, trained, config_.benchmark);
       if (r.header.config_hash != setup_.table.learning_hash())
         util::fail("%s: written with a different configuration than %s/config.json",
                    path.c_str(), run_dir_.c_str());
@@ -171,7 +188,7 @@ Trainer::Trainer(Setup& s, bool resume, const std::string& from_ckpt)
       std::string older;
       for (auto& p : list_checkpoints(ckpt_dir_))
         if (p < path) older = p;
-      if (!from_ckpt.empty() || older.empty() || other_scenes ||
+      if (!from_ckpt.empty() || older.empty() || other_scenes || other_benchmark ||
           checkpoint_version(older) != kCheckpointVersion)
         throw;
       util::fail("%s (an older checkpoint is %s: resume from it with --from-ckpt %s)", e.what(),
@@ -443,6 +460,7 @@ void Trainer::write_checkpoint() {
     ew.put_vector(*v);
   ew.put_vector(event_window_.extra_J_max);
   w.section("scenes").put(envs_->scene_hash());
+  write_benchmark_record(w, benchmark_of(config_));
   envs_->save(w.section("envs"));
   learner_->save(w, true);
   w.section("config").put_string(setup_.resolved().dump());

@@ -20,14 +20,24 @@ namespace app {
 // a resolved configuration: the trainer's keys, the backend (with its keys) and the table
 struct Setup {
   TrainConfig train;
-  std::unique_ptr<Backend> backend;
+  std::unique_ptr<Backend> backend;  // reads `train` (by reference): a Setup never moves
+  Setup() = default;
+  Setup(const Setup&) = delete;
+  Setup& operator=(const Setup&) = delete;
   ConfigTable table;
   // config.json content: every key plus a "build" object (commit, flags, seed, threads, ...)
   nlohmann::json resolved() const;
 };
-// defaults of `backend_name` ("mt10" | "toy"), then preset and profile
+// defaults of `backend_name` ("mt10" | "toy"), then the benchmark (its canonical text; a bad one
+// is a one-line error naming the key), then the preset and the profile resolved for the
+// benchmark's number of tasks. The entry point for any command that trains or measures on a
+// benchmark: setting the key later leaves the preset's and profile's per-task values at the old
+// number of tasks, which Backend::validate() refuses.
 std::unique_ptr<Setup> make_setup(const std::string& backend_name, const std::string& preset,
-                                  const std::string& profile);
+                                  const std::string& profile,
+                                  const std::string& benchmark = "mt10");
+// the "benchmark" of a config JSON (config.json, a checkpoint's config); "mt10" where it has none
+std::string benchmark_in_config(const nlohmann::json& config);
 // the setup a run folder was started with (RUN/config.json)
 std::unique_ptr<Setup> load_run_setup(const std::string& run_dir);
 
