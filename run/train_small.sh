@@ -17,4 +17,5 @@ for preset in paco mt-sac; do
     fi
   done
 done
-/usr/bin/python3 run/summarize_eval.py runs/small-*/eval.csv --out runs/small_summary
+./paco_mt10 summarize runs/small-paco-s1 runs/small-paco-s2 runs/small-mt-sac-s1 \
+  runs/small-mt-sac-s2 --out runs/small_summary

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The result scripts on real run folders: tiny runs of PaCo and MT-SAC (two seeds each) through
-# run/summarize_eval.py and a checkpoint's eval JSON through run/eval_table.py. Checks the files
+# The result tools on real run folders: tiny runs of PaCo and MT-SAC (two seeds each) through
+# `paco_mt10 summarize` and a checkpoint's eval JSON through run/eval_table.py. Checks the files
 # they write and that the numbers they print are the runs' own (ctest: run_scripts).
 # Usage: run_scripts_test.sh PACO_MT10_BINARY REPO_ROOT
 set -euo pipefail
@@ -19,9 +19,9 @@ for preset in paco mt-sac; do
   done
 done
 
-# summarize_eval.py: every file, and the means over seeds equal the eval.csv rows; a run whose
-# config says sac.precision=bf16 (here a relabelled copy: the CI machine may lack AVX-512 BF16)
-# forms a group of its own
+# summarize (the binary) on real run folders: every file, and the means over seeds equal the
+# eval.csv rows; a run whose config says sac.precision=bf16 (here a relabelled copy: the CI machine
+# may lack AVX-512 BF16) forms a method of its own
 cp -r "$tmp/mt-sac-s1" "$tmp/mt-sac-bf16-s1"
 "$py" - "$tmp/mt-sac-bf16-s1/config.json" <<'PYEOF'
 import json, sys
@@ -30,59 +30,67 @@ assert c["sac.precision"] == "fp32", c["sac.precision"]
 c["sac.precision"] = "bf16"
 json.dump(c, open(sys.argv[1], "w"))
 PYEOF
-"$py" "$root/run/summarize_eval.py" "$tmp"/*/eval.csv --out "$tmp/sum" > "$tmp/sum.log"
-for f in summary.md summary.json success.svg success_tasks.svg w_paco-s1.svg w_paco-s2.svg; do
-  [ -s "$tmp/sum/$f" ] || { echo "summarize_eval.py wrote no $f"; exit 1; }
+"$bin" summarize "$tmp" --out "$tmp/sum" > "$tmp/sum.log"
+for f in summary.md summary.json curves.svg curves_tasks.svg; do
+  [ -s "$tmp/sum/$f" ] || { echo "summarize wrote no $f"; cat "$tmp/sum.log"; exit 1; }
 done
 "$py" - "$tmp" <<'EOF'
-import csv, json, sys
+import csv, json, statistics, sys
 tmp = sys.argv[1]
 s = json.load(open(f"{tmp}/sum/summary.json"))
-assert set(s["presets"]) == {"paco/tiny", "mt-sac/tiny", "mt-sac/tiny/bf16"}, s["presets"].keys()
-b = s["presets"]["mt-sac/tiny/bf16"]
-want = float(list(csv.DictReader(open(f"{tmp}/mt-sac-bf16-s1/eval.csv")))[-1]["success_mean"])
-assert b["seeds"] == 1 and abs(b["success_mean"] - want) < 1e-12, b
-for preset, name in (("paco/tiny", "paco"), ("mt-sac/tiny", "mt-sac")):
-    p = s["presets"][preset]
-    last = [list(csv.DictReader(open(f"{tmp}/{name}-s{k}/eval.csv")))[-1] for k in (1, 2)]
-    assert p["seeds"] == 2 and p["env_steps"] == 600, p
-    want = sum(float(r["success_mean"]) for r in last) / 2
-    assert abs(p["success_mean"] - want) < 1e-12, (p["success_mean"], want)
-svg = open(f"{tmp}/sum/success_tasks.svg").read()
+want = {"paco", "mt-sac sac.precision=fp32", "mt-sac sac.precision=bf16"}
+assert set(s["methods"]) == want, s["methods"].keys()
+assert s["reference"] == "paco", s["reference"]
+b = s["methods"]["mt-sac sac.precision=bf16"]
+last = float(list(csv.DictReader(open(f"{tmp}/mt-sac-bf16-s1/eval.csv")))[-1]["success_mean"])
+assert b["runs"] == 1 and b["finished"] == 1 and abs(b["final_mean"] - last) < 1e-12, b
+for method, name in (("paco", "paco"), ("mt-sac sac.precision=fp32", "mt-sac")):
+    m = s["methods"][method]
+    last = [float(list(csv.DictReader(open(f"{tmp}/{name}-s{k}/eval.csv")))[-1]["success_mean"])
+            for k in (1, 2)]
+    assert m["runs"] == 2 and m["finished"] == 2 and m["final_env_steps"] == 600, m
+    assert abs(m["final_mean"] - sum(last) / 2) < 1e-12, (m["final_mean"], last)
+    assert abs(m["final_std"] - statistics.stdev(last)) < 1e-12, (m["final_std"], last)
+    assert [p["env_steps"] for p in m["curve"]] == [300, 600], m["curve"]
+svg = open(f"{tmp}/sum/curves_tasks.svg").read()
 for task in ("reach", "push", "pick-place", "door-open", "drawer-open", "drawer-close",
              "button-press-topdown", "peg-insert-side", "window-open", "window-close"):
     assert f">{task}</text>" in svg, task
-print("summarize_eval.py: ok")
+print("summarize: ok")
 EOF
 
-# results committed from several runs into one folder: eval_s7.csv reads config_s7.json (not the
-# folder's config.json), and an eval CSV without a config is grouped by --label
-mkdir -p "$tmp/committed"
-cp "$tmp/paco-s1/eval.csv" "$tmp/committed/eval_s7.csv"
-cp "$tmp/paco-s1/config.json" "$tmp/committed/config_s7.json"
-cp "$tmp/mt-sac-s1/config.json" "$tmp/committed/config.json"
-cp "$tmp/mt-sac-s2/eval.csv" "$tmp/committed/eval_nocfg.csv"
-"$py" "$root/run/summarize_eval.py" "$tmp/committed/eval_s7.csv" "$tmp/committed/eval_nocfg.csv" \
-  --label "$tmp/committed/eval_nocfg.csv=mt-sac/labelled,2" --out "$tmp/sum2" > /dev/null
+# results committed as bare eval.csv files in folders named by method and seed (as
+# run/results/learning_mt10_1M): the folder name gives the method; --until cuts the curves
+mkdir -p "$tmp/committed/paco_s7" "$tmp/committed/mt_sac_s2"
+cp "$tmp/paco-s1/eval.csv" "$tmp/committed/paco_s7/eval.csv"
+cp "$tmp/mt-sac-s2/eval.csv" "$tmp/committed/mt_sac_s2/eval.csv"
+"$bin" summarize "$tmp/committed" --until 300 --reference mt_sac > /dev/null
 "$py" - "$tmp" <<'EOF2'
 import csv, json, sys
 tmp = sys.argv[1]
-s = json.load(open(f"{tmp}/sum2/summary.json"))
-assert set(s["presets"]) == {"paco/tiny", "mt-sac/labelled"}, s["presets"].keys()
-for preset, f in (("paco/tiny", "eval_s7.csv"), ("mt-sac/labelled", "eval_nocfg.csv")):
-    want = float(list(csv.DictReader(open(f"{tmp}/committed/{f}")))[-1]["success_mean"])
-    p = s["presets"][preset]
-    assert p["seeds"] == 1 and abs(p["success_mean"] - want) < 1e-12, (preset, p, want)
-print("summarize_eval.py --label and suffixed configs: ok")
+s = json.load(open(f"{tmp}/committed/summary/summary.json"))
+assert set(s["methods"]) == {"paco", "mt_sac"}, s["methods"].keys()
+assert s["method_naming"] == "folder name" and s["reference"] == "mt_sac", s
+for method, f in (("paco", "paco_s7"), ("mt_sac", "mt_sac_s2")):
+    want = float(list(csv.DictReader(open(f"{tmp}/committed/{f}/eval.csv")))[0]["success_mean"])
+    m = s["methods"][method]
+    assert m["runs"] == 1 and m["final_env_steps"] == 300, (method, m)
+    assert abs(m["final_mean"] - want) < 1e-12, (method, m, want)
+assert [r["seed"] for r in s["runs"]] == [2, 7], s["runs"]
+print("summarize of committed folders, --until: ok")
 EOF2
-# a --label that names no given file, or has no seed: one line, non-zero exit
-for bad in "$tmp/other.csv=paco/x,1" "$tmp/committed/eval_nocfg.csv=paco-no-seed"; do
-  if "$py" "$root/run/summarize_eval.py" "$tmp/committed/eval_nocfg.csv" --label "$bad" \
-      --out "$tmp/sum3" > "$tmp/bad.log" 2>&1; then
-    echo "summarize_eval.py accepted --label $bad"
+# a source that is no folder, an unknown --reference: one line, non-zero exit
+for bad in "$tmp/nope" "$tmp/committed --reference nope"; do
+  # shellcheck disable=SC2086
+  if "$bin" summarize $bad > "$tmp/bad.log" 2>&1; then
+    echo "summarize accepted $bad"
     exit 1
   fi
-  grep -q "^summarize_eval: --label" "$tmp/bad.log"
+  if [ "$(wc -l < "$tmp/bad.log")" -ne 1 ] || ! grep -q "^paco_mt10: error: summarize: " "$tmp/bad.log"; then
+    echo "summarize $bad: not one error line:"
+    cat "$tmp/bad.log"
+    exit 1
+  fi
 done
 
 # eval_table.py: one row per file with the file's own mean success

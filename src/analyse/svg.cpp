@@ -40,6 +40,13 @@ void Svg::polyline(const double* xy, int n, const std::string& stroke, double wi
                      pts.c_str(), stroke.c_str(), width);
 }
 
+void Svg::polygon(const double* xy, int n, const std::string& fill, double opacity) {
+  std::string pts;
+  for (int i = 0; i < n; ++i) pts += util::fmt("%s%.2f,%.2f", i ? " " : "", xy[2 * i], xy[2 * i + 1]);
+  body_ += util::fmt("<polygon points=\"%s\" fill=\"%s\" fill-opacity=\"%.2f\" stroke=\"none\"/>\n",
+                     pts.c_str(), fill.c_str(), opacity);
+}
+
 void Svg::text(double x, double y, const std::string& s, double size, const std::string& anchor,
                const std::string& fill, double rotate) {
   const std::string turn =

@@ -16,6 +16,8 @@ class Svg {
             double width = 1, const std::string& dash = "");
   // a polyline through n points xy (2n values)
   void polyline(const double* xy, int n, const std::string& stroke, double width = 1.5);
+  // a closed polygon through n points xy (2n values), filled with `fill` at `opacity`
+  void polygon(const double* xy, int n, const std::string& fill, double opacity = 1);
   // anchor: start | middle | end; rotate: degrees about (x, y)
   void text(double x, double y, const std::string& s, double size = 12,
             const std::string& anchor = "start", const std::string& fill = "#222",
