@@ -126,7 +126,8 @@ TEST_CASE("config: profiles") {
   CHECK(c.env_steps < 10000);
   CHECK(c.episode_length == 50);
   const std::string e = error_of([&] { app::apply_profile(t, "huge"); });
-  CHECK(e.find("'profile' = 'huge': expected one of paper|small|tiny") != std::string::npos);
+  CHECK(e.find("'profile' = 'huge': expected one of paper|small|reference|tiny") !=
+        std::string::npos);
   // every pair of every profile names a key of the trainer (or a learner key, sac.*)
   for (auto& p : app::profiles()) {
     CHECK_FALSE(p.meaning.empty());

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <new>
 #include <string>
 #include <vector>
@@ -806,7 +807,7 @@ TEST_CASE("config: presets, key=value round trip and validation errors") {
     }());
     CHECK(probe_cfg_only.batch_rows() == 2 * c.num_tasks);
   }
-  CHECK(paco::preset_names().size() == 11);
+  CHECK(paco::preset_names().size() == 12);
   paco::Config c;
   CHECK_THROWS_AS(paco::apply_preset("paco-k4", &c), util::Error);
   paco::apply_preset("mt-sac", &c);
@@ -1087,4 +1088,128 @@ TEST_CASE("update: parameters after 3 updates are bit-identical to the recorded 
   }
   if (!have)
     MESSAGE("no recorded update hashes for the " << isa << " kernels: only thread-count checks");
+}
+
+// ---- the reference code's settings (preset paco-reference): log alpha cap, two-step losses
+
+TEST_CASE("log_alpha_cap: log alpha never exceeds 0 after an update; without it, it does") {
+  for (bool cap : {false, true}) {
+    CAPTURE(cap);
+    paco::Config c = small_config();
+    c.target_entropy = 50;  // far above any entropy here: every alpha step raises log alpha
+    c.alpha_lr = 0.05;
+    c.log_alpha_cap = cap;
+    paco::Agent ag(c);
+    const sac::Batch b = random_batch(c, 90);
+    float largest = -INFINITY;
+    for (int i = 0; i < 10; ++i) {
+      ag.update(b);
+      for (int t = 0; t < c.num_tasks; ++t) largest = std::max(largest, ag.log_alpha()[t]);
+      if (cap)
+        for (int t = 0; t < c.num_tasks; ++t) CHECK(ag.log_alpha()[t] <= 0.f);
+    }
+    // capped: pinned at exactly 0 (it starts there and is pushed up); uncapped: well above
+    if (cap) CHECK(largest == 0.f);
+    if (!cap) CHECK(largest > 0.2f);
+  }
+}
+
+namespace {
+// one fresh agent's update on batch b with the given policy noise; the agent is kept for a look
+struct OneUpdate {
+  std::unique_ptr<paco::Agent> agent;
+  int num_masked = 0;
+  OneUpdate(const paco::Config& c, const sac::Batch& b, const std::vector<float>& eps_next,
+            const std::vector<float>& eps_cur)
+      : agent(std::make_unique<paco::Agent>(c)) {
+    num_masked = agent->update(b, eps_next.data(), eps_cur.data()).num_masked;
+  }
+  std::vector<float> grads(nn::Mlp& net) { return flat(net.grads(), net.num_params()); }
+};
+std::vector<float> noise(const paco::Config& c, uint64_t seed) {
+  std::vector<float> e((size_t)c.num_tasks * c.batch_per_task * c.act_dim);
+  util::Rng r = util::Rng::stream(seed, "test-noise");
+  for (auto& x : e) x = (float)r.normal();
+  return e;
+}
+}  // namespace
+
+TEST_CASE("actor_two_step: the actor grad is the mean of the one-step grads at s and at s'") {
+  // one-step agents on (s -> s') and on (s' -> anything) with the noise the two-step agent uses
+  // at s and at s': the two-step actor gradient is their mean, its critic gradient half of the
+  // first one's (the critic loss at half weight); the same initial parameters in all three
+  paco::Config one = small_config();
+  paco::Config two = one;
+  two.actor_two_step = true;
+  const sac::Batch b = random_batch(one, 91);
+  sac::Batch at_next = random_batch(one, 92);
+  at_next.obs = b.next_obs;
+  const std::vector<float> e_cur = noise(one, 1), e_next = noise(one, 2);
+  OneUpdate a1(one, b, e_next, e_cur), a2(one, at_next, noise(one, 3), e_next),
+      t2(two, b, e_next, e_cur);
+  for (auto* u : {&a1, &a2, &t2}) REQUIRE(u->num_masked == 0);  // every row takes part
+  const std::vector<float> g1 = a1.grads(a1.agent->actor()), g2 = a2.grads(a2.agent->actor());
+  std::vector<float> mean(g1.size());
+  for (size_t i = 0; i < g1.size(); ++i) mean[i] = 0.5f * (g1[i] + g2[i]);
+  check_close("two-step actor grad", t2.agent->actor().grads(), mean, 1e-5, 1e-9);
+  // the one-step actor grad is not that mean (the test can tell the two apart)
+  double apart = 0;
+  for (size_t i = 0; i < g1.size(); ++i) apart = std::max(apart, (double)std::fabs(g1[i] - mean[i]));
+  CHECK(apart > 1e-4);
+  for (int i = 0; i < 2; ++i) {
+    std::vector<float> half = a1.grads(a1.agent->critic(i));
+    for (float& x : half) x *= 0.5f;
+    check_close("two-step critic grad", t2.agent->critic(i).grads(), half, 1e-6, 1e-12);
+  }
+}
+
+TEST_CASE("actor_two_step: s' = s with the same noise gives the one-step actor step") {
+  // both steps of every sequence the same state and action: the mean over 2N states equals the
+  // one-step loss, so the actor's gradient and Adam step, and the alpha step, are the one-step ones
+  paco::Config one = small_config();
+  paco::Config two = one;
+  two.actor_two_step = true;
+  sac::Batch b = random_batch(one, 93);
+  b.next_obs = b.obs;
+  const std::vector<float> e = noise(one, 4);
+  OneUpdate a(one, b, e, e), t(two, b, e, e);
+  check_close("actor grad", t.agent->actor().grads(), a.grads(a.agent->actor()), 1e-5, 1e-9);
+  check_stepped("actor params", t.agent->actor().params(),
+                flat(a.agent->actor().params(), a.agent->actor().num_params()),
+                a.grads(a.agent->actor()), one.actor_lr);
+  check_close("log alpha", t.agent->log_alpha(), flat(a.agent->log_alpha(), one.num_tasks), 0,
+              1e-7);
+}
+
+TEST_CASE("paco-reference: deterministic across threads, no allocation in update, planned bytes") {
+  paco::Config ref;
+  paco::apply_preset("paco-reference", &ref);
+  CHECK(ref.actor_two_step);
+  CHECK(ref.log_alpha_cap);
+  CHECK(ref.log_alpha_floor);
+  CHECK(ref.adam_tf_eps);
+  CHECK(ref.adam_eps == 1e-7);
+  CHECK(ref.alpha_lr == 1e-4);
+  CHECK(ref.reset_beta == "uniform-normalised");
+  CHECK(ref.target_entropy == doctest::Approx(4 * std::log(0.2)).epsilon(1e-15));
+  paco::Config c = small_config("paco-reference");
+  c.hidden = 64;
+  const Snapshot s1 = run_updates(c, 4, 1);
+  CHECK(identical(s1, run_updates(c, 4, 2)));
+  CHECK(identical(s1, run_updates(c, 4, 3)));
+  const size_t before = util::memory_charged();
+  {
+    paco::Agent ag(c);
+    CHECK(util::memory_charged() - before == paco::Agent::planned_bytes(c));
+    sac::Batch b = random_batch(c, 94), hot = b;
+    for (int r = 0; r < c.batch_per_task; ++r) hot.reward[r] = 1e5f;  // maskout + reset path
+    ag.update(b);
+    const long news = g_news;
+    ag.update(hot);
+    ag.update(b);
+    CHECK(g_news == news);
+  }
+  // and with the actor reading the updated critics
+  c.actor_sees_updated_critics = true;
+  CHECK(identical(run_updates(c, 3, 1), run_updates(c, 3, 2)));
 }

@@ -90,7 +90,8 @@ std::string other_value(const app::ConfigTable& t, const app::ConfigField& f) {
 
 TEST_CASE("every preset x profile resolves as before the tables were merged (JSON and hash)") {
   // written by the binary of commit a709c5b (train --preset P --profile Q --print-config) and
-  // by its ConfigTable::learning_hash(), before the change
+  // by its ConfigTable::learning_hash(), before the change; the entries of the later preset
+  // paco-reference and profile reference by the binary of the branch that added them
   std::ifstream in(std::string(PACO_SOURCE_DIR) + "/test/fixtures/config_resolved.json");
   REQUIRE(in);
   nlohmann::json fx;
@@ -112,7 +113,7 @@ TEST_CASE("every preset x profile resolves as before the tables were merged (JSO
           hashes[name].get<std::string>());
     ++compared;
   }
-  CHECK(compared == 34);
+  CHECK(compared == 49);
   // a preset sets exactly what its table row says, a profile likewise
   auto s = app::make_setup("mt10", "mh-sac", "tiny");
   CHECK(s->table.value_text("sac.K") == "10");

@@ -281,7 +281,7 @@ TEST_CASE("bad flags and config values: one-line errors, exit code 2") {
       {with(kToy, {"--set", "eval_every"}), "key=value"},
       {with(kToy, {"--variation", "sometimes"}), "rand|fixed"},
       {{"train", "--backend", "toy", "--preset", "paco-k99"}, "'preset'"},
-      {{"train", "--backend", "toy", "--profile", "huge"}, "paper|small|tiny"},
+      {{"train", "--backend", "toy", "--profile", "huge"}, "paper|small|reference|tiny"},
       {with(kToy, {"--config", cfg}), "'eval_episodes'"},
       {with(kToy, {"--config", broken}), "not valid JSON"},
       {with(kToy, {"--config", d + "/missing.json"}), "cannot open"},

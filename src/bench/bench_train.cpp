@@ -33,7 +33,7 @@ int bench_train(int argc, char** argv) {
       ("warmup-vec-steps", "vector steps collected before measuring (fills the replay)",
        cxxopts::value<int64_t>()->default_value("200"))
       ("preset", "preset", cxxopts::value<std::string>()->default_value("paco"))
-      ("profile", "paper | small | tiny", cxxopts::value<std::string>()->default_value("paper"))
+      ("profile", "paper | small | reference | tiny", cxxopts::value<std::string>()->default_value("paper"))
       ("threads", "OpenMP threads", cxxopts::value<int>()->default_value("2"))
       ("eval-every", "env steps one evaluation is amortised over",
        cxxopts::value<int64_t>()->default_value("200000"))

@@ -42,6 +42,20 @@ const std::vector<Profile>& profiles() {
         {"note", "small profile: not the paper's setting"},
         {"sac.hidden", "128"},
         {"sac.batch_per_task", "32"}}},
+      // the reference code's MT10 run (paco_reference.md §3): the paper's nets and batch, 5e7 env
+      // steps, 5 evaluation episodes per task every 500k, a replay of 1e6 per env (10 envs);
+      // its learner settings are the preset paco-reference
+      {"reference",
+       "the reference code's MT10 run: 50M env steps, evaluation of 5 episodes per task every "
+       "500k, replay 1e6 per env (1e7); with --preset paco-reference for its learner settings",
+       {{"env_steps", "50000000"},
+        {"warmup_vec_steps", "1500"},
+        {"eval_every", "500000"},
+        {"eval_episodes", "5"},
+        {"ckpt_every", "1000000"},
+        {"log_every", "10000"},
+        {"note", "reference profile: the reference code's run sizes"},
+        {"sac.replay_capacity", "10000000"}}},
       {"tiny",
        "a few seconds, for tests: 2000 env steps, 2 x 32 nets, 50-step episodes",
        {{"env_steps", "2000"},

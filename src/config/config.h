@@ -22,7 +22,7 @@ using util::ConfigTable;
 struct TrainConfig {
   std::string backend = "mt10";            // mt10 (our MT10 + PaCo-SAC) | toy (tests only)
   std::string preset = "paco";             // name of the preset the values started from
-  std::string profile = "paper";           // paper | small | tiny: sizes of the run
+  std::string profile = "paper";           // paper | small | reference | tiny: sizes
   int64_t env_steps = 20000000;            // total env steps (all 10 tasks together)
   int64_t warmup_vec_steps = 1500;         // vector steps collected before the first update
   std::string warmup_policy = "initial";   // initial (the untrained stochastic actor) | uniform
@@ -54,7 +54,7 @@ struct Profile {
   std::string meaning;  // one line
   std::vector<std::pair<std::string, std::string>> sets;
 };
-// paper | small | tiny
+// paper | small | reference | tiny
 const std::vector<Profile>& profiles();
 // set the profile key and every key the profile sets; unknown name -> one-line util::Error
 void apply_profile(ConfigTable& t, const std::string& name);

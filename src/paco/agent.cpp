@@ -169,6 +169,8 @@ size_t Agent::planned_bytes(const Config& cfg) {
   // action_next, noise_next, noise_cur, action_pi, daction; dhead (N, 2A)
   floats += 5 * N * A + 2 * N * A;
   floats += 9 * N;  // logp_pi, logp_next, td_target, q_batch, dq, dlogp, row_mask
+  // actor_two_step: q_next_pi, dq_next, dlogp_next; daction_next, dhead_next (N, 2A)
+  if (cfg.actor_two_step) floats += 5 * N + 3 * N * A;
   return bytes + floats * sizeof(float);
 }
 
@@ -291,6 +293,19 @@ Agent::Agent(const Config& cfg) : config_(cfg) {
   for (auto* v : {&logp_pi_, &logp_next_, &td_target_, &q_batch_[0], &q_batch_[1], &dq_[0], &dq_[1],
                   &dlogp_, &row_mask_})
     v->assign(batch_rows_, 0.f);
+  if (config_.actor_two_step) {
+    for (int i = 0; i < 2; ++i) {
+      q_next_pi_[i].assign(batch_rows_, 0.f);
+      dq_next_[i].assign(batch_rows_, 0.f);
+    }
+    dlogp_next_.assign(batch_rows_, 0.f);
+    daction_next_.assign((size_t)batch_rows_ * act_dim_, 0.f);
+    dhead_next_.assign((size_t)batch_rows_ * 2 * act_dim_, 0.f);
+    all_rows_.resize(batch_rows_);
+    for (int r = 0; r < batch_rows_; ++r) all_rows_[r] = r;
+    dlog_alpha_next_.assign(num_tasks_, 0.f);
+    task_loss_next_.assign(num_tasks_, 0.f);
+  }
   task_J_.assign(num_tasks_, 0.f);
   task_extreme_.assign(num_tasks_, 0);
   reset_beta_.assign(num_tasks_, 0.0);
@@ -505,11 +520,16 @@ void Agent::sample_policy_actions(const sac::Batch& b) {
 }
 
 // target critics on (s', a') and critics on the batch (s, a) and, when pi_paired, on (s, a~pi)
-// in the same pass
+// in the same pass. actor_two_step: first the critics on (s', a') for the actor loss at s' (of
+// this snapshot; with actor_sees_updated_critics backward_critics does it after their step)
 void Agent::forward_critics(bool pi_paired) {
   const int* off = batch_offset_.data();
   for_both_critics([&](int i) {
     target_[i].forward(off, critic_in_next_.data());
+    if (config_.actor_two_step && !config_.actor_sees_updated_critics) {
+      critic_[i].forward(off, critic_in_next_.data());
+      std::memcpy(q_next_pi_[i].data(), critic_[i].output(), sizeof(float) * batch_rows_);
+    }
     if (pi_paired) {
       critic_[i].forward_pair(off, critic_in_batch_.data(), off, critic_in_pi_.data());
       std::memcpy(q_pi_[i].data(), critic_[i].output2(), sizeof(float) * batch_rows_);
@@ -566,6 +586,10 @@ void Agent::backward_critics(bool pi_paired) {
   sac::critic_loss(num_tasks_, off, q_batch_[0].data(), q_batch_[1].data(), td_target_.data(),
                    row_mask_.data(), dq_[0].data(), dq_[1].data(), task_loss_.data());
   for (int t = 0; t < num_tasks_; ++t) stats_.task[t].critic_loss = task_loss_[t];
+  // actor_two_step: the critic loss at half weight (exact: a power of two)
+  if (config_.actor_two_step)
+    for (int i = 0; i < 2; ++i)
+      for (int r = 0; r < batch_rows_; ++r) dq_[i][r] *= 0.5f;
   const bool learn_wc = config_.learn_w && w_cols_ > 0;
   for_both_critics([&](int i) {
     std::fill(dw_per_critic_[i].begin(), dw_per_critic_[i].end(), 0.f);
@@ -577,6 +601,10 @@ void Agent::backward_critics(bool pi_paired) {
     if (config_.actor_sees_updated_critics) {
       critic_adam_[i].step(critic_[i].params(), critic_[i].grads());
       critic_[i].compose(wc);
+      if (config_.actor_two_step) {
+        critic_[i].forward(off, critic_in_next_.data());
+        std::memcpy(q_next_pi_[i].data(), critic_[i].output(), sizeof(float) * batch_rows_);
+      }
     }
     if (!pi_paired) {
       critic_[i].forward(off, critic_in_pi_.data());
@@ -602,6 +630,22 @@ void Agent::actor_and_alpha_losses() {
                   row_mask_.data(), dq_[0].data(), dq_[1].data(), dlogp_.data(), task_loss_.data());
   sac::alpha_loss(num_tasks_, off, logp_pi_.data(), log_alpha_.data(),
                   (float)config_.target_entropy, dlog_alpha_.data());
+  // actor_two_step: the same losses at s' (on a', the TD target's action), then both averaged
+  // (halving is exact: the same bits as a mean over 2N rows of equal tasks)
+  if (config_.actor_two_step) {
+    sac::actor_loss(num_tasks_, off, q_next_pi_[0].data(), q_next_pi_[1].data(), logp_next_.data(),
+                    alpha_.data(), row_mask_.data(), dq_next_[0].data(), dq_next_[1].data(),
+                    dlogp_next_.data(), task_loss_next_.data());
+    sac::alpha_loss(num_tasks_, off, logp_next_.data(), log_alpha_.data(),
+                    (float)config_.target_entropy, dlog_alpha_next_.data());
+    for (float* g : {dq_[0].data(), dq_[1].data(), dlogp_.data(), dq_next_[0].data(),
+                     dq_next_[1].data(), dlogp_next_.data()})
+      for (int r = 0; r < batch_rows_; ++r) g[r] *= 0.5f;
+    for (int t = 0; t < num_tasks_; ++t) {
+      dlog_alpha_[t] = 0.5f * (dlog_alpha_[t] + dlog_alpha_next_[t]);
+      task_loss_[t] = 0.5f * (task_loss_[t] + task_loss_next_[t]);
+    }
+  }
   for (int t = 0; t < num_tasks_; ++t) {
     double lp = 0;
     for (int r = off[t]; r < off[t + 1]; ++r) lp += logp_pi_[r];
@@ -621,6 +665,7 @@ void Agent::actor_and_alpha_losses() {
 // (larger) selection takes.
 void Agent::action_grads_and_critic_steps(bool pi_paired) {
   std::fill(daction_.begin(), daction_.end(), 0.f);
+  std::fill(daction_next_.begin(), daction_next_.end(), 0.f);  // empty without actor_two_step
   float* wc = w_critic();
   const int a_col = critic_in_width_ - act_dim_;
   // Both critics' Adam steps and Polyak averages, as chunks shared by the two threads (each takes
@@ -629,7 +674,8 @@ void Agent::action_grads_and_critic_steps(bool pi_paired) {
   // composed weights) and each critic has one thread. Elementwise: the same bits in any split.
   const float tau = (float)config_.tau, keep = 1.f - tau;
   const bool pool_steps = critic_all_compositional_ && omp_get_max_threads() == 2 &&
-                          !omp_in_parallel() && !config_.actor_sees_updated_critics;
+                          !omp_in_parallel() && !config_.actor_sees_updated_critics &&
+                          !config_.actor_two_step;
   constexpr long kStepChunk = 32768;
   const long np = (long)critic_[0].num_params();
   const long chunks_per = (np + kStepChunk - 1) / kStepChunk;
@@ -644,7 +690,7 @@ void Agent::action_grads_and_critic_steps(bool pi_paired) {
   };
   for_both_critics([&](int i) {
     RowSelection& sel = smaller_critic_rows_[i];
-    const int n = gather_smaller_critic_rows(i);
+    const int n = gather_smaller_critic_rows(i, dq_[i].data(), critic_in_pi_.data());
     if (n > 0) {
       critic_[i].keep_rows(sel.rows.data(), n, pi_paired);  // (s, a~pi): the pair's 2nd batch
       nn::MlpGrads g;
@@ -658,6 +704,7 @@ void Agent::action_grads_and_critic_steps(bool pi_paired) {
           for (int c = 0; c < act_dim_; ++c)
             daction_[(size_t)sel.rows[j] * act_dim_ + c] = sel.daction[(size_t)j * act_dim_ + c];
     }
+    if (config_.actor_two_step) next_state_action_grads(i);
     if (pool_steps) {
       for (long c; (c = next_chunk.fetch_add(1)) < 2 * chunks_per;) {
         const int j = (int)(c / chunks_per);
@@ -675,11 +722,11 @@ void Agent::action_grads_and_critic_steps(bool pi_paired) {
   });
 }
 
-// the rows where critic i is the smaller (dq != 0), gathered per task group into its selection;
-// each group padded to whole vectors with zero-dq rows (exact zeros; the input grad runs its
-// GEMM with the rows as the vector dimension) when every padded group still fits. Returns the
-// selection's row count
-int Agent::gather_smaller_critic_rows(int i) {
+// the rows where critic i is the smaller (dq != 0, dq (N) and their critic inputs `input`
+// (N, critic_in)), gathered per task group into its selection; each group padded to whole vectors
+// with zero-dq rows (exact zeros; the input grad runs its GEMM with the rows as the vector
+// dimension) when every padded group still fits. Returns the selection's row count
+int Agent::gather_smaller_critic_rows(int i, const float* dq, const float* input) {
   const int* off = batch_offset_.data();
   const int pad = rows_per_task_ % nn::tg_lanes() == 0 ? nn::tg_lanes() : 1;
   RowSelection& sel = smaller_critic_rows_[i];
@@ -687,11 +734,11 @@ int Agent::gather_smaller_critic_rows(int i) {
   sel.offset[0] = 0;
   for (int t = 0; t < num_tasks_; ++t) {
     for (int r = off[t]; r < off[t + 1]; ++r) {
-      if (dq_[i][r] == 0.f) continue;
+      if (dq[r] == 0.f) continue;
       sel.rows[n] = r;
-      sel.dq[n] = dq_[i][r];
-      std::memcpy(&sel.input[(size_t)n * critic_in_width_],
-                  &critic_in_pi_[(size_t)r * critic_in_width_], sizeof(float) * critic_in_width_);
+      sel.dq[n] = dq[r];
+      std::memcpy(&sel.input[(size_t)n * critic_in_width_], &input[(size_t)r * critic_in_width_],
+                  sizeof(float) * critic_in_width_);
       ++n;
     }
     while ((n - sel.offset[t]) % pad != 0) {
@@ -705,17 +752,51 @@ int Agent::gather_smaller_critic_rows(int i) {
   return n;
 }
 
-// through the tanh-Gaussian head and the actor (its activations are those of the s pass), the
-// actor's Adam step, then one Adam step of w on the rows of the tasks that took part
+// actor_two_step: dL/da' at the next states through critic i (its rows of the s' actor loss),
+// as the s rows above: the critic runs (s', a') again (its activations were overwritten; the
+// same parameters, since its Adam step comes after), then the selection's input grad into
+// daction_next_ (the rows critic i won; the other critic writes the rest)
+void Agent::next_state_action_grads(int i) {
+  const int* off = batch_offset_.data();
+  RowSelection& sel = smaller_critic_rows_[i];
+  critic_[i].forward(off, critic_in_next_.data());
+  const int n = gather_smaller_critic_rows(i, dq_next_[i].data(), critic_in_next_.data());
+  if (n == 0) return;
+  critic_[i].keep_rows(sel.rows.data(), n, false);
+  nn::MlpGrads g;
+  g.params = false;
+  g.dw = nullptr;
+  g.dx = sel.daction.data();
+  g.dx_col0 = critic_in_width_ - act_dim_;
+  critic_[i].backward(sel.offset.data(), sel.input.data(), sel.dq.data(), w_critic(), g);
+  for (int j = 0; j < n; ++j)
+    if (sel.rows[j] >= 0)
+      std::memcpy(&daction_next_[(size_t)sel.rows[j] * act_dim_], &sel.daction[(size_t)j * act_dim_],
+                  sizeof(float) * act_dim_);
+}
+
+// through the tanh-Gaussian head and the actor (its activations are those of the s pass; with
+// actor_two_step then the s' pass's, its gradients added), the actor's Adam step, then one Adam
+// step of w on the rows of the tasks that took part
 void Agent::backward_actor_and_step() {
   float* wa = w_actor_.data();
   nn::tanh_gaussian_backward(head_config_, batch_rows_, actor_.output(), noise_cur_.data(),
                              daction_.data(), dlogp_.data(), dhead_.data());
+  if (config_.actor_two_step)
+    nn::tanh_gaussian_backward(head_config_, batch_rows_, actor_.output2(), noise_next_.data(),
+                               daction_next_.data(), dlogp_next_.data(), dhead_next_.data());
   nn::MlpGrads g;
   g.params = true;
   g.accumulate = false;
   g.dw = config_.learn_w && actor_.uses_w() ? dw_actor_.data() : nullptr;
   actor_.backward(batch_offset_.data(), actor_in_obs_.data(), dhead_.data(), wa, g);
+  if (config_.actor_two_step) {
+    // the s' pass's activations (the pair's second batch) in place of the s pass's, then its
+    // gradients added to the s pass's (and to w's)
+    actor_.keep_rows(all_rows_.data(), batch_rows_, true);
+    g.accumulate = true;
+    actor_.backward(batch_offset_.data(), actor_in_next_.data(), dhead_next_.data(), wa, g);
+  }
   actor_adam_.step(actor_.params(), actor_.grads());
   if (!(config_.learn_w && w_cols_ > 0)) return;
   auto step_w = [&](nn::Adam& adam, float* w, const float* dw) {
@@ -800,6 +881,11 @@ double Agent::gemm_flops_per_update() const {
   f += fa + 2 * fc +
        critic_[0].backward_flops(batch_rows_, false, true, critic_in_width_ - act_dim_) +
        actor_.backward_flops(batch_rows_, true, false);
+  // actor_two_step: the critics on (s', a') twice (for the loss, then again for its backward),
+  // the input grad of the s' rows, the actor's backward over s'
+  if (config_.actor_two_step)
+    f += 4 * fc + critic_[0].backward_flops(batch_rows_, false, true, critic_in_width_ - act_dim_) +
+         actor_.backward_flops(batch_rows_, true, false);
   return f;
 }
 

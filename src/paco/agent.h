@@ -39,6 +39,10 @@
 //              y = r + gamma (1 - terminal) (min(q1', q2')(s', a') - alpha_tau log pi(a'|s'))
 //      actor:  1/N sum_r m_r [alpha_tau log pi(a|s) - min(q1, q2)(s, a)],  a ~ pi(.|s)
 //      alpha:  per task, -log alpha_tau * mean(log pi(a|s) + target_entropy)
+//    actor_two_step (the reference's length-2 sequences): the actor and alpha losses are the means
+//    over both states of each transition, s and s' (2N states: at s' the critics read the a' the
+//    TD target used, a' ~ pi(.|s')), and the critic loss enters at half weight (the time-average
+//    of a sequence whose second step has no TD term), as the reference's mean over [2, N]
 //    alpha_tau is the value before this update's alpha step; all policy noise comes from the
 //    agent's own "update-noise" stream (or from the caller, for fixtures).
 #pragma once
@@ -135,7 +139,8 @@ class Agent {
   void backward_critics(bool pi_paired);
   void actor_and_alpha_losses();
   void action_grads_and_critic_steps(bool pi_paired);
-  int gather_smaller_critic_rows(int i);
+  int gather_smaller_critic_rows(int i, const float* dq, const float* input);
+  void next_state_action_grads(int i);
   void backward_actor_and_step();
   void alpha_step();
   void polyak_target_w();
@@ -162,6 +167,15 @@ class Agent {
   std::vector<float> dlog_alpha_;  // (T)
   std::vector<float> alpha_;       // (T) alpha used by this update
   std::vector<float> task_loss_;   // (T) per-task loss scratch
+  // actor_two_step only (empty otherwise): the actor and alpha losses at the next states s'
+  util::FloatBuffer q_next_pi_[2];  // (N) the critics at (s', a')
+  util::FloatBuffer dq_next_[2];    // (N) the s' actor loss's grads wrt those
+  util::FloatBuffer dlogp_next_;    // (N) dL/dlog pi(a'|s')
+  util::FloatBuffer daction_next_;  // (N, A) dL/da'
+  util::FloatBuffer dhead_next_;    // (N, 2A) through the head at s'
+  std::vector<int> all_rows_;       // (N) 0..N-1: the actor's s' batch moved whole for backward
+  std::vector<float> dlog_alpha_next_;  // (T) the alpha loss's grads at s'
+  std::vector<float> task_loss_next_;   // (T) the s' actor loss per task
 
   // workspace (all (N, ...) for the update; act uses the first B rows)
   std::vector<int> batch_offset_;      // (T+1) row offsets of the update batch

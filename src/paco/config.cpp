@@ -69,6 +69,11 @@ void add_fields(util::ConfigTable& t, Config* c, const std::string& p) {
               "upper clip of the policy's log std");
   t.add_int(p + "replay_capacity", &c->replay_capacity, 1, 1e15,
             "replay transitions in total, split evenly over the tasks");
+  t.add_bool(p + "actor_two_step", &c->actor_two_step,
+             "actor and alpha losses on s and s' of each transition (2N states), the critic loss "
+             "at half weight: the reference's length-2 sequences");
+  // added after checkpoints existed: off, it keeps their learning hash
+  t.mark_hash_neutral(p + "actor_two_step", false);
 }
 
 // the presets: each starts from the paper defaults (Config{}) and changes only what it names
@@ -90,6 +95,20 @@ const std::vector<Preset>& presets() {
       {"paco-actor-only",
        "PaCo actor, critics plain MT-SAC nets (one-hot appended)",
        {{"layout", "actor-only"}}},
+      // the reference code's MT10 learner settings where they differ from ours
+      // (paco_reference.md §2-§3; docs/training.md has the table; run sizes: --profile reference)
+      {"paco-reference",
+       "PaCo with the reference code's learner settings: target entropy 4 ln 0.2, alpha lr 1e-4 "
+       "with log alpha in [-10, 0], TF-style Adam eps 1e-7, two-step actor/alpha losses, "
+       "normalised-uniform w-reset",
+       {{"target_entropy", "-6.437751649736401"},
+        {"alpha_lr", "1e-4"},
+        {"log_alpha_cap", "true"},
+        {"log_alpha_floor", "true"},
+        {"adam_tf_eps", "true"},
+        {"adam_eps", "1e-7"},
+        {"actor_two_step", "true"},
+        {"reset_beta", "uniform-normalised"}}},
       {"mt-sac",
        "MT-SAC: K=1 shared nets, one-hot task id appended, stop-relaunch detector",
        {{"layout", "shared"},

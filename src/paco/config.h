@@ -65,6 +65,9 @@ struct Config {
   bool log_alpha_cap = false;               // clamp log alpha <= 0 after each step (reference)
   bool log_alpha_floor = false;             // read alpha as exp(max(log alpha, -10)) (reference)
   bool actor_sees_updated_critics = false;  // false: one parameter snapshot per update (reference)
+  // the actor and alpha losses also on the batch's next states s' (2N states, as the reference's
+  // length-2 sequences), the critic loss at half weight (its time-average over such a sequence)
+  bool actor_two_step = false;
   double log_std_min = -10.0;               // the policy log-std is clipped to [min, max]
   double log_std_max = 2.0;
 

@@ -68,6 +68,10 @@ void ConfigTable::mark_run_control(const std::string& key) {
 
 void ConfigTable::mark_hidden(const std::string& key) { must_find(key, "internal").hidden = true; }
 
+void ConfigTable::mark_hash_neutral(const std::string& key, const nlohmann::json& value) {
+  must_find(key, "internal").hash_neutral = value.dump();
+}
+
 const ConfigField* ConfigTable::find(const std::string& key) const {
   for (auto& f : fields_)
     if (f.key == key) return &f;
@@ -321,6 +325,7 @@ uint64_t ConfigTable::learning_hash() const {
   uint64_t h = 0xcbf29ce484222325ull;
   for (auto& f : fields_) {
     if (f.run_control) continue;
+    if (!f.hash_neutral.empty() && value_json(f).dump() == f.hash_neutral) continue;
     std::string s = f.key + "=" + value_json(f).dump() + ";";
     for (unsigned char ch : s) h = (h ^ ch) * 0x100000001b3ull;
   }

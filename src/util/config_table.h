@@ -28,6 +28,9 @@ struct ConfigField {
   std::string help;                  // one line: what the key means
   bool run_control = false;          // may change on --resume (does not change what is learned)
   bool hidden = false;               // left out of --help and the docs (test fixtures' keys)
+  // a learning key added after checkpoints existed: while it has this value (JSON text, its
+  // default) it is left out of learning_hash, so older checkpoints still match ("" = always in)
+  std::string hash_neutral;
 };
 
 // "no range": any finite number
@@ -49,6 +52,9 @@ class ConfigTable {
   void mark_run_control(const std::string& key);
   // mark keys kept out of --help and the docs (they still work, e.g. for tests)
   void mark_hidden(const std::string& key);
+  // a key added later: at `value` (its default) it leaves the learning hash as it was before the
+  // key existed; any other value changes it
+  void mark_hash_neutral(const std::string& key, const nlohmann::json& value);
 
   // set one key from text ("--set key=value"); `origin` names where it came from in errors
   void set_text(const std::string& key, const std::string& value, const std::string& origin);
