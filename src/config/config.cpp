@@ -45,6 +45,21 @@ const std::vector<Profile>& profiles() {
         {"note", "small profile: not the paper's setting"},
         {"sac.hidden", "128"},
         {"sac.batch_per_task", "32"}}},
+      // the reference code's MT10 run (paco_reference.md §3): the paper's nets and batch, 5e7 env
+      // steps, 5 evaluation episodes per task every 500k, a replay of 1e6 per env (10 envs);
+      // its learner settings are the preset paco-reference
+      {"reference",
+       "the reference code's MT10 run: 5M env steps per task (50M at MT10), 5 evaluation "
+       "episodes per task every 50k per task (500k at MT10), replay 1e6 per task; with --preset "
+       "paco-reference for its learner settings",
+       {{"env_steps", "5000000T"},
+        {"warmup_vec_steps", "1500"},
+        {"eval_every", "50000T"},
+        {"eval_episodes", "5"},
+        {"ckpt_every", "100000T"},
+        {"log_every", "1000T"},
+        {"note", "reference profile: the reference code's run sizes"},
+        {"sac.replay_capacity", "1000000T"}}},
       {"tiny",
        "a few seconds, for tests: 200 env steps per task (2000 at MT10), 2 x 32 nets, 50-step "
        "episodes",
@@ -138,7 +153,7 @@ void add_train_fields(ConfigTable& t, TrainConfig& c) {
   // the toy backend is a test fixture: the key works, --help and the docs leave it out
   t.mark_hidden("backend");
   // runs from before the key were MT10 runs: their learning hash stays
-  t.mark_added_later("benchmark", "mt10");
+  t.mark_hash_neutral("benchmark", "mt10");
 }
 
 nlohmann::json build_info(const TrainConfig& c) {

@@ -22,7 +22,7 @@ using util::ConfigTable;
 struct TrainConfig {
   std::string backend = "mt10";            // mt10 (our MT10 + PaCo-SAC) | toy (tests only)
   std::string preset = "paco";             // name of the preset the values started from
-  std::string profile = "paper";           // paper | small | tiny: sizes of the run
+  std::string profile = "paper";           // paper | small | reference | tiny: sizes of the run
   // the tasks of the run (env::Benchmark): mt10 | mt50 | mt1:<task> | a comma list of names
   std::string benchmark = "mt10";
   int64_t env_steps = 20000000;            // total env steps (all tasks together)
@@ -58,7 +58,7 @@ struct Profile {
   std::string meaning;  // one line
   std::vector<std::pair<std::string, std::string>> sets;
 };
-// paper | small | tiny
+// paper | small | reference | tiny
 const std::vector<Profile>& profiles();
 // set the profile key and every key the profile sets, "<n>T" values for num_tasks tasks (10 at
 // MT10); unknown name -> one-line util::Error
