@@ -114,9 +114,13 @@ void add_train_fields(ConfigTable& t, TrainConfig& c) {
   t.add_string("dump_params", &c.dump_params,
                "write the learner parameters to this file at exit (tests)");
   t.add_string("note", &c.note, "free text, kept in config.json");
+  t.add_bool("stop_relaunch_exit", &c.stop_relaunch_exit,
+             "end the run with exit code 3 (no checkpoint) when a task loss passes epsilon with "
+             "sac.stop_relaunch on, so a sweep relaunches it (false: only reported)");
   for (const char* k : {"env_steps", "eval_every", "eval_episodes", "ckpt_every",
                         "keep_checkpoints", "run_dir", "log_every", "video_every", "tensorboard",
-                        "stop_after", "dump_params", "note", "threads", "events_per_window"})
+                        "stop_after", "dump_params", "note", "threads", "events_per_window",
+                        "stop_relaunch_exit"})
     t.mark_run_control(k);
   // the toy backend is a test fixture: the key works, --help and the docs leave it out
   t.mark_hidden("backend");

@@ -45,6 +45,9 @@ struct TrainConfig {
   int64_t stop_after = 0;                  // testing: stop (with a checkpoint) at this env step
   std::string dump_params;                 // testing: write the learner's parameters here at exit
   std::string note;                        // free text, e.g. "not the paper's setting"
+  bool stop_relaunch_exit = false;         // end the run (exit code kExitStopRelaunch, no
+                                           // checkpoint) when the learner's stop-relaunch
+                                           // detector fires (sac.stop_relaunch; set by sweeps)
 };
 
 // a named run size: what it sets, as key=value pairs applied through the table ("sac.*" pairs

@@ -46,6 +46,10 @@ class Replay {
   int64_t total_size() const;
   // bytes of transition storage reserved (pages are touched only as rows are written)
   int64_t reserved_bytes() const { return (int64_t)num_tasks_ * cap_ * row_floats() * 4; }
+  // the bytes a replay of this shape reserves, before it is built (a sweep's memory plan)
+  static int64_t planned_bytes(int num_tasks, int obs_dim, int act_dim, int64_t capacity_total) {
+    return (int64_t)num_tasks * (capacity_total / num_tasks) * (2 * obs_dim + act_dim + 2) * 4;
+  }
 
   // checkpoint: the full contents, cursors and rng state
   void save(util::ByteWriter& out) const;

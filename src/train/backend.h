@@ -104,6 +104,9 @@ class Backend {
   virtual std::unique_ptr<TaskEnvs> make_envs(const TrainConfig& c, const std::string& stream,
                                               uint64_t index, Copies copies) = 0;
   virtual std::unique_ptr<Learner> make_learner(const TrainConfig& c) = 0;
+  // the bytes the learner will charge to the memory budget (nets, optimiser, update workspace,
+  // replay), from the keys as they are now, before anything is built; 0 where not planned
+  virtual size_t planned_learner_bytes() const { return 0; }
 };
 
 // "mt10" (the real one) or "toy" (tests)

@@ -196,6 +196,11 @@ class Mt10Backend : public Backend {
   std::unique_ptr<Learner> make_learner(const TrainConfig& c) override {
     return std::make_unique<Mt10Learner>(learner_config((uint64_t)c.seed));
   }
+  size_t planned_learner_bytes() const override {
+    const paco::Config l = learner_config(0);
+    return paco::Agent::planned_bytes(l) +
+           (size_t)sac::Replay::planned_bytes(l.num_tasks, l.obs_dim, l.act_dim, l.replay_capacity);
+  }
 
  private:
   paco::Config learner_config(uint64_t seed) const {

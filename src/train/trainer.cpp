@@ -459,6 +459,31 @@ void Trainer::dump_params() const {
   util::write_file_atomic(config_.dump_params, b.data(), b.size());
 }
 
+void Trainer::record_stop_relaunch(const paco::UpdateStats& update) {
+  nlohmann::json tasks = nlohmann::json::object();
+  std::string names;
+  for (size_t t = 0; t < update.task.size() && t < task_names_.size(); ++t) {
+    if (!update.task[t].extreme) continue;
+    const float J = update.task[t].J;
+    tasks[task_names_[t]] = std::isfinite(J) ? nlohmann::json(J) : nlohmann::json("non-finite");
+    names += (names.empty() ? "" : ", ") + task_names_[t];
+  }
+  const util::ConfigField* eps = setup_.table.find("sac.loss_threshold");
+  const nlohmann::json rec = {{"env_steps", state_.env_steps},
+                              {"update", state_.updates},
+                              {"seed", config_.seed},
+                              {"epsilon", eps ? setup_.table.value_json(*eps) : nlohmann::json()},
+                              {"J", tasks}};
+  const std::string text = rec.dump() + "\n";
+  util::write_file_atomic(run_dir_ + "/stop_relaunch.json", text.data(), text.size());
+  std::printf("stop-relaunch: the loss of %s passed epsilon at %lld env steps (update %lld); the "
+              "run ends without a checkpoint (exit code %d: a sweep launches it again with the "
+              "next seed)\n",
+              names.c_str(), (long long)state_.env_steps, (long long)state_.updates,
+              kExitStopRelaunch);
+  std::fflush(stdout);
+}
+
 int Trainer::run() {
   Progress progress(stdout, 30.0);
   ProgressState ps;
@@ -472,6 +497,7 @@ int Trainer::run() {
   bool rate_set = false;
   int exit_code = 0;
   bool stopped = false;
+  bool relaunch = false;  // the stop-relaunch detector ended the run
 
   while (state_.env_steps < config_.env_steps) {
     // a signal or --stop-after: checkpoint here and stop (the state is consistent between steps)
@@ -492,6 +518,14 @@ int Trainer::run() {
       phase_seconds_.update += util::now_seconds() - t0;
       add_to_window(update);
       log_events(update);
+      // CARE's stop-relaunch: a baseline's task loss passed epsilon; the run ends here, without
+      // a checkpoint, for a sweep to launch it again with another seed
+      if (update.stop_relaunch && config_.stop_relaunch_exit) {
+        record_stop_relaunch(update);
+        relaunch = true;
+        exit_code = kExitStopRelaunch;
+        break;
+      }
       // a non-finite statistic: loss maskout may have handled it (a masked task), or the learner
       // has diverged, which a scan of its state tells; a diverged run stops here
       if (!update.finite()) require_finite_learner("in an update");
@@ -542,7 +576,7 @@ int Trainer::run() {
     progress.update(ps);
   }
 
-  if (!stopped) {
+  if (!stopped && !relaunch) {
     // the end: a last evaluation (unless one just ran) and a last checkpoint
     if (state_.last_eval_step != state_.env_steps) {
       run_eval();

@@ -31,6 +31,10 @@ std::unique_ptr<Setup> make_setup(const std::string& backend_name, const std::st
 // the setup a run folder was started with (RUN/config.json)
 std::unique_ptr<Setup> load_run_setup(const std::string& run_dir);
 
+// the exit code of a run ended by the stop-relaunch detector (sac.stop_relaunch with
+// stop_relaunch_exit): a task loss passed epsilon; no checkpoint is written (CARE discards the run)
+constexpr int kExitStopRelaunch = 3;
+
 // set by SIGINT/SIGTERM; the loop checkpoints at the next vector step and exits
 extern volatile std::sig_atomic_t g_stop_signal;
 void install_stop_handlers();
@@ -80,6 +84,8 @@ class Trainer {
   void require_finite_learner(const char* when) const;
   void dump_params() const;
   void reset_window();
+  // RUN/stop_relaunch.json and a message: which tasks passed epsilon in this update, and when
+  void record_stop_relaunch(const paco::UpdateStats& update);
 
   Setup& setup_;
   TrainConfig& config_;
