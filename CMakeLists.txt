@@ -82,10 +82,10 @@ function(paco_module name)
 endfunction()
 
 # the folders, lowest layer first: util <- env (<- render), nn, run; nn <- sac <- paco <- config
-# (the trainer's keys, whose preset key lists the learner's presets) <- train <- bench, analyse <-
-# cli. The one
+# (the trainer's keys, whose preset key lists the learner's presets) <- train <- sweep (grids of
+# runs), bench, analyse <- cli. The one
 # key table is in util, so the learner (paco) registers its keys without depending on config.
-foreach(m util env render nn sac paco config run train bench analyse cli)
+foreach(m util env render nn sac paco config run train sweep bench analyse cli)
   paco_module(${m})
 endforeach()
 
@@ -108,9 +108,10 @@ target_link_libraries(paco_render PUBLIC paco_env ${PACO_RENDER_LIBS})
 target_compile_definitions(paco_render PRIVATE ${PACO_RENDER_DEFS} PUBLIC ${PACO_ZLIB_DEFS})
 target_link_libraries(paco_run PUBLIC paco_util)
 target_link_libraries(paco_train PUBLIC paco_config paco_run paco_env paco_paco paco_render)
+target_link_libraries(paco_sweep PUBLIC paco_train)
 target_link_libraries(paco_bench PUBLIC paco_train)
 target_link_libraries(paco_analyse PUBLIC paco_util)
-target_link_libraries(paco_cli PUBLIC paco_bench paco_train paco_analyse)
+target_link_libraries(paco_cli PUBLIC paco_bench paco_train paco_sweep paco_analyse)
 # the commit goes into config.json and the benchmarks' JSON
 foreach(m config bench)
   add_dependencies(paco_${m} paco_git_commit)
@@ -159,6 +160,14 @@ add_test(NAME peers
          COMMAND bash ${CMAKE_SOURCE_DIR}/test/peers_test.sh
                  ${CMAKE_BINARY_DIR}/paco_mt10 ${CMAKE_SOURCE_DIR}
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+
+#---- the sweep's Slurm launcher on a single-node Slurm of the test's own (slurm-wlm + munge, as
+# root); skipped with the reason where they are missing ----
+add_test(NAME sweep_slurm
+         COMMAND bash ${CMAKE_SOURCE_DIR}/test/sweep_slurm_test.sh
+                 ${CMAKE_BINARY_DIR}/paco_mt10 ${CMAKE_SOURCE_DIR}
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(sweep_slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 
 #---- our scenes and code share no line with Meta-World's genuine scene files ----
 add_test(NAME originality COMMAND bash ${CMAKE_SOURCE_DIR}/test/originality_test.sh ${CMAKE_SOURCE_DIR})

@@ -5,7 +5,10 @@ pkgs=(build-essential cmake git libmujoco-dev libeigen3-dev libopenblas-dev libc
       doctest-dev nlohmann-json3-dev python3 python3-numpy
       # rendering (optional for the build): headless EGL with Mesa's software renderer,
       # zlib for PNG frames, ffmpeg for MP4 / GIF
-      libegl-dev libegl-mesa0 libgl1-mesa-dri zlib1g-dev ffmpeg)
+      libegl-dev libegl-mesa0 libgl1-mesa-dri zlib1g-dev ffmpeg
+      # the sweep's Slurm launcher: its test starts a single-node Slurm of its own (own
+      # munge socket, configuration and ports, whatever services the packages start)
+      slurm-wlm munge)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -22,6 +22,7 @@ static void usage() {
       "       paco_mt10 analyse --run DIR    the w-space figures of a PaCo run\n"
       "       paco_mt10 export --ckpt FILE --out F.safetensors   the actor for other programs\n"
       "       paco_mt10 config --markdown    every config key, preset and profile (Markdown)\n"
+      "       paco_mt10 sweep --plan P.json  a grid of runs, locally or on Slurm (docs/sweeps.md)\n"
       "       paco_mt10 SUBCOMMAND --help    flags of a subcommand\n");
 }
 
@@ -66,6 +67,7 @@ int main(int argc, char** argv) {
     if (cmd == "act-server") return app::cmd_act_server(argc - 1, argv + 1);
     if (cmd == "config") return app::cmd_config(argc - 1, argv + 1);
     if (cmd == "render") return app::cmd_render(argc - 1, argv + 1);
+    if (cmd == "sweep") return app::cmd_sweep(argc - 1, argv + 1);
     if (cmd == "help") {
       usage();
       return 0;
