@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -255,7 +256,10 @@ TEST_CASE("sweep slurm: the array script (resources, requeue, signal) without su
   CHECK(sweep::array_spec({3}, 2) == "3%2");
   // the memory: the largest point's learner plan and the process beside it
   const int64_t mib = sweep::element_memory_mib(plan, {0, 1, 2, 3});
-  CHECK(mib * 1048576.0 > (double)plan.points[0].planned_bytes + 512 * 1048576.0);
+  CHECK(plan.points[0].process_bytes == plan.points[0].planned_bytes + sweep::process_overhead_bytes(1));
+  CHECK(sweep::process_overhead_bytes(1) == (74u + 66u) << 20);       // the tiny profile's 1 episode
+  CHECK(sweep::process_overhead_bytes(50) == (74u + 660u) << 20);     // a wave is at most 10
+  CHECK(mib == (int64_t)std::ceil(plan.points[0].process_bytes / 1048576.0 * 1.1));
   const std::string s = sweep::sbatch_script(plan, plan.slurm, {1, 2, 3}, "/opt/paco_mt10", "/work");
   for (const std::string& line : std::vector<std::string>{
            "#!/bin/bash\n", "#SBATCH --array=1-3\n", "#SBATCH --cpus-per-task=3\n",

@@ -8,6 +8,7 @@
 #include <map>
 #include <set>
 
+#include "train/eval.h"
 #include "train/trainer.h"
 #include "util/error.h"
 
@@ -262,6 +263,7 @@ Plan load_plan(const std::string& path, const std::string& dir) {
     try {
       s->backend->validate();
       p.planned_bytes = s->backend->planned_learner_bytes();
+      p.process_bytes = p.planned_bytes + process_overhead_bytes(s->train.eval_episodes);
     } catch (const util::Error& e) {
       util::fail("%s: %s", where.c_str(), e.what());
     }
@@ -294,6 +296,11 @@ Plan load_plan(const std::string& path, const std::string& dir) {
     }
   }
   return plan;
+}
+
+size_t process_overhead_bytes(int eval_episodes) {
+  const size_t wave = (size_t)std::min(std::max(eval_episodes, 1), app::kEvalWaveEpisodes);
+  return ((size_t)74 + (size_t)66 * wave) << 20;
 }
 
 int64_t attempt_seed(const Plan& plan, const Point& p, int relaunch) {

@@ -34,7 +34,14 @@ struct Point {
   nlohmann::json keys;     // every other key it sets (base, then its grid values): flat object
   int64_t env_steps = 0;   // the run's length once resolved (a run is finished at >= this)
   size_t planned_bytes = 0;  // the learner's memory plan (nets, optimiser, workspace, replay)
+  size_t process_bytes = 0;  // what the trainer process holds in all: the plan and the rest
 };
+
+// a trainer process's memory beyond its learner's plan (the program, MuJoCo models and data of the
+// training envs and of an evaluation wave of min(eval_episodes, 10) episodes per task), measured
+// as peak RSS less the plan on tiny runs: 139 MiB with 1 evaluation episode per task, 727 MiB
+// with 10 (docs/sweeps.md): 74 MiB + 66 MiB per episode of the wave
+size_t process_overhead_bytes(int eval_episodes);
 
 // CARE's stop-relaunch (off unless the plan has the object)
 struct StopRelaunch {

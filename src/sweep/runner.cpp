@@ -357,15 +357,16 @@ int run_points(const Plan& plan, const RunOptions& o) {
   for (int i : o.only)
     if (i < 0 || i >= (int)plan.points.size())
       util::fail("--point %d: the plan has points 0 to %zu", i, plan.points.size() - 1);
-  // the largest `parallel` points side by side must fit the machine (the learners' memory plans)
+  // the largest `parallel` points side by side must fit the machine (the learners' memory plans
+  // and the rest of each process)
   std::vector<size_t> sizes;
-  for (const Point& p : plan.points) sizes.push_back(p.planned_bytes);
+  for (const Point& p : plan.points) sizes.push_back(p.process_bytes);
   std::sort(sizes.rbegin(), sizes.rend());
   size_t need = 0;
   for (size_t i = 0; i < sizes.size() && (int)i < o.parallel; ++i) need += sizes[i];
   if (need > util::memory_budget())
     util::fail("--parallel %d: the %d largest points need %.2f GiB together (their learners' "
-               "memory plans), this machine has %.2f GiB available: lower --parallel",
+               "memory plans and the rest of each process), this machine has %.2f GiB available: lower --parallel",
                o.parallel, std::min<int>(o.parallel, (int)sizes.size()), need / 1073741824.0,
                util::memory_budget() / 1073741824.0);
   prepare_sweep_dir(plan);

@@ -22,11 +22,6 @@ namespace sweep {
 
 namespace {
 
-// what a trainer process holds besides its learner's planned buffers (MuJoCo models and data of
-// the training and evaluation envs, the program, the C++ and OpenMP runtimes), in MiB; measured
-// as the peak RSS less the memory plan (docs/sweeps.md)
-constexpr int64_t kProcessOverheadMib = 512;
-
 // a path as one shell word: '...' with every ' written as '\''
 std::string shell_quote(const std::string& s) {
   std::string q = "'";
@@ -48,10 +43,10 @@ std::string first_line(std::string s) {
 }  // namespace
 
 int64_t element_memory_mib(const Plan& plan, const std::vector<int>& points) {
+  // the largest point's process (its learner's plan and the rest), with 10 % to spare
   size_t largest = 0;
-  for (int i : points) largest = std::max(largest, plan.points[i].planned_bytes);
-  const double mib = (double)largest / 1048576.0 + (double)kProcessOverheadMib;
-  return (int64_t)std::ceil(mib * 1.1);
+  for (int i : points) largest = std::max(largest, plan.points[i].process_bytes);
+  return (int64_t)std::ceil((double)largest / 1048576.0 * 1.1);
 }
 
 std::string array_spec(const std::vector<int>& points, int max_running) {

@@ -12,7 +12,8 @@
 namespace sweep {
 
 // the memory an element asks for, in MiB: the largest point's learner memory plan plus what the
-// process needs besides it (scenes, evaluation envs, the program; measured), with 10 % to spare
+// process needs besides it (process_overhead_bytes: the program, scenes, an evaluation wave), with
+// 10 % to spare
 int64_t element_memory_mib(const Plan& plan, const std::vector<int>& points);
 
 // Slurm's --array text for the indices, ranges joined ("0-3,5,7-9"), with "%M" when throttled
