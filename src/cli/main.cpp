@@ -23,6 +23,7 @@ static void usage() {
       "       paco_mt10 summarize DIR...  tables, t-tests and curves of many runs (a sweep)\n"
       "       paco_mt10 export --ckpt FILE --out F.safetensors   the actor for other programs\n"
       "       paco_mt10 config --markdown    every config key, preset and profile (Markdown)\n"
+      "       paco_mt10 sweep --plan P.json  a grid of runs, locally or on Slurm (docs/sweeps.md)\n"
       "       paco_mt10 SUBCOMMAND --help    flags of a subcommand\n");
 }
 
@@ -68,6 +69,7 @@ int main(int argc, char** argv) {
     if (cmd == "config") return app::cmd_config(argc - 1, argv + 1);
     if (cmd == "render") return app::cmd_render(argc - 1, argv + 1);
     if (cmd == "summarize" || cmd == "summarise") return app::cmd_summarize(argc - 1, argv + 1);
+    if (cmd == "sweep") return app::cmd_sweep(argc - 1, argv + 1);
     if (cmd == "help") {
       usage();
       return 0;
