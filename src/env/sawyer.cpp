@@ -6,6 +6,7 @@
 #include <cstring>
 #include <vector>
 
+#include "env/mat_quat.h"
 #include "env/task.h"
 #include "util/error.h"
 #include "util/rng.h"
@@ -81,14 +82,10 @@ double Sim::openness() const {
 }
 
 void Sim::geom_quat_xyzw(int geom_id, double out[4]) const {
-  double q[4];  // (w, x, y, z)
-  mju_mat2Quat(q, d->geom_xmat + 9 * geom_id);
-  // scalar-last order; a rotation matrix gives q and -q alike, keep w >= 0
-  double s = q[0] < 0 ? -1.0 : 1.0;
-  out[0] = s * q[1];
-  out[1] = s * q[2];
-  out[2] = s * q[3];
-  out[3] = s * q[0];
+  // Meta-World's conversion (MT10 spec 1.6, MT50 spec P3.0.1, P4.0.1): the component picked by
+  // the largest of (trace, m00, m11, m22) comes out positive, so w < 0 where a frame has turned
+  // past it (a puck spun by more than 90 degrees about z), not always w >= 0
+  mat_to_quat_xyzw(d->geom_xmat + 9 * geom_id, out);
 }
 
 void Sim::set_free_joint_pos(int joint_id, const double pos[3]) {
