@@ -5,7 +5,8 @@
 // instead of the ball. The ball is never moved (it stays at its XML place (0, 0.6, 0.03)), the
 // reward margins use o0 = (v0, v1, 0.03), and the hand starts displaced: the arm pose the write
 // leaves, from which the weld pulls the hand back to (0, 0.6, 0.2) within about 40 steps.
-// On the genuine scene we do the same write. Our gripper is a free hand, not an arm, so there we
+// On the genuine scene we do the same write (on Meta-World 3's packaged scene, which declares the
+// ball after the arm, that same write moves the ball). Our gripper is a free hand, not an arm, so there we
 // move the hand to the place the genuine arm's hand lands (a fit measured on the genuine scene,
 // below) and leave the mocap where it is.
 #include <algorithm>
@@ -42,10 +43,10 @@ class BasketballTask : public Task {
     ball_body_ = sim.body("bsktball");
     basket_body_ = sim.body("basket_goal");
     goal_site_ = sim.site("goal");
-    // the genuine layout: qpos[9] belongs to a hinge of the arm (right_j2)
-    arm_layout_ = false;
-    for (int j = 0; j < sim.m->njnt; ++j)
-      if (sim.m->jnt_qposadr[j] == 9 && sim.m->jnt_type[j] == mjJNT_HINGE) arm_layout_ = true;
+    // a scene with Meta-World's arm (no free hand): V2's write goes to qpos[9:12] whatever it
+    // holds there; in the genuine V2 scene a hinge of the arm (right_j2), in Meta-World 3's
+    // packaged scene (the ball declared after the arm) the ball's own free joint
+    arm_layout_ = mj_name2id(sim.m, mjOBJ_JOINT, "hand_free") < 0;
     hand_joint_ = arm_layout_ ? -1 : sim.joint("hand_free");
   }
 
