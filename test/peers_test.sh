@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The peers (run/peers/, ctest: peers). Without the peers' venv: the bad-input paths of the peer
 # hooks and scripts give one-line errors (exit 2, or 3 for a missing venv), then the rest is
-# skipped with the reason. With it (run/peers/setup.sh): the Meta-World 3 cross-check on one short
-# episode per MT10 task must be within the targets (reward 1e-4, success identical, observation
-# 1e-5) on every step apart from the listed exceptions, and the EnvPool peer must report a rate.
+# skipped with the reason. With it (run/peers/setup.sh, or PEERS_VENV=DIR): the Meta-World 3
+# cross-check on one short episode of three MT10 tasks and of three further MT50 tasks must be
+# within the targets (reward 1e-4, success identical, observation 1e-5) on every step apart from
+# the listed exceptions, and the EnvPool peer must report a rate.
 # Usage: peers_test.sh PACO_MT10_BINARY REPO_ROOT
 set -euo pipefail
 bin=$1
@@ -33,12 +34,17 @@ echo '{"metaworld": "x"}' > "$tmp/bad.jsonl"
 echo 'not json' >> "$tmp/bad.jsonl"
 expect_error 2 "$bin" replay-states --states "$tmp/bad.jsonl" --assets "$tmp"
 expect_error 2 "$bin" act-server --ckpt "$tmp/none.bin"
+# every MT50 task's stored reset quantities are mapped to Meta-World's attributes
+"$bin" replay-states --check-layouts | grep -q "layouts of all 50 tasks fit" ||
+  { echo "replay-states --check-layouts failed"; "$bin" replay-states --check-layouts; exit 1; }
 expect_error 2 bash "$root/run/peers/crosscheck_metaworld.sh" --json "$tmp/x.json"
+expect_error 2 bash "$root/run/peers/crosscheck_metaworld.sh" --episodes 1 --json "$tmp/x.json" \
+  --benchmark MT25
 PEERS_VENV="$tmp/no-venv" expect_error 3 bash "$root/run/peers/crosscheck_metaworld.sh" \
   --episodes 1 --json "$tmp/x.json"
 expect_error 2 bash "$root/run/peers/setup.sh" --bogus
 
-venv="$root/.venv-peers"
+venv="${PEERS_VENV:-$root/.venv-peers}"
 if [[ ! -x "$venv/bin/python" ]] ||
    ! "$venv/bin/python" -c "import metaworld, mujoco" 2>/dev/null; then
   echo "SKIP (peers): no peers venv with Meta-World at $venv (make it with run/peers/setup.sh);"
@@ -47,25 +53,32 @@ if [[ ! -x "$venv/bin/python" ]] ||
 fi
 # a missing venv makes the bench hooks fail in one line; here it exists, so they reach the peers
 
-# the cross-check: one 80-step episode of three tasks that exercise the listed differences
+# the cross-check: one short episode of three MT10 tasks that exercise the listed differences
 # (pick-place: caging margins on the live pads; button: v3's success threshold; window-close: the
-# stale first observation); the full MT10 table is run/peers/crosscheck_metaworld.sh --episodes N
-PACO_BINARY="$bin" bash "$root/run/peers/crosscheck_metaworld.sh" --episodes 1 --max-steps 80 \
-  --tasks pick-place-v3,button-press-topdown-v3,window-close-v3 \
-  --json "$tmp/cc.json" > "$tmp/cc.log" 2>&1 || { cat "$tmp/cc.log"; exit 1; }
-"$venv/bin/python" - "$tmp/cc.json" <<'EOF' || { cat "$tmp/cc.log"; exit 1; }
+# stale first observation), then of three further MT50 tasks (bin-picking: a margin v3 sets at its
+# first step; stick-pull: two stored quantities; dial-turn: a model body the reset moves); the
+# full tables are run/peers/crosscheck_metaworld.sh --episodes N [--benchmark MT50]
+check() {  # check BENCHMARK STEPS TASKS
+  PACO_BINARY="$bin" bash "$root/run/peers/crosscheck_metaworld.sh" --episodes 1 \
+    --max-steps "$2" --benchmark "$1" --tasks "$3" \
+    --json "$tmp/cc_$1.json" > "$tmp/cc_$1.log" 2>&1 || { cat "$tmp/cc_$1.log"; exit 1; }
+  "$venv/bin/python" - "$tmp/cc_$1.json" "$2" "$3" <<'EOF' || { cat "$tmp/cc_$1.log"; exit 1; }
 import json, sys
 r = json.load(open(sys.argv[1]))
+steps, names = int(sys.argv[2]), sys.argv[3].split(",")
 assert r["metaworld"] == "3.1.1", r["metaworld"]
-assert len(r["tasks"]) == 3, list(r["tasks"])
+assert sorted(r["tasks"]) == sorted(names), list(r["tasks"])
 for name, t in r["tasks"].items():
-    assert t["steps"] == 81, (name, t["steps"])
+    assert t["steps"] == steps + 1, (name, t["steps"])
     assert t["max_reward_diff"] <= 1e-4, (name, t)
     assert t["success_mismatches"] == 0, (name, t)
     assert t["max_obs_diff"] <= 1e-5, (name, t)
 assert r["within_targets"] is True
-print("cross-check: 3 tasks within the targets")
+print(f"cross-check: {len(names)} tasks within the targets")
 EOF
+}
+check MT10 80 pick-place-v3,button-press-topdown-v3,window-close-v3
+check MT50 60 bin-picking-v3,stick-pull-v3,dial-turn-v3
 
 # the EnvPool env peer reports a rate on 10 vector steps (the Meta-World one builds the whole MT10
 # benchmark first, minutes on a busy machine: bench env --peer metaworld shows it)

@@ -1,17 +1,22 @@
-"""Records Meta-World 3.x MT10 episodes driven by its own scripted policies, for the cross-check.
+"""Records Meta-World 3.x MT10 or MT50 episodes driven by its own scripted policies, for the cross-check.
 
 Run with the peers' venv (run/peers/setup.sh); run/peers/crosscheck_metaworld.sh calls it. For each
-MT10 task, N episodes on the tasks of metaworld.MT10(seed) (V2 reward, reward_function_version="v2"),
-one JSON line per episode:
+task of the benchmark, N episodes on the tasks of metaworld.MT10(seed) or metaworld.MT50(seed)
+(--tasks: metaworld.MT1(name, seed) per named task instead; V2 reward,
+reward_function_version="v2"), one JSON line per episode:
   {"task": "reach-v3", "episode": i, "rand_vec": [...], "state": {attr: value} (what the reset
    stored: _target_pos, obj_init_pos, init_tcp, ...), "body_pos": {body: [x, y, z]} (bodies the reset
    moved in the model), "steps": [{"qpos", "qvel", "mocap_pos", "mocap_quat", "action" (null at
-   the reset), "obs", "reward", "success", "obj_to_target"}, ...]}
+   the reset), "obs", "reward", "success", "obj_to_target"}, ...]}; the reset's entry also has
+   "obs_forward": the observation an mj_forward after the reset would give (v3 observes the reset
+   without one, so its first observation can show positions from before the reset's last moves).
 The first line is a header: {"metaworld": VERSION, "mujoco": VERSION, "assets": DIR}.
 Usage: python metaworld_record.py --episodes N --out FILE [--max-steps 500] [--seed 0]
+           [--benchmark MT10|MT50] [--tasks reach-v3,...]
        python metaworld_record.py --print-assets        # the packaged assets folder
 """
 import argparse
+import copy
 import importlib.metadata as md
 import json
 import os
@@ -22,8 +27,9 @@ import numpy as np
 ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
 ap.add_argument("--episodes", type=int, default=1)
 ap.add_argument("--max-steps", type=int, default=500, help="steps per episode (<= 500)")
-ap.add_argument("--seed", type=int, default=0, help="seed of metaworld.MT10")
-ap.add_argument("--tasks", default="", help="comma-separated v3 task names (default: all of MT10)")
+ap.add_argument("--seed", type=int, default=0, help="seed of the benchmark")
+ap.add_argument("--benchmark", default="MT10", help="MT10 or MT50 (the tasks --tasks may name)")
+ap.add_argument("--tasks", default="", help="comma-separated v3 task names (default: all of the benchmark)")
 ap.add_argument("--out", default="")
 ap.add_argument("--print-assets", action="store_true")
 args = ap.parse_args()
@@ -38,10 +44,15 @@ if args.print_assets:
     sys.exit(0)
 if args.episodes < 1 or not 1 <= args.max_steps <= 500 or not args.out:
     sys.exit("metaworld_record.py: needs --episodes >= 1, --max-steps in [1, 500] and --out FILE")
+if args.benchmark not in ("MT10", "MT50"):
+    sys.exit(f"metaworld_record.py: --benchmark is MT10 or MT50, not '{args.benchmark}'")
 
 # attributes a task's reset may store (those a task has are recorded)
+# (_target_to_obj_init: bin-picking's, None until its first step)
 STATE_ATTRS = ["_target_pos", "obj_init_pos", "init_tcp", "init_left_pad", "init_right_pad",
-               "peg_head_pos_init", "window_handle_pos_init", "_obj_to_target_init", "maxDist"]
+               "peg_head_pos_init", "window_handle_pos_init", "_obj_to_target_init", "maxDist",
+               "_handle_init_pos", "_lever_pos_init", "dial_push_position", "stick_init_pos",
+               "_target_to_obj_init"]
 
 
 def as_list(x):
@@ -54,6 +65,18 @@ def snapshot(env):
             "mocap_quat": as_list(d.mocap_quat[0])}
 
 
+def forward_frame(env):
+    # the current frame (18,) as an mj_forward would show it, on a copy of the data (the episode
+    # itself goes on from the data as v3 left it)
+    live = env.data
+    env.data = copy.copy(live)
+    try:
+        mujoco.mj_forward(env.model, env.data)
+        return np.asarray(env._get_curr_obs_combined_no_goal(), dtype=np.float64)
+    finally:
+        env.data = live
+
+
 def moved_bodies(env, default_model):
     # bodies whose model position the reset changed (drawer, box, window, door, ...)
     out = {}
@@ -63,25 +86,24 @@ def moved_bodies(env, default_model):
     return out
 
 
-# the benchmark: MT10 for all ten tasks; MT1 per task for a subset (cheaper: it samples the
-# 50 variations of the named tasks only)
-MT10_NAMES = ["reach-v3", "push-v3", "pick-place-v3", "door-open-v3", "drawer-open-v3",
-              "drawer-close-v3", "button-press-topdown-v3", "peg-insert-side-v3", "window-open-v3",
-              "window-close-v3"]
+# the benchmark: MT10 or MT50 for all its tasks; MT1 per task for a subset (cheaper: it samples
+# the 50 variations of the named tasks only)
+from metaworld import env_dict  # noqa: E402
+NAMES = list((env_dict.MT10_V3 if args.benchmark == "MT10" else env_dict.MT50_V3).keys())
 wanted = [s for s in args.tasks.split(",") if s]
-unknown = [w for w in wanted if w not in MT10_NAMES]
+unknown = [w for w in wanted if w not in NAMES]
 if unknown:
-    sys.exit(f"metaworld_record.py: not an MT10 task: {unknown[0]}")
+    sys.exit(f"metaworld_record.py: not an {args.benchmark} task: {unknown[0]}")
 benchmarks = {}
 if not wanted:
-    mt10 = metaworld.MT10(seed=args.seed)
-    wanted = list(mt10.train_classes.keys())
-    benchmarks = {name: mt10 for name in wanted}
+    bench_all = (metaworld.MT10 if args.benchmark == "MT10" else metaworld.MT50)(seed=args.seed)
+    wanted = list(bench_all.train_classes.keys())
+    benchmarks = {name: bench_all for name in wanted}
 else:
     benchmarks = {name: metaworld.MT1(name, seed=args.seed) for name in wanted}
 with open(args.out, "w") as f:
     f.write(json.dumps({"metaworld": md.version("metaworld"), "mujoco": md.version("mujoco"),
-                        "assets": ASSETS, "seed": args.seed}) + "\n")
+                        "assets": ASSETS, "seed": args.seed, "benchmark": args.benchmark}) + "\n")
     for name in wanted:
         bench = benchmarks[name]
         env = bench.train_classes[name](reward_function_version="v2")
@@ -96,7 +118,9 @@ with open(args.out, "w") as f:
             rec = {"task": name, "episode": ep, "rand_vec": as_list(env._last_rand_vec),
                    "state": state, "body_pos": moved_bodies(env, default_model), "steps": []}
             first = snapshot(env)
-            first.update(action=None, obs=as_list(obs), reward=0.0, success=False, obj_to_target=0.0)
+            fresh = forward_frame(env)
+            first.update(action=None, obs=as_list(obs), reward=0.0, success=False, obj_to_target=0.0,
+                         obs_forward=as_list(np.hstack((fresh, fresh, obs[36:39]))))
             rec["steps"].append(first)
             for _ in range(args.max_steps):
                 act = np.asarray(policy.get_action(obs), dtype=np.float64)
