@@ -84,7 +84,7 @@ double Sim::openness() const {
 void Sim::geom_quat_xyzw(int geom_id, double out[4]) const {
   // Meta-World's conversion (MT10 spec 1.6, MT50 spec P3.0.1, P4.0.1): the component picked by
   // the largest of (trace, m00, m11, m22) comes out positive, so w < 0 where a frame has turned
-  // past it (a puck spun by more than 90 degrees about z), not always w >= 0
+  // past it (a tipped-over puck, a lever turned far), not always w >= 0
   mat_to_quat_xyzw(d->geom_xmat + 9 * geom_id, out);
 }
 
