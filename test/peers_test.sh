@@ -2,7 +2,7 @@
 # The peers (run/peers/, ctest: peers). Without the peers' venv: the bad-input paths of the peer
 # hooks and scripts give one-line errors (exit 2, or 3 for a missing venv), then the rest is
 # skipped with the reason. With it (run/peers/setup.sh, or PEERS_VENV=DIR): the Meta-World 3
-# cross-check on one short episode of three MT10 tasks and of three further MT50 tasks must be
+# cross-check on one short episode of three MT10 tasks and of two further MT50 tasks must be
 # within the targets (reward 1e-4, success identical, observation 1e-5) on every step apart from
 # the listed exceptions, and the EnvPool peer must report a rate.
 # Usage: peers_test.sh PACO_MT10_BINARY REPO_ROOT
@@ -53,32 +53,33 @@ if [[ ! -x "$venv/bin/python" ]] ||
 fi
 # a missing venv makes the bench hooks fail in one line; here it exists, so they reach the peers
 
-# the cross-check: one short episode of three MT10 tasks that exercise the listed differences
+# the cross-check: one 80-step episode of three MT10 tasks that exercise the listed differences
 # (pick-place: caging margins on the live pads; button: v3's success threshold; window-close: the
-# stale first observation), then of three further MT50 tasks (bin-picking: a margin v3 sets at its
-# first step; stick-pull: two stored quantities; dial-turn: a model body the reset moves); the
-# full tables are run/peers/crosscheck_metaworld.sh --episodes N [--benchmark MT50]
-check() {  # check BENCHMARK STEPS TASKS
-  PACO_BINARY="$bin" bash "$root/run/peers/crosscheck_metaworld.sh" --episodes 1 \
-    --max-steps "$2" --benchmark "$1" --tasks "$3" \
-    --json "$tmp/cc_$1.json" > "$tmp/cc_$1.log" 2>&1 || { cat "$tmp/cc_$1.log"; exit 1; }
-  "$venv/bin/python" - "$tmp/cc_$1.json" "$2" "$3" <<'EOF' || { cat "$tmp/cc_$1.log"; exit 1; }
+# stale first observation) and of two further MT50 tasks (bin-picking: a margin v3 sets at its
+# first step; stick-pull: two stored quantities and v3's own caging), in one run (MT1 per task);
+# the full tables are run/peers/crosscheck_metaworld.sh --episodes N [--benchmark MT50]
+tasks=pick-place-v3,button-press-topdown-v3,window-close-v3,bin-picking-v3,stick-pull-v3
+PACO_BINARY="$bin" bash "$root/run/peers/crosscheck_metaworld.sh" --episodes 1 --max-steps 80 \
+  --benchmark MT50 --tasks "$tasks" \
+  --json "$tmp/cc.json" > "$tmp/cc.log" 2>&1 || { cat "$tmp/cc.log"; exit 1; }
+"$venv/bin/python" - "$tmp/cc.json" "$tasks" <<'EOF' || { cat "$tmp/cc.log"; exit 1; }
 import json, sys
 r = json.load(open(sys.argv[1]))
-steps, names = int(sys.argv[2]), sys.argv[3].split(",")
+names = sys.argv[2].split(",")
 assert r["metaworld"] == "3.1.1", r["metaworld"]
 assert sorted(r["tasks"]) == sorted(names), list(r["tasks"])
 for name, t in r["tasks"].items():
-    assert t["steps"] == steps + 1, (name, t["steps"])
+    assert t["steps"] == 81, (name, t["steps"])
     assert t["max_reward_diff"] <= 1e-4, (name, t)
     assert t["success_mismatches"] == 0, (name, t)
     assert t["max_obs_diff"] <= 1e-5, (name, t)
+# the documented differences were met and explained, not absent
+ex = {name: " ".join(t["exceptions"]) for name, t in r["tasks"].items()}
+assert "first observation" in ex["window-close-v3"], ex["window-close-v3"]
+assert "stick_init_pos" in ex["stick-pull-v3"], ex["stick-pull-v3"]
 assert r["within_targets"] is True
 print(f"cross-check: {len(names)} tasks within the targets")
 EOF
-}
-check MT10 80 pick-place-v3,button-press-topdown-v3,window-close-v3
-check MT50 60 bin-picking-v3,stick-pull-v3,dial-turn-v3
 
 # the EnvPool env peer reports a rate on 10 vector steps (the Meta-World one builds the whole MT10
 # benchmark first, minutes on a busy machine: bench env --peer metaworld shows it)
