@@ -1,6 +1,7 @@
 // Tests of src/env (base, reward helpers, reach/push/pick-place, task vectors, VecEnv).
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -9,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "env/benchmark.h"
 #include "env/registry.h"
 #include "env/reward_utils.h"
 #include "env/sawyer.h"
@@ -510,6 +512,50 @@ TEST_CASE("VecEnv determinism: same seed identical, other seed differs, 1 vs 2 t
   auto f1 = rollout(5, 1, 50, env::Variation::fresh);
   auto f2 = rollout(5, 2, 50, env::Variation::fresh);
   CHECK(std::memcmp(f1.data(), f2.data(), f1.size() * sizeof(float)) == 0);
+}
+
+TEST_CASE("VecEnv schedules: MT50's 50 instances give the same bits at 1 and 2 threads, both splits") {
+  const env::Benchmark mt50 = env::Benchmark::parse("mt50");
+  if (!mt50.unavailable().empty()) {
+    MESSAGE("skipped: not every MT50 task is in this build");
+    return;
+  }
+  // 40 steps with a 15-step limit: two auto-resets per instance inside the compared stretch
+  auto run = [&](int threads, env::Schedule schedule, std::vector<double>* cost) {
+    env::VecEnvConfig cfg;
+    cfg.benchmark = mt50;
+    cfg.seed = 3;
+    cfg.threads = threads;
+    cfg.max_steps = 15;
+    env::VecEnv venv(cfg);
+    venv.set_schedule(schedule);
+    const int n = venv.size();
+    util::Rng r = util::Rng::stream(7, "actions");
+    std::vector<float> act((size_t)n * 4), out;
+    for (int s = 0; s < 40; ++s) {
+      for (auto& a : act) a = (float)r.uniform(-1, 1);
+      venv.step(act.data());
+      out.insert(out.end(), venv.obs(), venv.obs() + n * 39);
+      out.insert(out.end(), venv.next_obs(), venv.next_obs() + n * 39);
+      out.insert(out.end(), venv.reward(), venv.reward() + n);
+      for (int i = 0; i < n; ++i) out.push_back(venv.success()[i] + 2.f * venv.truncated()[i]);
+    }
+    if (cost) cost->assign(venv.step_cost(), venv.step_cost() + n);
+    // the summed step seconds restart at clear_step_seconds()
+    CHECK(venv.step_seconds()[0] > 0.0);
+    venv.clear_step_seconds();
+    CHECK(venv.step_seconds()[n - 1] == 0.0);
+    return out;
+  };
+  std::vector<double> cost;
+  const auto one = run(1, env::Schedule::balanced, nullptr);
+  const auto balanced = run(2, env::Schedule::balanced, &cost);
+  const auto round_robin = run(2, env::Schedule::round_robin, nullptr);
+  REQUIRE(one.size() == (size_t)40 * 50 * (2 * 39 + 2));
+  CHECK(std::memcmp(one.data(), balanced.data(), one.size() * sizeof(float)) == 0);
+  CHECK(std::memcmp(one.data(), round_robin.data(), one.size() * sizeof(float)) == 0);
+  // every instance has a measured cost to be ordered by
+  CHECK(std::all_of(cost.begin(), cost.end(), [](double c) { return c > 0.0; }));
 }
 
 TEST_CASE("VecEnv: time limit, auto-reset, episode bookkeeping, variation modes") {

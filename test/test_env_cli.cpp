@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include "env/registry.h"
 #include "genuine_assets.h"
 #include "util/stats.h"
@@ -135,6 +137,42 @@ TEST_CASE("bench env --json FILE writes both thread counts, their rounds and the
   std::string out;
   CHECK(run("bench env --rounds 0", &out) == 2);
   CHECK(out.find("--rounds") != std::string::npos);
+}
+
+TEST_CASE("bench env --benchmark B --copies C: the instances, the split comparison, the cost table") {
+  nlohmann::json j = run_json("bench env --benchmark reach,push --copies 2 --steps 10 --rounds 2",
+                              "/tmp/paco_test_bench_env_list_" + std::to_string(getpid()) + ".json");
+  CHECK(j["benchmark"] == "reach,push");
+  CHECK(j["instances"] == 4);
+  CHECK(j["copies"] == 2);
+  CHECK(j["schedule"] == "balanced");
+  REQUIRE(j["results"].size() == 2);
+  const nlohmann::json& two = j["results"][1];
+  CHECK(two["round_robin_env_steps_per_s_rounds"].size() == 2);
+  CHECK(two["balanced_vs_round_robin"].get<double>() > 0.0);
+  // one row per task, costliest first, each relative to the mean instance
+  REQUIRE(j["task_costs"].size() == 2);
+  double mean_rel = 0;
+  for (const auto& row : j["task_costs"]) {
+    CHECK(row["env_step_us"].get<double>() > 0.0);
+    CHECK(row["raw_step_us"].get<double>() > 0.0);
+    CHECK(row["mj_step_us"].get<double>() ==
+          doctest::Approx(row["raw_step_us"].get<double>() / 5));
+    mean_rel += row["relative_to_mean"].get<double>() / 2;
+  }
+  CHECK(mean_rel == doctest::Approx(1.0));
+  CHECK(j["task_costs"][0]["env_step_us"].get<double>() >=
+        j["task_costs"][1]["env_step_us"].get<double>());
+  const double rr = j["cost_summary"]["round_robin_balance_2_threads"].get<double>();
+  CHECK(rr > 0.0);
+  CHECK(rr <= 1.0);
+  CHECK(j["cost_summary"]["costliest_first_balance_2_threads"].get<double>() <= 1.0);
+  std::string out;
+  CHECK(run("bench env --copies 0", &out) == 2);
+  CHECK(out.find("--copies") != std::string::npos);
+  CHECK(run("bench env --benchmark mt1:reahc", &out) == 2);
+  CHECK(out.find("reach") != std::string::npos);
+  CHECK(out.find('\n') == out.size() - 1);
 }
 
 TEST_CASE("scripted: bad flags and missing assets give one-line errors and exit 2") {

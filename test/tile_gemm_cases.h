@@ -196,12 +196,13 @@ TEST_CASE(
   struct Case {
     int M, N, K, T;
   };
-  // register-tile multiples and ragged edges; K through every compiled set count and the plain
-  // path (9); T = 20 needs two buffer fills
+  // register-tile multiples and ragged edges; K through every compiled set count and the sliced
+  // counts above it (9, 13, 20: MT50's PaCo); T = 20 needs two buffer fills, T = 50 four
   // (N = 1 runs transposed: M = 130 gives several one-row tiles and a tail in each block)
   for (Case c : {Case{16, 48, 5, 3}, Case{17, 49, 5, 4}, Case{9, 1, 1, 3}, Case{130, 1, 5, 4},
                  Case{40, 1, 9, 20}, Case{40, 100, 2, 20}, Case{23, 33, 3, 5}, Case{8, 16, 4, 2},
-                 Case{13, 20, 6, 3}, Case{12, 57, 7, 2}, Case{21, 96, 8, 3}, Case{10, 30, 9, 4}})
+                 Case{13, 20, 6, 3}, Case{12, 57, 7, 2}, Case{21, 96, 8, 3}, Case{10, 30, 9, 4},
+                 Case{17, 49, 13, 6}, Case{24, 100, 20, 50}, Case{20, 1, 20, 50}})
     for (int acc = 0; acc < 2; ++acc) {
       CAPTURE(c.M);
       CAPTURE(c.N);
@@ -263,4 +264,59 @@ TEST_CASE(
       run_blocks();
       CHECK(dwv3 == dwv);
     }
+}
+
+TEST_CASE("fused weight grad + mixing: each of K = 20 sets equals a K = 1 run on it, bit for bit") {
+  // K > 8 runs in slices of compiled set counts; each dΦ_k and each lane of ⟨Φ_k, dW_τ⟩ must be
+  // the very sum a one-set run on Φ_k and w[:, k] makes (the slicing changes no bit)
+  using namespace nn;
+  using tile_cases::randn;
+  util::Rng r = util::Rng::stream(3, "test_tile_gemm_mix_slices");
+  CAPTURE(tile_gemm_isa());
+  for (int N : {1, 100}) {
+    CAPTURE(N);
+    const int M = 24, K = 20, T = 50, L = tg_lanes();
+    std::vector<int> off(T + 1, 0);
+    for (int t = 0; t < T; ++t) off[t + 1] = off[t] + (t == 7 ? 0 : 1 + (5 * t + 2) % 9);
+    const size_t E = (size_t)M * N;
+    auto X = randn(r, (size_t)off[T] * M), dY = randn(r, (size_t)off[T] * N);
+    auto phi = randn(r, K * E), w = randn(r, (size_t)T * K), d0 = randn(r, K * E);
+    AtBMix a;
+    a.M = M;
+    a.N = N;
+    a.T = T;
+    a.offset = off.data();
+    a.X = X.data();
+    a.ldx = M;
+    a.dY = dY.data();
+    a.lddy = N;
+    a.accumulate = true;
+    // all K sets in one call
+    std::vector<float> dphi = d0, dwv((size_t)T * K * L, 0.f);
+    a.K = K;
+    a.w = w.data();
+    a.phi = phi.data();
+    a.dphi = dphi.data();
+    a.dwv = dwv.data();
+    tg_at_b_mix(a, 0, M, 0, N);
+    // each set alone
+    for (int k = 0; k < K; ++k) {
+      CAPTURE(k);
+      std::vector<float> wk(T), dphik(d0.begin() + k * E, d0.begin() + (k + 1) * E),
+          dwvk((size_t)T * L, 0.f);
+      for (int t = 0; t < T; ++t) wk[t] = w[(size_t)t * K + k];
+      a.K = 1;
+      a.w = wk.data();
+      a.phi = phi.data() + k * E;
+      a.dphi = dphik.data();
+      a.dwv = dwvk.data();
+      tg_at_b_mix(a, 0, M, 0, N);
+      CHECK(std::equal(dphik.begin(), dphik.end(), dphi.begin() + k * E));
+      bool same = true;
+      for (int t = 0; t < T; ++t)
+        for (int l = 0; l < L; ++l)
+          same = same && dwvk[(size_t)t * L + l] == dwv[((size_t)t * K + k) * L + l];
+      CHECK(same);
+    }
+  }
 }

@@ -1,7 +1,8 @@
-// bench update: updates/s of the PaCo-SAC update on the paper's MT10 shapes (10 tasks x 128 rows,
-// 3 x 400 hidden, K = 5 AC-shared) and of the MT-SAC preset, at each thread count, with the time
-// per phase, achieved GEMM GFLOP/s, peak RSS, and a bare sgemm probe of the same shapes measured
-// in the same run (what the GEMM work could reach).
+// bench update: updates/s of the PaCo-SAC update on the paper's shapes (MT10: 10 tasks x 128 rows,
+// 3 x 400 hidden, K = 5 AC-shared; --benchmark mt50: 50 tasks x 128 rows, K = 20) and of the other
+// presets asked for (MT-SAC, MH-SAC, ...), at each thread count, with the time per phase, achieved
+// GEMM GFLOP/s, peak RSS, and a bare sgemm probe of the same shapes measured in the same run (what
+// the GEMM work could reach).
 #include <omp.h>
 #include <sys/resource.h>
 #include <unistd.h>
@@ -21,6 +22,7 @@
 #include "cli/commands.h"
 #include "bench/nn_kernels.h"
 #include "bench/peers.h"
+#include "env/benchmark.h"
 #include "nn/bf16_gemm.h"
 #include "nn/gemm.h"
 #include "nn/tile_gemm.h"
@@ -28,6 +30,7 @@
 #include "paco/config.h"
 #include "paco_git_commit.h"  // generated at build time
 #include "sac/replay.h"
+#include "util/config_table.h"
 #include "util/error.h"
 #include "util/fs.h"
 #include "util/stats.h"
@@ -49,6 +52,7 @@ std::vector<std::string> split_list(const std::string& s) {
 struct Result {
   std::string preset, precision;
   int threads = 1;
+  int K = 0, batch_rows = 0;  // the learner's parameter sets and its update batch
   double updates_per_s = 0, ms_per_update = 0, gemm_gflop = 0, achieved = 0, probe = 0, rss = 0;
   double fma_peak = 0;   // GFLOP/s, the FMA-peak probe on the same threads
   double bf16_peak = 0;  // GFLOP/s, the bf16 dot-product peak (bf16 runs only)
@@ -57,16 +61,37 @@ struct Result {
   double sample_ms = 0;     // replay sampling (not part of update())
 };
 
-Result run_one(const std::string& preset, const std::string& precision, int threads, int updates,
-               int warmup, uint64_t seed) {
-  omp_set_num_threads(threads);
+// the K of PaCo's compositional layers on this many tasks: the paper's 20 on MT50 (50 tasks), its
+// 5 (the Config default) otherwise
+constexpr int kPacoKMT50 = 20;
+
+// the learner configuration of one measurement: the preset on num_tasks tasks (PaCo's layouts
+// at the paper's MT50 K when there are 50 tasks and the preset leaves K at its default), then the
+// --set assignments (learner keys without the "sac." prefix); bad keys or values throw util::Error
+paco::Config learner_config(const std::string& preset, int num_tasks,
+                            const std::vector<std::string>& sets) {
   paco::Config cfg;
+  cfg.num_tasks = num_tasks;
   paco::apply_preset(preset, &cfg);
+  const bool compositional =
+      cfg.layout == "ac-shared" || cfg.layout == "actor-only" || cfg.layout == "output-only";
+  if (num_tasks == 50 && compositional && cfg.K == paco::Config{}.K) cfg.K = kPacoKMT50;
+  util::ConfigTable table;
+  paco::add_fields(table, &cfg, "");
+  for (const std::string& kv : sets) table.apply_assignment(kv);
+  paco::validate(cfg);
+  return cfg;
+}
+
+Result run_one(const std::string& preset, const std::string& precision, int threads, int updates,
+               int warmup, uint64_t seed, int num_tasks, const std::vector<std::string>& sets) {
+  omp_set_num_threads(threads);
+  paco::Config cfg = learner_config(preset, num_tasks, sets);
   cfg.seed = seed;
   cfg.precision = precision;
   paco::Agent agent(cfg);
-  // a small replay of random transitions (sampling is timed as its own phase)
-  sac::Replay replay(cfg.num_tasks, cfg.obs_dim, cfg.act_dim, 20000, seed);
+  // a small replay of random transitions, 2000 per task (sampling is timed as its own phase)
+  sac::Replay replay(cfg.num_tasks, cfg.obs_dim, cfg.act_dim, 2000 * cfg.num_tasks, seed);
   {
     util::Rng r = util::Rng::stream(seed, "bench-data");
     std::vector<float> o(cfg.obs_dim), a(cfg.act_dim), o2(cfg.obs_dim);
@@ -85,6 +110,8 @@ Result run_one(const std::string& preset, const std::string& precision, int thre
     agent.update(batch);
   }
   Result res;
+  res.K = cfg.K;
+  res.batch_rows = cfg.num_tasks * cfg.batch_per_task;
   res.preset = preset;
   res.precision = precision;
   res.threads = threads;
@@ -217,8 +244,14 @@ PeerResult run_update_peer(const UpdatePeer& peer, const std::string& preset, in
 
 int bench_update(int argc, char** argv) {
   cxxopts::Options opts("paco_mt10 bench update",
-                        "updates/s of the PaCo-SAC update on the paper's MT10 shapes");
+                        "updates/s of the PaCo-SAC update on the paper's shapes");
   opts.add_options()("json", "write the results as JSON to FILE", cxxopts::value<std::string>())(
+      "benchmark",
+      "the task count of the update: mt10 (10 tasks), mt50 (50 tasks; PaCo layouts at the "
+      "paper's K = 20 unless --set K=...), mt1:<task> or a comma list of task names",
+      cxxopts::value<std::string>()->default_value("mt10"))(
+      "set", "learner key=value after the preset (keys without sac., e.g. K=10)",
+      cxxopts::value<std::vector<std::string>>())(
       "presets", "comma-separated presets",
       cxxopts::value<std::string>()->default_value("paco,mt-sac"))(
       "precision",
@@ -266,25 +299,35 @@ int bench_update(int argc, char** argv) {
   }
   const std::vector<UpdatePeer> peers =
       a.count("peer") ? parse_update_peers(a["peer"].as<std::string>()) : std::vector<UpdatePeer>{};
+  const env::Benchmark bench = env::Benchmark::parse(a["benchmark"].as<std::string>());
+  const int num_tasks = bench.size();
+  if (!peers.empty() && bench.text() != "mt10")
+    util::fail("bench update: --peer runs the MT10 shapes only (--benchmark mt10)");
+  const std::vector<std::string> sets =
+      a.count("set") ? a["set"].as<std::vector<std::string>>() : std::vector<std::string>{};
   const auto presets = split_list(a["presets"].as<std::string>());
-  for (const auto& p : presets) {
-    paco::Config probe;
-    paco::apply_preset(p, &probe);  // unknown names fail before any timing
-  }
+  for (const auto& p : presets) learner_config(p, num_tasks, sets);  // bad names fail now
   const auto precisions = split_list(a["precision"].as<std::string>());
   for (const auto& p : precisions)
     if (p != "fp32" && p != "bf16")
       util::fail("bench update: --precision '%s' is not fp32 or bf16", p.c_str());
 
-  std::printf(
-      "# bench update: %d timed updates (+%d warm-up) per configuration; batch 10 x 128, "
-      "3 x 400 hidden; numbers are noisy on a shared machine\n",
-      updates, warmup);
+  {
+    const paco::Config shape = learner_config(presets.empty() ? "paco" : presets[0], num_tasks, sets);
+    std::printf(
+        "# bench update: %s, %d timed updates (+%d warm-up) per configuration; batch %d x %d, "
+        "%d x %d hidden; numbers are noisy on a shared machine\n",
+        bench.text().c_str(), updates, warmup, num_tasks, shape.batch_per_task,
+        shape.hidden_layers, shape.hidden);
+  }
   std::printf("%-16s %4s %3s %9s %8s %8s %9s %9s %7s %8s | %7s %7s %7s %6s %6s %6s %6s\n", "preset",
               "prec", "thr", "upd/s", "ms/upd", "GFLOP/u", "GFLOP/s", "probe", "FMApeak", "rss_MB",
               "compose", "critic", "actor", "alpha", "target", "reset", "sample");
   nlohmann::json out;
   out["git_commit"] = PACO_GIT_COMMIT;
+  out["benchmark"] = bench.text();
+  out["num_tasks"] = num_tasks;
+  out["set"] = sets;
   out["kernels"] = nn::tile_gemm_isa();                  // the layers' own GEMM kernels
   out["sgemm_probe_backend"] = nn::gemm_backend_name();  // what the bare-sgemm probe ran on
   const char* wait = std::getenv("OMP_WAIT_POLICY");
@@ -295,7 +338,8 @@ int bench_update(int argc, char** argv) {
     for (int t : threads) {
       std::vector<PeerResult> peer_rates;  // measured once per preset and thread count
       for (size_t pi = 0; pi < precisions.size(); ++pi) {
-        const Result r = run_one(p, precisions[pi], t, updates, warmup, a["seed"].as<uint64_t>());
+        const Result r = run_one(p, precisions[pi], t, updates, warmup, a["seed"].as<uint64_t>(),
+                                 num_tasks, sets);
         std::printf(
             "%-16s %4s %3d %9.2f %8.2f %8.3f %9.1f %9.1f %7.0f %8.0f | %7.2f %7.2f %7.2f %6.3f "
             "%6.2f "
@@ -308,6 +352,8 @@ int bench_update(int argc, char** argv) {
         j["preset"] = r.preset;
         j["precision"] = r.precision;
         j["threads"] = r.threads;
+        j["K"] = r.K;
+        j["batch_rows"] = r.batch_rows;
         j["updates_per_s"] = r.updates_per_s;
         j["ms_per_update"] = r.ms_per_update;
         j["ms_per_update_min"] = r.ms_min;

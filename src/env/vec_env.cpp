@@ -6,6 +6,7 @@
 
 #include "env/registry.h"
 #include "env/task_vectors.h"
+#include "util/clock.h"
 #include "util/error.h"
 #include "util/rng.h"
 
@@ -71,6 +72,10 @@ VecEnv::VecEnv(const VecEnvConfig& cfg) : cfg_(cfg) {
   ep_length_.assign(n_, 0);
   ep_first_success_.assign(n_, -1);
   info_.assign(n_, StepInfo{});
+  step_cost_.assign(n_, 0.0);
+  step_seconds_.assign(n_, 0.0);
+  order_.resize(n_);
+  for (int i = 0; i < n_; ++i) order_[i] = i;
   reset_all();
 }
 
@@ -92,9 +97,46 @@ void VecEnv::reset_instance(int i) {
   envs_[i]->reset(v, obs_d_.data() + (size_t)i * kObsDim);
 }
 
+//---- the thread schedule ----
+
+void VecEnv::clear_step_seconds() { std::fill(step_seconds_.begin(), step_seconds_.end(), 0.0); }
+
+template <class Body>
+void VecEnv::for_instances(bool is_step, Body&& body) {
+  // a step's body(i) timed into the instance's running mean (weight 1/8 for the newest) and sum
+  auto timed = [&](int i) {
+    if (!is_step) return body(i);
+    const double t0 = util::now_seconds();
+    body(i);
+    const double dt = util::now_seconds() - t0;
+    step_seconds_[i] += dt;
+    step_cost_[i] = step_cost_[i] > 0 ? step_cost_[i] + (dt - step_cost_[i]) * 0.125 : dt;
+  };
+  if (cfg_.threads <= 1) {
+    for (int i = 0; i < n_; ++i) timed(i);
+  } else if (schedule_ == Schedule::round_robin) {
+    // the fixed split: instance i on thread i mod threads
+#pragma omp parallel for schedule(static, 1) num_threads(cfg_.threads)
+    for (int i = 0; i < n_; ++i) timed(i);
+  } else {
+    // one instance at a time to whichever thread is free, costliest first
+#pragma omp parallel for schedule(dynamic, 1) num_threads(cfg_.threads)
+    for (int k = 0; k < n_; ++k) timed(order_[k]);
+  }
+  if (!is_step) return;
+  // order_ by decreasing cost again: an insertion sort, nearly sorted already (about N compares)
+  for (int a = 1; a < n_; ++a) {
+    const int32_t i = order_[a];
+    int b = a;
+    for (; b > 0 && step_cost_[order_[b - 1]] < step_cost_[i]; --b) order_[b] = order_[b - 1];
+    order_[b] = i;
+  }
+}
+
+//---- reset of every instance ----
+
 void VecEnv::reset_all() {
-#pragma omp parallel for schedule(static) num_threads(cfg_.threads)
-  for (int i = 0; i < n_; ++i) {
+  for_instances(false, [&](int i) {
     reset_instance(i);
     const double* o = obs_d_.data() + (size_t)i * kObsDim;
     for (int k = 0; k < kObsDim; ++k) obs_[(size_t)i * kObsDim + k] = next_obs_[(size_t)i * kObsDim + k] = (float)o[k];
@@ -104,7 +146,7 @@ void VecEnv::reset_all() {
     ep_length_[i] = 0;
     ep_first_success_[i] = -1;
     info_[i] = StepInfo{};
-  }
+  });
 }
 
 //---- step ----
@@ -190,11 +232,9 @@ void VecEnv::step_instance(int i, const float* act_f) {
 }
 
 void VecEnv::step(const float* actions) {
-  // round-robin static chunks of 1: in MT10 order the costly scenes (drawers, windows) sit at the
-  // end, so contiguous blocks would load one thread far more than the other; each instance owns
-  // its RNG, so the assignment does not change any result
-#pragma omp parallel for schedule(static, 1) num_threads(cfg_.threads)
-  for (int i = 0; i < n_; ++i) step_instance(i, actions + (size_t)i * kActDim);
+  // by the schedule (see vec_env.h); each instance owns its state and RNG stream, so which thread
+  // steps it, and when, changes no result
+  for_instances(true, [&](int i) { step_instance(i, actions + (size_t)i * kActDim); });
 }
 
 //---- checkpoints ----

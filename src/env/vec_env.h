@@ -1,5 +1,12 @@
-// N Sawyer task instances in one process, stepped together with an OpenMP static loop over
-// instances into preallocated batch buffers, with auto-reset at episode end.
+// N Sawyer task instances in one process, stepped together with an OpenMP loop over instances
+// into preallocated batch buffers, with auto-reset at episode end.
+//
+// Schedule (more than one thread): the scenes' step costs differ several-fold (MT50: a plain reach
+// against a door with its contacts), so a fixed split of the instances leaves a thread idle while
+// the other finishes the costly ones. `balanced` (the default) hands the instances out one at a
+// time (OpenMP dynamic), costliest first by each instance's measured step time (a running mean):
+// the last ones handed out are the cheapest, so the threads finish within about one cheap step of
+// each other. `round_robin` is the fixed static split (chunks of 1), kept for comparison.
 //
 // Determinism: each instance has its own util::Rng stream ("env", i) from one seed, and nothing in
 // step() depends on the thread that runs an instance, so the same seed gives bit-identical
@@ -55,6 +62,9 @@ struct InstanceStats {
   uint64_t episodes = 0;          // finished episodes
 };
 
+// how step() and reset_all() spread the instances over the threads (see the top of this file)
+enum class Schedule { balanced, round_robin };
+
 class VecEnv {
  public:
   static constexpr int kObsDim = 39;
@@ -68,6 +78,15 @@ class VecEnv {
   uint64_t scene_hash() const;
   int max_steps() const { return cfg_.max_steps; }
   void set_threads(int t) { cfg_.threads = t < 1 ? 1 : t; }
+  // the thread schedule (never changes a result: each instance owns its state and stream)
+  void set_schedule(Schedule s) { schedule_ = s; }
+  Schedule schedule() const { return schedule_; }
+  // (N,) each instance's running mean step time, seconds (what `balanced` orders by)
+  const double* step_cost() const { return step_cost_.data(); }
+  // (N,) wall seconds of each instance's steps (with their auto-resets) since construction or the
+  // last clear_step_seconds()
+  const double* step_seconds() const { return step_seconds_.data(); }
+  void clear_step_seconds();
 
   // reset every instance (new episode); fills obs()
   void reset_all();
@@ -111,6 +130,10 @@ class VecEnv {
   // choose the next task vector of instance i and reset it into obs_d_
   void reset_instance(int i);
   void step_instance(int i, const float* act);
+  // runs body(i) for every instance on cfg_.threads threads by the schedule; a step's calls are
+  // timed into step_cost_ and step_seconds_ and order_ re-sorted by cost after them
+  template <class Body>
+  void for_instances(bool is_step, Body&& body);
 
   VecEnvConfig cfg_;
   int n_ = 0;
@@ -128,6 +151,10 @@ class VecEnv {
   std::vector<double> ep_return_;       // (N,)
   std::vector<int32_t> ep_length_, ep_first_success_, task_index_;      // (N,)
   std::vector<StepInfo> info_;          // (N,)
+  Schedule schedule_ = Schedule::balanced;
+  std::vector<double> step_cost_;       // (N,) running mean step seconds per instance
+  std::vector<double> step_seconds_;    // (N,) summed step and reset seconds per instance
+  std::vector<int32_t> order_;          // (N,) instances by decreasing step_cost_
 };
 
 }  // namespace env

@@ -428,9 +428,10 @@ void mix_dw_tasks(const TileAt& t, int a0, int na, const int* task, int K, const
     if (a0 < na) mix_dw_tasks<KK, TC - 1>(t, a0, na, task, K, buf, P, phi, dwv);
 }
 
-// the mixing of one buffered tile with KK = K known at compile time
+// the mixing of one buffered tile into KK sets known at compile time; K is the stride of w's rows
+// and of dwv's tasks (K = KK, or the whole K when these KK sets are a slice of it)
 template <int KK>
-void mix_tile_k(const TileAt& t, int na, const int* task, const float* w, const V* buf,
+void mix_tile_k(const TileAt& t, int na, const int* task, const float* w, int K, const V* buf,
                 bool from_dphi, const float* phi, float* dphi, float* dwv) {
   constexpr int TC = 20 / KK > 0 ? 20 / KK : 1;
   if (dphi) {
@@ -438,7 +439,7 @@ void mix_tile_k(const TileAt& t, int na, const int* task, const float* w, const 
     bool done = false;
     if constexpr (KK * kNV <= 24) {
       done = t.nv == kNV;
-      if (done) mix_dphi<KK, kNV>(t, na, task, w, KK, buf, from_dphi, dphi);
+      if (done) mix_dphi<KK, kNV>(t, na, task, w, K, buf, from_dphi, dphi);
     }
     // otherwise a vector of the row at a time, on a view with nv = 1
     for (int v = 0; !done && v < t.nv; ++v) {
@@ -451,44 +452,38 @@ void mix_tile_k(const TileAt& t, int na, const int* task, const float* w, const 
       tv.j = t.j + v * kLanes;
       tv.nv = 1;
       tv.nlast = t.lanes(v);
-      mix_dphi<KK, 1>(tv, na, task, w, KK, col, from_dphi, dphi);
+      mix_dphi<KK, 1>(tv, na, task, w, K, col, from_dphi, dphi);
     }
   }
-  if (dwv) mix_dw_tasks<KK, TC>(t, 0, na, task, KK, buf, t.mr * t.nv, phi, dwv);
+  if (dwv) mix_dw_tasks<KK, TC>(t, 0, na, task, K, buf, t.mr * t.nv, phi, dwv);
 }
 
-// any K: plain loops over the buffer (the same sums in the same order)
-void mix_tile_any(const TileAt& t, int na, const int* task, const float* w, int K, const V* buf,
-                  bool from_dphi, const float* phi, float* dphi, float* dwv) {
-  const int P = t.mr * t.nv;
-  for (int r = 0; r < t.mr; ++r)
-    for (int v = 0; v < t.nv; ++v) {
-      const long o = t.off(r, v);
-      const int n = t.lanes(v);
-      for (int k = 0; k < K; ++k) {
-        const V ph = load_part(phi + k * t.E + o, n);
-        V acc = dphi && from_dphi ? load_part(dphi + k * t.E + o, n) : simd::zero();
-        for (int a = 0; a < na; ++a) {
-          const V b = buf[(long)a * P + r * t.nv + v];
-          acc = simd::fmadd(simd::bcast(w[(long)task[a] * K + k]), b, acc);
-          if (dwv) {
-            float* d = dwv + ((long)task[a] * K + k) * kLanes;
-            simd::store(d, simd::fmadd(ph, b, simd::load(d)));
-          }
-        }
-        if (dphi) store_part(dphi + k * t.E + o, acc, n);
-      }
-    }
+// the sets kk = 1 .. kMaxSets of one call, compiled for each count; K the stride (see mix_tile_k)
+constexpr int kMaxSets = 8;
+template <int KK = kMaxSets>
+void mix_tile_sets(int kk, const TileAt& t, int na, const int* task, const float* w, int K,
+                   const V* buf, bool from_dphi, const float* phi, float* dphi, float* dwv) {
+  if constexpr (KK >= 1) {
+    if (kk == KK) return mix_tile_k<KK>(t, na, task, w, K, buf, from_dphi, phi, dphi, dwv);
+    mix_tile_sets<KK - 1>(kk, t, na, task, w, K, buf, from_dphi, phi, dphi, dwv);
+  }
 }
 
-template <int KK = 8>
+// one buffered tile into all K sets: K <= kMaxSets at once; more (PaCo's K = 20 on MT50) in
+// slices of as even a size as possible (20 = 6 + 7 + 7), each a compiled count. Every dΦ_k
+// element and every lane of ⟨Φ_k, dW_τ⟩ is its own sum over the tasks (dΦ) or the tile's
+// elements (dw) in the same order whatever the slicing, so any slicing gives the same bits (the
+// plain per-element loops the slices replaced summed in that order too).
 void mix_tile(const TileAt& t, int na, const int* task, const float* w, int K, const V* buf,
               bool from_dphi, const float* phi, float* dphi, float* dwv) {
-  if constexpr (KK >= 1) {
-    if (K == KK) return mix_tile_k<KK>(t, na, task, w, buf, from_dphi, phi, dphi, dwv);
-    return mix_tile<KK - 1>(t, na, task, w, K, buf, from_dphi, phi, dphi, dwv);
+  const int slices = (K + kMaxSets - 1) / kMaxSets;
+  for (int s = 0, k0 = 0; s < slices; ++s) {
+    const int kk = (K - k0) / (slices - s);  // the remaining sets over the remaining slices
+    const long o = (long)k0 * t.E;
+    mix_tile_sets(kk, t, na, task, w + k0, K, buf, from_dphi, phi + o, dphi ? dphi + o : nullptr,
+                  dwv ? dwv + (long)k0 * kLanes : nullptr);
+    k0 += kk;
   }
-  mix_tile_any(t, na, task, w, K, buf, from_dphi, phi, dphi, dwv);
 }
 
 }  // namespace
