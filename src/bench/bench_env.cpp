@@ -46,7 +46,7 @@ double time_vec_env(env::VecEnv& venv, int steps, util::Rng& rng) {
 
 // the physics only: the control write of the same random actions and 5 mj_steps per env step
 // (no observation, reward, success or auto-reset) on the same instances; returns env-steps/s.
-// One thread: the instances in order, each one's time added to seconds (N,). More: handed out one
+// One thread: the instances in order, each one's CPU time added to seconds (N,). More: handed out one
 // at a time in `order` (costliest first), as the VecEnv's balanced schedule does.
 double time_raw(env::VecEnv& venv, int steps, int threads, const std::vector<int>& order,
                 std::vector<double>* seconds, util::Rng& rng) {
@@ -62,9 +62,9 @@ double time_raw(env::VecEnv& venv, int steps, int threads, const std::vector<int
   for (int s = 0; s < steps; ++s) {
     if (threads == 1) {
       for (int i = 0; i < n; ++i) {
-        const double a = util::now_seconds();
+        const double a = util::thread_cpu_seconds();
         raw_step(s, i);
-        (*seconds)[i] += util::now_seconds() - a;
+        (*seconds)[i] += util::thread_cpu_seconds() - a;
       }
       continue;
     }
@@ -234,8 +234,9 @@ int bench_env(int argc, char** argv) {
                 util::median(rr_sps), util::median(frac), util::median(gain));
   }
 
-  // the per-task cost table: mean seconds of one env step on one thread, per task (over its
-  // copies), the full VecEnv step (observation, reward, auto-reset) and the raw physics
+  // the per-task cost table: mean CPU seconds of one env step on one thread (a busy machine's
+  // preemptions left out), per task (over its copies), the full VecEnv step (observation,
+  // reward, auto-reset) and the raw physics
   {
     const double vec_steps = (double)rounds * steps;
     std::vector<double> env_us(n), raw_us(n);  // (N,) per instance
@@ -254,7 +255,7 @@ int bench_env(int argc, char** argv) {
     }
     std::stable_sort(rows.begin(), rows.end(),
                      [&](int x, int y) { return task_env[x] > task_env[y]; });
-    std::printf("  per-task cost of one env step, 1 thread (us; x mean = relative to the mean "
+    std::printf("  per-task CPU cost of one env step, 1 thread (us; x mean = relative to the mean "
                 "instance):\n    %-28s %9s %9s %8s %7s\n",
                 "task", "env_us", "raw_us", "env/raw", "x mean");
     out["task_costs"] = nlohmann::json::array();

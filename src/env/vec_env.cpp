@@ -103,12 +103,13 @@ void VecEnv::clear_step_seconds() { std::fill(step_seconds_.begin(), step_second
 
 template <class Body>
 void VecEnv::for_instances(bool is_step, Body&& body) {
-  // a step's body(i) timed into the instance's running mean (weight 1/8 for the newest) and sum
+  // a step's body(i) timed into the instance's running mean (weight 1/8 for the newest) and sum,
+  // in the thread's CPU seconds (a preemption on a busy machine does not count)
   auto timed = [&](int i) {
     if (!is_step) return body(i);
-    const double t0 = util::now_seconds();
+    const double t0 = util::thread_cpu_seconds();
     body(i);
-    const double dt = util::now_seconds() - t0;
+    const double dt = util::thread_cpu_seconds() - t0;
     step_seconds_[i] += dt;
     step_cost_[i] = step_cost_[i] > 0 ? step_cost_[i] + (dt - step_cost_[i]) * 0.125 : dt;
   };

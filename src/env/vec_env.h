@@ -4,7 +4,7 @@
 // Schedule (more than one thread): the scenes' step costs differ several-fold (MT50: a plain reach
 // against a door with its contacts), so a fixed split of the instances leaves a thread idle while
 // the other finishes the costly ones. `balanced` (the default) hands the instances out one at a
-// time (OpenMP dynamic), costliest first by each instance's measured step time (a running mean):
+// time (OpenMP dynamic), costliest first by each instance's measured step CPU time (a running mean):
 // the last ones handed out are the cheapest, so the threads finish within about one cheap step of
 // each other. `round_robin` is the fixed static split (chunks of 1), kept for comparison.
 //
@@ -81,9 +81,9 @@ class VecEnv {
   // the thread schedule (never changes a result: each instance owns its state and stream)
   void set_schedule(Schedule s) { schedule_ = s; }
   Schedule schedule() const { return schedule_; }
-  // (N,) each instance's running mean step time, seconds (what `balanced` orders by)
+  // (N,) each instance's running mean step time, CPU seconds (what `balanced` orders by)
   const double* step_cost() const { return step_cost_.data(); }
-  // (N,) wall seconds of each instance's steps (with their auto-resets) since construction or the
+  // (N,) CPU seconds of each instance's steps (with their auto-resets) since construction or the
   // last clear_step_seconds()
   const double* step_seconds() const { return step_seconds_.data(); }
   void clear_step_seconds();
