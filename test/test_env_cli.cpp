@@ -202,8 +202,12 @@ TEST_CASE("bench update --json FILE: the issue's shape, plus the FMA peak of the
   const nlohmann::json& r = j["results"][0];
   CHECK(r["preset"] == "mt-sac");
   CHECK(r["threads"] == 1);
+  CHECK(j["benchmark"] == "mt10");
+  CHECK(r["K"] == 1);
+  CHECK(r["batch_rows"] == 1280);
   for (const char* key : {"updates_per_s", "gemm_gflop_per_update", "achieved_gflops",
-                          "sgemm_probe_gflops", "peak_rss_mb", "fma_peak_gflops"}) {
+                          "sgemm_probe_gflops", "peak_rss_mb", "fma_peak_gflops",
+                          "cpu_ms_per_update", "fraction_of_fma_peak_cpu_time"}) {
     CAPTURE(key);
     CHECK(r[key].get<double>() > 0);
   }

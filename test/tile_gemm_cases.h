@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "nn/tile_gemm.h"
+#include "util/aligned.h"
 #include "util/rng.h"
 
 namespace tile_cases {
@@ -318,5 +319,24 @@ TEST_CASE("fused weight grad + mixing: each of K = 20 sets equals a K = 1 run on
           same = same && dwvk[(size_t)t * L + l] == dwv[((size_t)t * K + k) * L + l];
       CHECK(same);
     }
+  }
+}
+
+TEST_CASE("compose_rows: the register path (aligned, multiples of 16) gives the plain loops' bits") {
+  // both sum Σ_k w_τk Φ_k in the order k = 0 .. K-1 (the first set multiplied, the others fused);
+  // a destination one float off its 64-byte alignment takes the plain loops
+  using namespace nn;
+  util::Rng r = util::Rng::stream(4, "test_compose_paths");
+  for (int K : {1, 5, 20}) {
+    CAPTURE(K);
+    const int in = 32, out = 48, T = 5;
+    const size_t E = (size_t)in * out;
+    util::FloatBuffer phi(K * E), w((size_t)T * K), fast(T * E), plain(T * E + 1);
+    for (auto& x : phi) x = (float)r.normal();
+    for (auto& x : w) x = (float)r.normal();
+    for (int i0 = 0; i0 < in; i0 += 16)
+      compose_rows(in, out, K, T, phi.data(), w.data(), fast.data(), nullptr, i0, i0 + 16);
+    compose_rows(in, out, K, T, phi.data(), w.data(), plain.data() + 1, nullptr, 0, in);
+    CHECK(std::equal(fast.begin(), fast.end(), plain.begin() + 1));
   }
 }

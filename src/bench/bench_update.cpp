@@ -18,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include <time.h>
+
 #include "run/checkpoint.h"
 #include "cli/commands.h"
 #include "bench/nn_kernels.h"
@@ -55,6 +57,9 @@ struct Result {
   int K = 0, batch_rows = 0;  // the learner's parameter sets and its update batch
   double updates_per_s = 0, ms_per_update = 0, gemm_gflop = 0, achieved = 0, probe = 0, rss = 0;
   double fma_peak = 0;   // GFLOP/s, the FMA-peak probe on the same threads
+  // CPU time: ms of the process's CPU (all threads) per update, and one core's FMA peak per CPU
+  // second (the load-robust pair: a preempted thread's wait counts in neither)
+  double cpu_ms_per_update = 0, fma_peak_cpu = 0;
   double bf16_peak = 0;  // GFLOP/s, the bf16 dot-product peak (bf16 runs only)
   double ms_min = 0, ms_max = 0;
   paco::PhaseTimes phases;  // mean per update
@@ -117,14 +122,18 @@ Result run_one(const std::string& preset, const std::string& precision, int thre
   res.threads = threads;
   std::vector<double> per;
   paco::PhaseTimes sum;
-  double sample_sum = 0;
+  double sample_sum = 0, cpu_ms_sum = 0;
   const auto t0 = std::chrono::steady_clock::now();
   for (int i = 0; i < updates; ++i) {
     const auto s0 = std::chrono::steady_clock::now();
     replay.sample(&batch);
     sample_sum +=
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - s0).count();
+    timespec c0, c1;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c0);
     agent.update(batch);
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c1);
+    cpu_ms_sum += 1e3 * (double)(c1.tv_sec - c0.tv_sec) + 1e-6 * (double)(c1.tv_nsec - c0.tv_nsec);
     const paco::PhaseTimes& p = agent.last_phase_times();
     sum.compose += p.compose;
     sum.critic += p.critic;
@@ -167,6 +176,8 @@ Result run_one(const std::string& preset, const std::string& precision, int thre
   sh.critic_out = 1;
   res.probe = nn::sgemm_probe_gflops(sh, 10);
   res.fma_peak = nn::fma_peak_gflops();
+  res.cpu_ms_per_update = cpu_ms_sum / updates;
+  res.fma_peak_cpu = nn::fma_peak_gflops_per_cpu_second();
   if (precision == "bf16") res.bf16_peak = nn::bf16_dot_peak_gflops();
   res.rss = util::peak_rss_mb();
   return res;
@@ -347,6 +358,11 @@ int bench_update(int argc, char** argv) {
             r.preset.c_str(), r.precision.c_str(), r.threads, r.updates_per_s, r.ms_per_update,
             r.gemm_gflop, r.achieved, r.probe, r.fma_peak, r.rss, r.phases.compose, r.phases.critic,
             r.phases.actor, r.phases.alpha, r.phases.target, r.phases.reset, r.sample_ms);
+        std::printf("%-16s %4s %3d   CPU time: %.1f ms/upd, fraction of the FMA peak %.3f (wall: "
+                    "%.3f)\n",
+                    r.preset.c_str(), r.precision.c_str(), r.threads, r.cpu_ms_per_update,
+                    r.gemm_gflop / (r.cpu_ms_per_update / 1e3) / r.fma_peak_cpu,
+                    r.achieved / r.fma_peak);
         std::fflush(stdout);
         nlohmann::json j;
         j["preset"] = r.preset;
@@ -371,6 +387,13 @@ int bench_update(int argc, char** argv) {
           j["bf16_dot_peak_gflops"] = r.bf16_peak;
           j["fraction_of_bf16_dot_peak"] = r.achieved / r.bf16_peak;
         }
+        // the same fraction in CPU time (load-robust): GEMM GFLOP per CPU second of the update's
+        // threads against one core's FMA peak per CPU second (an idle-spinning thread counts as
+        // busy, a sleeping one does not)
+        j["cpu_ms_per_update"] = r.cpu_ms_per_update;
+        j["fma_peak_gflops_per_cpu_second"] = r.fma_peak_cpu;
+        j["fraction_of_fma_peak_cpu_time"] =
+            r.gemm_gflop / (r.cpu_ms_per_update / 1e3) / r.fma_peak_cpu;
         j["peak_rss_mb"] = r.rss;
         j["phases_ms"] = {{"compose", r.phases.compose}, {"critic", r.phases.critic},
                           {"actor", r.phases.actor},     {"alpha", r.phases.alpha},

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <functional>
 
+#include "util/clock.h"
 #include "nn/adam.h"
 #include "nn/gemm.h"
 #include "nn/mlp.h"
@@ -226,6 +227,27 @@ double fma_peak_gflops(int reps) {
     if (sink == 0.123f) std::printf(" ");
     const double gflops = threads * (double)iters * kChains * 2.0 * kLanes / dt / 1e9;
     best = std::max(best, gflops);
+  }
+  return best;
+}
+
+double fma_peak_gflops_per_cpu_second(int reps) {
+  using namespace simd;
+  constexpr int kChains = 12;  // as fma_peak_gflops
+  const long iters = 4000000;
+  double best = 0;
+  for (int r = 0; r < reps; ++r) {
+    V acc[kChains];
+    const V x = bcast(1.0000001f), y = bcast(0.9999999f);
+    for (int c = 0; c < kChains; ++c) acc[c] = bcast((float)c);
+    const double t0 = util::thread_cpu_seconds();
+    for (long i = 0; i < iters; ++i)
+      for (int c = 0; c < kChains; ++c) acc[c] = fmadd(acc[c], x, y);
+    const double dt = util::thread_cpu_seconds() - t0;
+    V s = acc[0];
+    for (int c = 1; c < kChains; ++c) s = add(s, acc[c]);
+    if (hsum(s) == 0.123f) std::printf(" ");  // the chains are used
+    best = std::max(best, (double)iters * kChains * 2.0 * kLanes / dt / 1e9);
   }
   return best;
 }

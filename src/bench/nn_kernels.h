@@ -35,6 +35,10 @@ double sgemm_probe_gflops(const BenchShapes& s = {}, int reps = 20);
 // of the machine the update uses, comparable across machines of different speed.
 double fma_peak_gflops(int reps = 5);
 
+// the same on one thread per CPU second the thread ran (CLOCK_THREAD_CPUTIME_ID): what a core
+// does while it runs, which a loaded machine's preemptions do not lower
+double fma_peak_gflops_per_cpu_second(int reps = 5);
+
 // the same for the bf16 dot product (vdpbf16ps: 2 multiply-adds per fp32 lane, 4 FLOPs), the
 // bound on the bf16 GEMMs; 0 where the build has no AVX-512 BF16
 double bf16_dot_peak_gflops(int reps = 5);

@@ -680,17 +680,25 @@ void compose_rows(int in, int out, int K, int T, const float* phi, const float* 
     for (int r0 = i0; r0 < i1; r0 += 16)
       for (int c0 = 0; c0 < out; c0 += 16)
         for (int t = 0; t < T; ++t) {
-          // this task's 16 × 16 block, Σ_k in the order k = 0 .. K-1 (the same as the plain loop)
+          // this task's 16 × 16 block, Σ_k in the order k = 0 .. K-1 (the same as the plain
+          // loop); the sets outside, the 16 rows inside: 16 independent sums in flight (one row's
+          // chain of K dependent FMAs at a time waited on the FMA latency)
           __m512 b[16];
           const float* wt = w + (long)t * K;
-          for (int i = 0; i < 16; ++i) {
-            const float* p = phi + (long)(r0 + i) * out + c0;
-            __m512 acc = _mm512_mul_ps(_mm512_set1_ps(wt[0]), _mm512_loadu_ps(p));
-            for (int k = 1; k < K; ++k)
-              acc = _mm512_fmadd_ps(_mm512_set1_ps(wt[k]), _mm512_loadu_ps(p + k * E), acc);
-            b[i] = acc;
-            _mm512_stream_ps(W + t * E + (long)(r0 + i) * out + c0, acc);
+          const float* p = phi + (long)r0 * out + c0;
+          const __m512 w0 = _mm512_set1_ps(wt[0]);
+#pragma GCC unroll 16
+          for (int i = 0; i < 16; ++i) b[i] = _mm512_mul_ps(w0, _mm512_loadu_ps(p + (long)i * out));
+          for (int k = 1; k < K; ++k) {
+            const __m512 wk = _mm512_set1_ps(wt[k]);
+            const float* pk = p + k * E;
+#pragma GCC unroll 16
+            for (int i = 0; i < 16; ++i)
+              b[i] = _mm512_fmadd_ps(wk, _mm512_loadu_ps(pk + (long)i * out), b[i]);
           }
+#pragma GCC unroll 16
+          for (int i = 0; i < 16; ++i)
+            _mm512_stream_ps(W + t * E + (long)(r0 + i) * out + c0, b[i]);
           if (!Wt) continue;
           transpose16(b);
           for (int i = 0; i < 16; ++i)
@@ -733,15 +741,20 @@ void compose_rows_bf16(int in, int out, int K, int T, const float* phi, const fl
     for (int r0 = i0; r0 < i1; r0 += 16)
       for (int c0 = 0; c0 < out; c0 += 16)
         for (int t = 0; t < T; ++t) {
-          // this task's 16 × 16 block, Σ_k in the order k = 0 .. K-1 (as compose_rows)
+          // this task's 16 × 16 block, Σ_k in the order k = 0 .. K-1 (as compose_rows, and as
+          // there the sets outside and the 16 independent row sums inside)
           __m512 b[16];
           const float* wt = w + (long)t * K;
-          for (int i = 0; i < 16; ++i) {
-            const float* p = phi + (long)(r0 + i) * out + c0;
-            __m512 acc = _mm512_mul_ps(_mm512_set1_ps(wt[0]), _mm512_loadu_ps(p));
-            for (int k = 1; k < K; ++k)
-              acc = _mm512_fmadd_ps(_mm512_set1_ps(wt[k]), _mm512_loadu_ps(p + k * E), acc);
-            b[i] = acc;
+          const float* p = phi + (long)r0 * out + c0;
+          const __m512 w0 = _mm512_set1_ps(wt[0]);
+#pragma GCC unroll 16
+          for (int i = 0; i < 16; ++i) b[i] = _mm512_mul_ps(w0, _mm512_loadu_ps(p + (long)i * out));
+          for (int k = 1; k < K; ++k) {
+            const __m512 wk = _mm512_set1_ps(wt[k]);
+            const float* pk = p + k * E;
+#pragma GCC unroll 16
+            for (int i = 0; i < 16; ++i)
+              b[i] = _mm512_fmadd_ps(wk, _mm512_loadu_ps(pk + (long)i * out), b[i]);
           }
           // Wp row (r0/2 + q): columns c0 .. c0+15 of rows r0+2q, r0+2q+1
           for (int q = 0; q < 8; ++q)
