@@ -1,8 +1,9 @@
-// bench train --json FILE [--env-steps N]: end-to-end training throughput of a preset (default:
-// paco, the paper configuration): act + env step + replay store + one update per vector step,
-// plus one full evaluation amortised over --eval-every env steps. The replay is pre-filled by a
-// short collection first (not timed); --full-replay (default on) then fills the replay to its
-// capacity (1e6) so peak_rss_mb is the memory of a full replay.
+// bench train --json FILE [--env-steps N] [--benchmark B]: end-to-end training throughput of a
+// preset (default: paco, the paper configuration) on a benchmark (default MT10): act + env step
+// + replay store + one update per vector step, plus one full evaluation amortised over
+// --eval-every env steps. The replay is pre-filled by a short collection first (not timed); then
+// (unless --no-full-replay) it is filled to its capacity (the presets: 1e5 per task, 1e6 at MT10,
+// 5e6 at MT50) so peak_rss_mb is the memory of a full replay.
 #include <omp.h>
 #include <sys/resource.h>
 
@@ -32,6 +33,8 @@ int bench_train(int argc, char** argv) {
        cxxopts::value<int64_t>()->default_value("15000"))
       ("warmup-vec-steps", "vector steps collected before measuring (fills the replay)",
        cxxopts::value<int64_t>()->default_value("200"))
+      ("benchmark", "mt10, mt50, mt1:<task> or a comma list of task names",
+       cxxopts::value<std::string>()->default_value("mt10"))
       ("preset", "preset", cxxopts::value<std::string>()->default_value("paco"))
       ("profile", "paper | small | tiny", cxxopts::value<std::string>()->default_value("paper"))
       ("threads", "OpenMP threads", cxxopts::value<int>()->default_value("2"))
@@ -57,7 +60,8 @@ int bench_train(int argc, char** argv) {
   int64_t measure = a["env-steps"].as<int64_t>();
   if (measure < 10) util::fail("--env-steps %lld: expected at least 10", (long long)measure);
 
-  auto s = make_setup("mt10", a["preset"].as<std::string>(), a["profile"].as<std::string>());
+  auto s = make_setup("mt10", a["preset"].as<std::string>(), a["profile"].as<std::string>(),
+                      a["benchmark"].as<std::string>());
   s->table.set_text("threads", std::to_string(a["threads"].as<int>()), "--threads");
   if (a.count("set"))
     for (auto& kv : a["set"].as<std::vector<std::string>>()) s->table.apply_assignment(kv);
@@ -130,6 +134,7 @@ int bench_train(int argc, char** argv) {
   }
 
   nlohmann::json j;
+  j["benchmark"] = c.benchmark;
   j["preset"] = c.preset;
   j["profile"] = c.profile;
   j["threads"] = c.threads;

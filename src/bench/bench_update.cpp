@@ -66,21 +66,14 @@ struct Result {
   double sample_ms = 0;     // replay sampling (not part of update())
 };
 
-// the K of PaCo's compositional layers on this many tasks: the paper's 20 on MT50 (50 tasks), its
-// 5 (the Config default) otherwise
-constexpr int kPacoKMT50 = 20;
-
-// the learner configuration of one measurement: the preset on num_tasks tasks (PaCo's layouts
-// at the paper's MT50 K when there are 50 tasks and the preset leaves K at its default), then the
-// --set assignments (learner keys without the "sac." prefix); bad keys or values throw util::Error
+// the learner configuration of one measurement: the preset on num_tasks tasks (the paper's
+// defaults for that many: paco::paper_K, K = 20 at MT50), then the --set assignments (learner
+// keys without the "sac." prefix); bad keys or values throw util::Error
 paco::Config learner_config(const std::string& preset, int num_tasks,
                             const std::vector<std::string>& sets) {
   paco::Config cfg;
   cfg.num_tasks = num_tasks;
   paco::apply_preset(preset, &cfg);
-  const bool compositional =
-      cfg.layout == "ac-shared" || cfg.layout == "actor-only" || cfg.layout == "output-only";
-  if (num_tasks == 50 && compositional && cfg.K == paco::Config{}.K) cfg.K = kPacoKMT50;
   util::ConfigTable table;
   paco::add_fields(table, &cfg, "");
   for (const std::string& kv : sets) table.apply_assignment(kv);
