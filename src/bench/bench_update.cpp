@@ -1,7 +1,8 @@
-// bench update: updates/s of the PaCo-SAC update on the paper's MT10 shapes (10 tasks x 128 rows,
-// 3 x 400 hidden, K = 5 AC-shared) and of the MT-SAC preset, at each thread count, with the time
-// per phase, achieved GEMM GFLOP/s, peak RSS, and a bare sgemm probe of the same shapes measured
-// in the same run (what the GEMM work could reach).
+// bench update: updates/s of the PaCo-SAC update on the paper's shapes (MT10: 10 tasks x 128 rows,
+// 3 x 400 hidden, K = 5 AC-shared; --benchmark mt50: 50 tasks x 128 rows, K = 20) and of the other
+// presets asked for (MT-SAC, MH-SAC, ...), at each thread count, with the time per phase, achieved
+// GEMM GFLOP/s, peak RSS, and a bare sgemm probe of the same shapes measured in the same run (what
+// the GEMM work could reach).
 #include <omp.h>
 #include <sys/resource.h>
 #include <unistd.h>
@@ -17,10 +18,13 @@
 #include <string>
 #include <vector>
 
+#include <time.h>
+
 #include "run/checkpoint.h"
 #include "cli/commands.h"
 #include "bench/nn_kernels.h"
 #include "bench/peers.h"
+#include "env/benchmark.h"
 #include "nn/bf16_gemm.h"
 #include "nn/gemm.h"
 #include "nn/tile_gemm.h"
@@ -28,6 +32,7 @@
 #include "paco/config.h"
 #include "paco_git_commit.h"  // generated at build time
 #include "sac/replay.h"
+#include "util/config_table.h"
 #include "util/error.h"
 #include "util/fs.h"
 #include "util/stats.h"
@@ -49,24 +54,42 @@ std::vector<std::string> split_list(const std::string& s) {
 struct Result {
   std::string preset, precision;
   int threads = 1;
+  int K = 0, batch_rows = 0;  // the learner's parameter sets and its update batch
   double updates_per_s = 0, ms_per_update = 0, gemm_gflop = 0, achieved = 0, probe = 0, rss = 0;
   double fma_peak = 0;   // GFLOP/s, the FMA-peak probe on the same threads
+  // CPU time: ms of the process's CPU (all threads) per update, and one core's FMA peak per CPU
+  // second (the load-robust pair: a preempted thread's wait counts in neither)
+  double cpu_ms_per_update = 0, fma_peak_cpu = 0;
   double bf16_peak = 0;  // GFLOP/s, the bf16 dot-product peak (bf16 runs only)
   double ms_min = 0, ms_max = 0;
   paco::PhaseTimes phases;  // mean per update
   double sample_ms = 0;     // replay sampling (not part of update())
 };
 
-Result run_one(const std::string& preset, const std::string& precision, int threads, int updates,
-               int warmup, uint64_t seed) {
-  omp_set_num_threads(threads);
+// the learner configuration of one measurement: the preset on num_tasks tasks (the paper's
+// defaults for that many: paco::paper_K, K = 20 at MT50), then the --set assignments (learner
+// keys without the "sac." prefix); bad keys or values throw util::Error
+paco::Config learner_config(const std::string& preset, int num_tasks,
+                            const std::vector<std::string>& sets) {
   paco::Config cfg;
+  cfg.num_tasks = num_tasks;
   paco::apply_preset(preset, &cfg);
+  util::ConfigTable table;
+  paco::add_fields(table, &cfg, "");
+  for (const std::string& kv : sets) table.apply_assignment(kv);
+  paco::validate(cfg);
+  return cfg;
+}
+
+Result run_one(const std::string& preset, const std::string& precision, int threads, int updates,
+               int warmup, uint64_t seed, int num_tasks, const std::vector<std::string>& sets) {
+  omp_set_num_threads(threads);
+  paco::Config cfg = learner_config(preset, num_tasks, sets);
   cfg.seed = seed;
   cfg.precision = precision;
   paco::Agent agent(cfg);
-  // a small replay of random transitions (sampling is timed as its own phase)
-  sac::Replay replay(cfg.num_tasks, cfg.obs_dim, cfg.act_dim, 20000, seed);
+  // a small replay of random transitions, 2000 per task (sampling is timed as its own phase)
+  sac::Replay replay(cfg.num_tasks, cfg.obs_dim, cfg.act_dim, 2000 * cfg.num_tasks, seed);
   {
     util::Rng r = util::Rng::stream(seed, "bench-data");
     std::vector<float> o(cfg.obs_dim), a(cfg.act_dim), o2(cfg.obs_dim);
@@ -85,19 +108,25 @@ Result run_one(const std::string& preset, const std::string& precision, int thre
     agent.update(batch);
   }
   Result res;
+  res.K = cfg.K;
+  res.batch_rows = cfg.num_tasks * cfg.batch_per_task;
   res.preset = preset;
   res.precision = precision;
   res.threads = threads;
   std::vector<double> per;
   paco::PhaseTimes sum;
-  double sample_sum = 0;
+  double sample_sum = 0, cpu_ms_sum = 0;
   const auto t0 = std::chrono::steady_clock::now();
   for (int i = 0; i < updates; ++i) {
     const auto s0 = std::chrono::steady_clock::now();
     replay.sample(&batch);
     sample_sum +=
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - s0).count();
+    timespec c0, c1;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c0);
     agent.update(batch);
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c1);
+    cpu_ms_sum += 1e3 * (double)(c1.tv_sec - c0.tv_sec) + 1e-6 * (double)(c1.tv_nsec - c0.tv_nsec);
     const paco::PhaseTimes& p = agent.last_phase_times();
     sum.compose += p.compose;
     sum.critic += p.critic;
@@ -140,6 +169,8 @@ Result run_one(const std::string& preset, const std::string& precision, int thre
   sh.critic_out = 1;
   res.probe = nn::sgemm_probe_gflops(sh, 10);
   res.fma_peak = nn::fma_peak_gflops();
+  res.cpu_ms_per_update = cpu_ms_sum / updates;
+  res.fma_peak_cpu = nn::fma_peak_gflops_per_cpu_second();
   if (precision == "bf16") res.bf16_peak = nn::bf16_dot_peak_gflops();
   res.rss = util::peak_rss_mb();
   return res;
@@ -217,8 +248,14 @@ PeerResult run_update_peer(const UpdatePeer& peer, const std::string& preset, in
 
 int bench_update(int argc, char** argv) {
   cxxopts::Options opts("paco_mt10 bench update",
-                        "updates/s of the PaCo-SAC update on the paper's MT10 shapes");
+                        "updates/s of the PaCo-SAC update on the paper's shapes");
   opts.add_options()("json", "write the results as JSON to FILE", cxxopts::value<std::string>())(
+      "benchmark",
+      "the task count of the update: mt10 (10 tasks), mt50 (50 tasks; PaCo layouts at the "
+      "paper's K = 20 unless --set K=...), mt1:<task> or a comma list of task names",
+      cxxopts::value<std::string>()->default_value("mt10"))(
+      "set", "learner key=value after the preset (keys without sac., e.g. K=10)",
+      cxxopts::value<std::vector<std::string>>())(
       "presets", "comma-separated presets",
       cxxopts::value<std::string>()->default_value("paco,mt-sac"))(
       "precision",
@@ -266,25 +303,35 @@ int bench_update(int argc, char** argv) {
   }
   const std::vector<UpdatePeer> peers =
       a.count("peer") ? parse_update_peers(a["peer"].as<std::string>()) : std::vector<UpdatePeer>{};
+  const env::Benchmark bench = env::Benchmark::parse(a["benchmark"].as<std::string>());
+  const int num_tasks = bench.size();
+  if (!peers.empty() && bench.text() != "mt10")
+    util::fail("bench update: --peer runs the MT10 shapes only (--benchmark mt10)");
+  const std::vector<std::string> sets =
+      a.count("set") ? a["set"].as<std::vector<std::string>>() : std::vector<std::string>{};
   const auto presets = split_list(a["presets"].as<std::string>());
-  for (const auto& p : presets) {
-    paco::Config probe;
-    paco::apply_preset(p, &probe);  // unknown names fail before any timing
-  }
+  for (const auto& p : presets) learner_config(p, num_tasks, sets);  // bad names fail now
   const auto precisions = split_list(a["precision"].as<std::string>());
   for (const auto& p : precisions)
     if (p != "fp32" && p != "bf16")
       util::fail("bench update: --precision '%s' is not fp32 or bf16", p.c_str());
 
-  std::printf(
-      "# bench update: %d timed updates (+%d warm-up) per configuration; batch 10 x 128, "
-      "3 x 400 hidden; numbers are noisy on a shared machine\n",
-      updates, warmup);
+  {
+    const paco::Config shape = learner_config(presets.empty() ? "paco" : presets[0], num_tasks, sets);
+    std::printf(
+        "# bench update: %s, %d timed updates (+%d warm-up) per configuration; batch %d x %d, "
+        "%d x %d hidden; numbers are noisy on a shared machine\n",
+        bench.text().c_str(), updates, warmup, num_tasks, shape.batch_per_task,
+        shape.hidden_layers, shape.hidden);
+  }
   std::printf("%-16s %4s %3s %9s %8s %8s %9s %9s %7s %8s | %7s %7s %7s %6s %6s %6s %6s\n", "preset",
               "prec", "thr", "upd/s", "ms/upd", "GFLOP/u", "GFLOP/s", "probe", "FMApeak", "rss_MB",
               "compose", "critic", "actor", "alpha", "target", "reset", "sample");
   nlohmann::json out;
   out["git_commit"] = PACO_GIT_COMMIT;
+  out["benchmark"] = bench.text();
+  out["num_tasks"] = num_tasks;
+  out["set"] = sets;
   out["kernels"] = nn::tile_gemm_isa();                  // the layers' own GEMM kernels
   out["sgemm_probe_backend"] = nn::gemm_backend_name();  // what the bare-sgemm probe ran on
   const char* wait = std::getenv("OMP_WAIT_POLICY");
@@ -295,7 +342,8 @@ int bench_update(int argc, char** argv) {
     for (int t : threads) {
       std::vector<PeerResult> peer_rates;  // measured once per preset and thread count
       for (size_t pi = 0; pi < precisions.size(); ++pi) {
-        const Result r = run_one(p, precisions[pi], t, updates, warmup, a["seed"].as<uint64_t>());
+        const Result r = run_one(p, precisions[pi], t, updates, warmup, a["seed"].as<uint64_t>(),
+                                 num_tasks, sets);
         std::printf(
             "%-16s %4s %3d %9.2f %8.2f %8.3f %9.1f %9.1f %7.0f %8.0f | %7.2f %7.2f %7.2f %6.3f "
             "%6.2f "
@@ -303,11 +351,18 @@ int bench_update(int argc, char** argv) {
             r.preset.c_str(), r.precision.c_str(), r.threads, r.updates_per_s, r.ms_per_update,
             r.gemm_gflop, r.achieved, r.probe, r.fma_peak, r.rss, r.phases.compose, r.phases.critic,
             r.phases.actor, r.phases.alpha, r.phases.target, r.phases.reset, r.sample_ms);
+        std::printf("%-16s %4s %3d   CPU time: %.1f ms/upd, fraction of the FMA peak %.3f (wall: "
+                    "%.3f)\n",
+                    r.preset.c_str(), r.precision.c_str(), r.threads, r.cpu_ms_per_update,
+                    r.gemm_gflop / (r.cpu_ms_per_update / 1e3) / r.fma_peak_cpu,
+                    r.achieved / r.fma_peak);
         std::fflush(stdout);
         nlohmann::json j;
         j["preset"] = r.preset;
         j["precision"] = r.precision;
         j["threads"] = r.threads;
+        j["K"] = r.K;
+        j["batch_rows"] = r.batch_rows;
         j["updates_per_s"] = r.updates_per_s;
         j["ms_per_update"] = r.ms_per_update;
         j["ms_per_update_min"] = r.ms_min;
@@ -325,6 +380,13 @@ int bench_update(int argc, char** argv) {
           j["bf16_dot_peak_gflops"] = r.bf16_peak;
           j["fraction_of_bf16_dot_peak"] = r.achieved / r.bf16_peak;
         }
+        // the same fraction in CPU time (load-robust): GEMM GFLOP per CPU second of the update's
+        // threads against one core's FMA peak per CPU second (an idle-spinning thread counts as
+        // busy, a sleeping one does not)
+        j["cpu_ms_per_update"] = r.cpu_ms_per_update;
+        j["fma_peak_gflops_per_cpu_second"] = r.fma_peak_cpu;
+        j["fraction_of_fma_peak_cpu_time"] =
+            r.gemm_gflop / (r.cpu_ms_per_update / 1e3) / r.fma_peak_cpu;
         j["peak_rss_mb"] = r.rss;
         j["phases_ms"] = {{"compose", r.phases.compose}, {"critic", r.phases.critic},
                           {"actor", r.phases.actor},     {"alpha", r.phases.alpha},
