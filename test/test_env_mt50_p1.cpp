@@ -24,47 +24,18 @@
 #include "env/reward_utils.h"
 #include "env/sawyer.h"
 #include "env/task_vectors.h"
-#include "genuine_assets.h"
+#include "mt50_test_util.h"
 
 using namespace env;
+using namespace mt50_test;
 
 namespace {
 
-const std::string kVectorsCsv =
-    std::string(PACO_SOURCE_DIR) + "/../shared/spec/mt50_seed0_task_vectors.csv";
-
-std::unique_ptr<SawyerEnv> make_env(const std::string& name, const std::string& assets = "") {
-  auto task = make_task(name);
-  std::string path = scene_path(*task, assets);
-  return std::make_unique<SawyerEnv>(std::move(task), load_model(path), path);
-}
-
-// the 50 MT50(seed=0) vectors of a task from the shared CSV, or (without it) 50 draws in the
-// task's bounds from a numpy-legacy stream seeded 0
+// the 50 MT50(seed=0) vectors of a task, one vector of 6 each (fresh draws without the CSV)
 std::vector<std::vector<double>> task_vectors(const std::string& name) {
+  const std::vector<double> flat = mt50_vectors(name, kGoalsPerTask);
   std::vector<std::vector<double>> out;
-  std::ifstream f(kVectorsCsv);
-  std::string line;
-  const std::string key = name + "-v2,";
-  while (std::getline(f, line)) {
-    if (line.compare(0, key.size(), key) != 0) continue;
-    std::stringstream ss(line);
-    std::string cell;
-    std::getline(ss, cell, ',');  // env
-    std::getline(ss, cell, ',');  // index
-    std::vector<double> v;
-    while (std::getline(ss, cell, ',')) v.push_back(cell.empty() ? 0.0 : std::stod(cell));
-    v.resize(6, 0.0);
-    out.push_back(v);
-  }
-  if (!out.empty()) return out;
-  auto task = make_task(name);
-  NumpyLegacyRng rng(0);
-  for (int i = 0; i < kGoalsPerTask; ++i) {
-    std::vector<double> v(6, 0.0);
-    draw_task_vector(task->spec(), [&] { return rng.next_double(); }, v.data());
-    out.push_back(v);
-  }
+  for (int i = 0; i < kGoalsPerTask; ++i) out.emplace_back(&flat[6 * i], &flat[6 * i] + 6);
   return out;
 }
 
@@ -75,16 +46,6 @@ double ref_tol(double x, double lo, double hi, double margin) {
   if (margin == 0) return 0.0;
   double d = (x < lo ? lo - x : x - hi) / margin;
   return 1.0 / (1.0 + 9.0 * d * d);  // long_tail
-}
-
-double ref_ham(double a, double b) {
-  double den = a + b - a * b;
-  return den > 0 ? a * b / den : 0.0;
-}
-
-double ref_dist(const double* a, const double* b) {
-  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
-                   (a[2] - b[2]) * (a[2] - b[2]));
 }
 
 void ref_tcp(const Sim& s, double out[3]) {
@@ -104,14 +65,14 @@ double ref_caging(const Sim& s, double a3, const double* p, const double* o0, do
   ref_tcp(s, tcp);
   double xz = std::hypot(tcp[0] - p[0], tcp[2] - p[2]);
   double xz_margin = std::hypot(o0[0] - s.init_tcp[0], o0[2] - s.init_tcp[2]) - xi;
-  double caging = ref_ham(ref_ham(cl, cr), ref_tol(xz, 0, xi, xz_margin));
+  double caging = ham(ham(cl, cr), ref_tol(xz, 0, xi, xz_margin));
   double closed = std::min(std::max(0.0, a3), effort) / effort;
   double gripping = caging > 0.97 ? closed : 0.0;
-  double out = ref_ham(caging, gripping);
+  double out = ham(caging, gripping);
   if (high) out = (out + caging) / 2;
   if (medium) {
-    double margin = std::fabs(ref_dist(o0, s.init_tcp) - rho);
-    out = (out + ref_tol(ref_dist(p, tcp), 0, rho, margin)) / 2;
+    double margin = std::fabs(dist(o0, s.init_tcp) - rho);
+    out = (out + ref_tol(dist(p, tcp), 0, rho, margin)) / 2;
   }
   return out;
 }
@@ -143,48 +104,18 @@ StepInfo observe_and_evaluate(SawyerEnv& env, const double act[4], double obs[39
   return env.task().evaluate(env.sim(), act, obs);
 }
 
-// share of episodes (MT50 seed-0 vectors 0..n-1) whose expert succeeds within 150 steps
-double expert_rate(const std::string& name, const std::string& assets, int episodes,
-                   double* mean_first = nullptr) {
-  auto env = make_env(name, assets);
-  std::vector<std::vector<double>> vecs = task_vectors(name);
-  int wins = 0;
-  double first_sum = 0;
-  for (int ep = 0; ep < episodes; ++ep) {
-    double obs[39], act[4];
-    StepInfo info;
-    env->reset(vecs[ep % vecs.size()].data(), obs);
-    for (int t = 0; t < 150; ++t) {
-      env->task().expert(obs, act);
-      env->step(act, obs, &info);
-      REQUIRE(info.reward >= 0.0);
-      REQUIRE(info.reward <= 10.0);
-      if (info.success) {
-        ++wins;
-        first_sum += t + 1;
-        break;
-      }
-    }
-  }
-  if (mean_first) *mean_first = wins ? first_sum / wins : -1;
-  return (double)wins / episodes;
-}
-
-int expert_episodes() {
-  const char* e = std::getenv("PACO_EXPERT_EPISODES");
-  int n = e ? std::atoi(e) : 10;
-  return n > 0 ? n : 10;
-}
+// this suite's switches: PACO_EXPERT_EPISODES=N runs N expert episodes per task (default 10)
+const Part kPart = {"PACO_EXPERT_EPISODES", "sawyer_xyz/sawyer_reach_v2.xml"};
 
 // the expert's success on our scene (>= ours_min) and on the genuine one (>= genuine_min)
 void check_expert(const std::string& name, double ours_min, double genuine_min) {
-  const int n = expert_episodes();
+  const int n = kPart.episodes();
   double first = 0;
   double ours = expert_rate(name, "", n, &first);
   std::printf("expert %-26s ours    %3d episodes: success %.2f, mean first step %.0f\n",
               name.c_str(), n, ours, first);
   CHECK(ours >= ours_min);
-  const std::string genuine = test_util::genuine_assets();
+  const std::string genuine = kPart.genuine();
   if (genuine.empty()) {
     MESSAGE("genuine scenes absent (../shared/metaworld_v2_assets): skipped for " << name);
     return;
@@ -279,10 +210,10 @@ TEST_CASE("button-press-topdown-wall: stale target and first observation, V2 rew
     info = observe_and_evaluate(*env, act, obs);
     double tcp[3];
     ref_tcp(s, tcp);
-    double d = ref_dist(p, tcp), dz = std::fabs(g[2] - p[2]);
-    double near = ref_tol(d, 0, 0.01, ref_dist(p, s.init_tcp));
+    double d = dist(p, tcp), dz = std::fabs(g[2] - p[2]);
+    double near = ref_tol(d, 0, 0.01, dist(p, s.init_tcp));
     double pressed = ref_tol(dz, 0, 0.005, ep.data[3]);
-    double r = 5 * ref_ham(1 - obs[3], near) + (d <= 0.03 ? 5 * pressed : 0);
+    double r = 5 * ham(1 - obs[3], near) + (d <= 0.03 ? 5 * pressed : 0);
     CAPTURE(st.q);
     CHECK(info.reward == doctest::Approx(r).epsilon(1e-9));
     CHECK(info.success == (dz <= 0.02));
@@ -339,10 +270,10 @@ TEST_CASE("button-press: unturned box, fresh target, V2 reward (openness factor)
     StepInfo info = observe_and_evaluate(*env, act, obs);
     double tcp[3];
     ref_tcp(s, tcp);
-    double d = ref_dist(p, tcp), dy = std::fabs(g[1] - p[1]);
-    double near = ref_tol(d, 0, 0.05, ref_dist(p, s.init_tcp));
+    double d = dist(p, tcp), dy = std::fabs(g[1] - p[1]);
+    double near = ref_tol(d, 0, 0.05, dist(p, s.init_tcp));
     double pressed = ref_tol(dy, 0, 0.005, 0.0935);
-    double r = 2 * ref_ham(std::max(obs[3], 0.0), near) + (d <= 0.05 ? 8 * pressed : 0);
+    double r = 2 * ham(std::max(obs[3], 0.0), near) + (d <= 0.05 ? 8 * pressed : 0);
     CAPTURE(st.q);
     CHECK(obs[5] == doctest::Approx(p[1]).epsilon(1e-12));
     CHECK(info.reward == doctest::Approx(r).epsilon(1e-9));
@@ -389,10 +320,10 @@ TEST_CASE("button-press-wall: the wall on the path, the two-regime V2 reward, ex
     StepInfo info = observe_and_evaluate(*env, act, obs);
     double tcp[3];
     ref_tcp(s, tcp);
-    double d = ref_dist(p, tcp), dy = std::fabs(g[1] - p[1]);
-    double near = ref_tol(d, 0, 0.01, ref_dist(p, s.init_tcp));
+    double d = dist(p, tcp), dy = std::fabs(g[1] - p[1]);
+    double near = ref_tol(d, 0, 0.01, dist(p, s.init_tcp));
     double pressed = ref_tol(dy, 0, 0.005, 0.0935);
-    double r = d > 0.07 ? 2 * ref_ham((1 - obs[3]) / 2, near)
+    double r = d > 0.07 ? 2 * ham((1 - obs[3]) / 2, near)
                         : 2 + 2 * (1 + obs[3]) + 4 * pressed * pressed;
     CAPTURE(st.q);
     CAPTURE(d);
@@ -459,10 +390,10 @@ TEST_CASE("coffee-button: machine at M, mug under the spout, pushed-in target, V
     StepInfo info = observe_and_evaluate(*env, act, obs);
     double tcp[3];
     ref_tcp(s, tcp);
-    double d = ref_dist(p, tcp), dy = std::fabs(g[1] - p[1]);
-    double near = ref_tol(d, 0, 0.05, ref_dist(p, s.init_tcp));
+    double d = dist(p, tcp), dy = std::fabs(g[1] - p[1]);
+    double near = ref_tol(d, 0, 0.05, dist(p, s.init_tcp));
     double pressed = ref_tol(dy, 0, 0.005, 0.03);
-    double r = 2 * ref_ham(std::max(obs[3], 0.0), near) + (d <= 0.05 ? 8 * pressed : 0);
+    double r = 2 * ham(std::max(obs[3], 0.0), near) + (d <= 0.05 ? 8 * pressed : 0);
     CAPTURE(st.q);
     CHECK(obs[5] == doctest::Approx(v[1] - 0.22 + st.q).epsilon(1e-9));
     CHECK(info.reward == doctest::Approx(r).epsilon(1e-9));
@@ -538,8 +469,8 @@ void check_mug_task(const std::string& name, int vec_index, bool machine_at_mug)
     double d = scaled(p, g);
     double in_place = ref_tol(d, 0, 0.05, scaled(o0, g));
     double og = ref_caging(s, st.grip, p, o0, 0.02, 0.05, 0.04, 0.05, 0.7, false, true);
-    double r = ref_ham(og, in_place);
-    double tcp_to_obj = ref_dist(p, tcp);
+    double r = ham(og, in_place);
+    double tcp_to_obj = dist(p, tcp);
     if (tcp_to_obj < 0.04 && obs[3] > 0) r += 1 + 5 * in_place;
     if (d < 0.05) r = 10;
     CAPTURE(st.mx);
@@ -547,8 +478,8 @@ void check_mug_task(const std::string& name, int vec_index, bool machine_at_mug)
     CHECK(info.reward == doctest::Approx(r).epsilon(1e-9));
     CHECK(info.grasp_reward == doctest::Approx(og).epsilon(1e-9));
     CHECK(info.in_place_reward == doctest::Approx(in_place).epsilon(1e-9));
-    CHECK(info.obj_to_target == doctest::Approx(ref_dist(p, g)).epsilon(1e-9));
-    CHECK(info.success == (ref_dist(p, g) <= 0.07));
+    CHECK(info.obj_to_target == doctest::Approx(dist(p, g)).epsilon(1e-9));
+    CHECK(info.success == (dist(p, g) <= 0.07));
     CHECK(info.grasp_success == (obs[3] > 0));
   }
   // success on the plain distance (0.07), the reward's 10 on the scaled one (0.05): 0.05 off
@@ -634,22 +565,22 @@ TEST_CASE("bin-picking: two bins, cube placement, mocap floor 0.07, V2 reward, e
     info = observe_and_evaluate(*env, act, obs);
     const double* h = obs;
     const double* p = obs + 4;
-    double d = ref_dist(p, g);
+    double d = dist(p, g);
     double in_place = ref_tol(d, 0, 0.05, margin);
     double fl = std::min(funnel(std::hypot(h[0] - o0[0], h[1] - o0[1])),
                          funnel(std::hypot(h[0] - g[0], h[1] - g[1])));
     double above = h[2] >= fl ? 1.0 : ref_tol(std::max(fl - h[2], 0.0), 0, 0.01, 0.05);
     double og = ref_caging(s, st.grip, p, o0, 0.015, 0.05, 0.01, 0.01, 0.7, true, false);
-    double r = ref_ham(og, in_place);
-    bool grasped = ref_dist(p, h) < 0.04 && p[2] - 0.02 > o0[2] && obs[3] >= 0.43;
-    if (grasped) r += 1 + 5 * ref_ham(above, in_place);
+    double r = ham(og, in_place);
+    bool grasped = dist(p, h) < 0.04 && p[2] - 0.02 > o0[2] && obs[3] >= 0.43;
+    if (grasped) r += 1 + 5 * ham(above, in_place);
     if (d < 0.05) r = 10;
     CAPTURE(st.cx);
     CAPTURE(st.cz);
     CHECK(info.reward == doctest::Approx(r).epsilon(1e-9));
     CHECK(info.grasp_reward == doctest::Approx(og).epsilon(1e-9));
     CHECK(info.grasp_success == grasped);
-    CHECK(info.near_object == (ref_dist(p, h) < 0.04));
+    CHECK(info.near_object == (dist(p, h) < 0.04));
     CHECK(info.success == (d <= 0.05));
     if (grasped) ++grasped_states;
   }
@@ -708,7 +639,7 @@ TEST_CASE("basketball: V2's wrong-index placement (ball never moved, hand displa
   CHECK(std::fabs(obs[1] - 0.6) < 0.01);
   CHECK(std::fabs(obs[5] - 0.6) < 1e-3);
   // the genuine scene: the same write hits right_j2..j4, the ball stays too
-  const std::string genuine = test_util::genuine_assets();
+  const std::string genuine = kPart.genuine();
   if (!genuine.empty()) {
     auto gen = make_env("basketball", genuine);
     double gobs[39];
@@ -722,7 +653,7 @@ TEST_CASE("basketball: V2's wrong-index placement (ball never moved, hand displa
     CHECK(std::fabs(gobs[5] - 0.6) < 1e-3);
     // our displaced hand within 5 mm of the genuine one
     env->reset(v, obs);
-    CHECK(ref_dist(obs, gobs) < 0.005);
+    CHECK(dist(obs, gobs) < 0.005);
   }
 
   // the reward at placed states: the ball on the table, held low, held high near the hoop
@@ -751,9 +682,9 @@ TEST_CASE("basketball: V2's wrong-index placement (ball never moved, hand displa
     double d = scaled(p);
     double in_place = ref_tol(d, 0, 0.08, scaled(o0));
     double og = ref_caging(s, st.grip, p, o0, 0.025, 0.06, 0.01, 0.005, 1.0, true, false);
-    bool lifted = ref_dist(p, tcp) < 0.035 && obs[3] > 0 && p[2] - 0.01 > o0[2];
+    bool lifted = dist(p, tcp) < 0.035 && obs[3] > 0 && p[2] - 0.01 > o0[2];
     if (lifted) og = 1, ++lifted_states;
-    double r = ref_ham(og, in_place) + (lifted ? 1 + 5 * in_place : 0);
+    double r = ham(og, in_place) + (lifted ? 1 + 5 * in_place : 0);
     if (d < 0.08) r = 10;
     CAPTURE(st.bz);
     CHECK(info.reward == doctest::Approx(r).epsilon(1e-9));
@@ -928,12 +859,12 @@ TEST_CASE("box-close: box at the goal, the lid dropped at the start, V2 reward, 
     double rho = std::hypot(h[0] - l[0], h[1] - l[1]);
     double fl = rho <= 0.02 ? 0 : 0.04 * std::log(rho - 0.02) + 0.4;
     double above = h[2] >= fl ? 1 : ref_tol(fl - h[2], 0, 0.01, fl / 2);
-    double ready = ref_ham(above, ref_tol(ref_dist(h, l), 0, 0.02, 0.5));
+    double ready = ham(above, ref_tol(dist(h, l), 0, 0.02, 0.5));
     double e = std::sqrt((g[0] - l[0]) * (g[0] - l[0]) + (g[1] - l[1]) * (g[1] - l[1]) +
                          9 * (g[2] - l[2]) * (g[2] - l[2]));
     double placed = 0.2 * (l[2] > 0.04 ? 1 : 0) + 0.8 * ref_tol(e, 0, 0.05, 0.25);
-    bool ok = ref_dist(obs + 4, g) < 0.08;
-    double r = (ok ? 10 : 2 * ref_ham(grab, ready) + 8 * placed) * quat;
+    bool ok = dist(obs + 4, g) < 0.08;
+    double r = (ok ? 10 : 2 * ham(grab, ready) + 8 * placed) * quat;
     CAPTURE(st.lz);
     CAPTURE(st.tilt);
     CHECK(info.reward == doctest::Approx(r).epsilon(1e-9));
