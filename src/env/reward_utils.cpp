@@ -83,6 +83,38 @@ double gripper_caging(const Sim& sim, const double act[4], const double obj_pos[
   return out;
 }
 
+ButtonReading read_button(const Sim& sim, const double obs[39], const double target[3], int axis,
+                          double near_radius, double pressed_margin) {
+  const double* p = obs + 4;
+  double tcp[3];
+  sim.tcp_center(tcp);
+  ButtonReading b;
+  b.tcp_to_obj = dist3(p, tcp);
+  b.obj_to_target = std::fabs(target[axis] - p[axis]);
+  b.near = tolerance(b.tcp_to_obj, 0, near_radius, dist3(p, sim.init_tcp), Sigmoid::long_tail);
+  b.pressed = tolerance(b.obj_to_target, 0, 0.005, pressed_margin, Sigmoid::long_tail);
+  return b;
+}
+
+double button_push_reward(const ButtonReading& b, const double obs[39]) {
+  double r = 2 * hamacher(std::max(obs[3], 0.0), b.near);
+  if (b.tcp_to_obj <= 0.05) r += 8 * b.pressed;
+  return r;
+}
+
+StepInfo button_info(const ButtonReading& b, double reward, double success_radius,
+                     const double obs[39]) {
+  StepInfo info;
+  info.reward = reward;
+  info.success = b.obj_to_target <= success_radius;
+  info.near_object = b.tcp_to_obj <= 0.05;
+  info.grasp_success = obs[3] > 0;
+  info.grasp_reward = b.near;
+  info.in_place_reward = b.pressed;
+  info.obj_to_target = b.obj_to_target;
+  return info;
+}
+
 bool touching_both_pads(const Sim& sim, int obj_geom) {
   return sim.touching(obj_geom, sim.ids.leftpad_geom) &&
          sim.touching(obj_geom, sim.ids.rightpad_geom);

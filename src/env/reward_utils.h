@@ -3,6 +3,7 @@
 // gripper_caging which reads the pads and tcp of a Sim.
 #pragma once
 #include "env/sawyer.h"
+#include "env/task.h"
 
 namespace env {
 
@@ -33,6 +34,25 @@ struct CagingParams {
 // base gripper caging reward (spec §1.9 steps 1-8); obj_init = o0, sim.init_tcp = t0
 double gripper_caging(const Sim& sim, const double act[4], const double obj_pos[3],
                       const double obj_init[3], const CagingParams& p);
+
+// the readings of the button rewards (button-press-topdown and -topdown-wall, button-press,
+// button-press-wall, coffee-button): the fingertips' distance to the observed point p = obs[4:7],
+// p's distance to the target along the press axis, and V2's two tolerances of them (near: within
+// near_radius of p, margin |p - init_tcp|; pressed: within 5 mm, margin pressed_margin)
+struct ButtonReading {
+  double tcp_to_obj;
+  double obj_to_target;
+  double near;
+  double pressed;
+};
+ButtonReading read_button(const Sim& sim, const double obs[39], const double target[3], int axis,
+                          double near_radius, double pressed_margin);
+// button-press and coffee-button: 2 H(open, near), plus 8 pressed within 5 cm (V2 calls the
+// first factor "closed" but feeds it the openness: an open gripper earns more)
+double button_push_reward(const ButtonReading& b, const double obs[39]);
+// the step info of a button task: success when p is within success_radius of the target
+StepInfo button_info(const ButtonReading& b, double reward, double success_radius,
+                     const double obs[39]);
 
 // both pads touch the geom (summed normal force > 0 with leftpad_geom and with rightpad_geom)
 bool touching_both_pads(const Sim& sim, int obj_geom);

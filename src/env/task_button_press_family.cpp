@@ -1,7 +1,9 @@
-// The MT50 button-box tasks beyond MT10's button-press-topdown (MT50 spec P1.5-P1.7):
-// button-press-topdown-wall (the topdown box behind a low wall), button-press and
-// button-press-wall (the unturned box, the button pushed along +y). All three need the button
-// pushed past its 6 cm joint range, through MuJoCo's soft limit, as in Meta-World V2.
+// The four button-box tasks: MT10's button-press-topdown (spec §2.7: press the button down from
+// above with the closed fingers) and MT50's button-press-topdown-wall (the topdown box behind a
+// low wall), button-press and button-press-wall (the unturned box, the button pushed along +y;
+// MT50 spec P1.5-P1.7). Success needs a 7.3 cm press on a 6 cm joint range: all four are solved
+// only through MuJoCo's soft joint limit (spec §7), which our scenes keep at MuJoCo's default
+// softness, as in Meta-World V2.
 #include <algorithm>
 #include <cmath>
 
@@ -17,7 +19,11 @@ constexpr double kCapOffset = 0.193;
 // button-press-wall's expert: the smallest hand y at which the closed fingers clear the wall
 constexpr double kBeyondWallY = 0.632;
 
-// hand_init_pos of the three tasks is float32 (0, 0.4, 0.2) in V2 (spec P1.0.1)
+const TaskSpec kTopdownSpec = {
+    "button-press-topdown", "button_press_topdown.xml", "sawyer_button_press_topdown.xml",
+    {0, 0.4, 0.2}, 3, {-0.1f, 0.8f, 0.115f, 0, 0, 0}, {0.1f, 0.9f, 0.115f, 0, 0, 0},
+    0, {-0.5, 0.40, 0.05}, {0.5, 1.0, 0.5}};
+// hand_init_pos of the three MT50 tasks is float32 (0, 0.4, 0.2) in V2 (spec P1.0.1)
 const TaskSpec kTopdownWallSpec = {
     "button-press-topdown-wall", "button_press_topdown_wall.xml",
     "sawyer_button_press_topdown_wall.xml", {0, 0.4f, 0.2f}, 3,
@@ -32,7 +38,7 @@ const TaskSpec kPressWallSpec = {
     {0, 0.4f, 0.2f}, 3, {-0.05f, 0.85f, 0.1149f, 0, 0, 0}, {0.05f, 0.9f, 0.1151f, 0, 0, 0},
     0, {-0.5, 0.40, 0.05}, {0.5, 1.0, 0.5}};
 
-// what the three share: the box and button names, the observed point, the episode state
+// what the four share: the box and button names, the observed point, the episode state
 class ButtonBoxTask : public Task {
  public:
   void bind(const Sim& sim) override {
@@ -61,12 +67,17 @@ class ButtonBoxTask : public Task {
   // world axis of the press (2: z for topdown, 1: y) and the sign of "outward" along it
   ButtonBoxTask(int axis, double axis_sign) : axis_(axis), axis_sign_(axis_sign) {}
 
-  // box at B, then target = hole site and the initial hole-to-start gap along the axis
-  void place_fresh(Sim& sim, const double* vec) {
+  // the box to B (a layout edit that mj_resetData keeps); obj_init_pos = B
+  void move_box(Sim& sim, const double* vec) {
     for (int k = 0; k < 3; ++k) {
       sim.m->body_pos[3 * box_body_ + k] = vec[k];
       ep_.obj_init[k] = vec[k];
     }
+  }
+
+  // box at B, then target = hole site and the initial hole-to-start gap along the axis
+  void place_fresh(Sim& sim, const double* vec) {
+    move_box(sim, vec);
     // the task's own one-joint helper puts the button out and calls mj_forward (fresh reads)
     sim.set_joint_qpos(button_joint_, 0);
     sim.forward();
@@ -88,11 +99,53 @@ class ButtonBoxTask : public Task {
   int box_body_ = -1, button_body_ = -1, button_joint_ = -1, hole_site_ = -1, start_site_ = -1;
 };
 
+// the topdown box (its press axis z) and the reward of button-press-topdown (MT10 spec §2.7),
+// which its wall variant reuses
+class TopdownBoxTask : public ButtonBoxTask {
+ public:
+  StepInfo evaluate(const Sim& sim, const double act[4], const double obs[39]) override {
+    (void)act;
+    // near: margin from the current point to init_tcp; pressed: margin the initial gap
+    ButtonReading b = read_button(sim, obs, target_, 2, 0.01, ep_.obj_to_target_init);
+    double reward = 5 * hamacher(1 - obs[3], b.near);
+    if (b.tcp_to_obj <= 0.03) reward += 5 * b.pressed;
+    return button_info(b, reward, 0.02, obs);
+  }
+
+ protected:
+  TopdownBoxTask() : ButtonBoxTask(2, +1) {}
+};
+
+//---- button-press-topdown (MT10 spec §2.7) ----
+
+class ButtonPressTopdownTask : public TopdownBoxTask {
+ public:
+  const TaskSpec& spec() const override { return kTopdownSpec; }
+
+  void reset(Sim& sim, const double* vec) override {
+    // box at the task vector; forward first so the sites are read in the new layout (V2 reads
+    // them stale, which made the first target z 0.22 instead of 0.215, spec §1.5)
+    move_box(sim, vec);
+    sim.forward();
+    read_target(sim);
+  }
+
+  void expert(const double obs[39], double act[4]) const override {
+    const double* hand = obs;
+    const double* button = obs + 4;
+    // above the button first, then straight onto it: the point sinks with the button and the
+    // fingertips sit 4.5 cm below the hand, so the hand keeps pressing into the soft limit
+    double to[3] = {button[0], button[1], button[2]};
+    if (std::hypot(hand[0] - button[0], hand[1] - button[1]) > 0.04) to[2] += 0.1;
+    for (int k = 0; k < 3; ++k) act[k] = 25 * (to[k] - hand[k]);
+    act[3] = 1;  // closed fingers press
+  }
+};
+
 //---- button-press-topdown-wall (P1.5) ----
 
-class ButtonPressTopdownWallTask : public ButtonBoxTask {
+class ButtonPressTopdownWallTask : public TopdownBoxTask {
  public:
-  ButtonPressTopdownWallTask() : ButtonBoxTask(2, +1) {}
   const TaskSpec& spec() const override { return kTopdownWallSpec; }
 
   void reset(Sim& sim, const double* vec) override {
@@ -103,33 +156,7 @@ class ButtonPressTopdownWallTask : public ButtonBoxTask {
     // whose positions are the first layout's), read, then move the box and leave d stale.
     sim.forward();
     read_target(sim);
-    for (int k = 0; k < 3; ++k) {
-      sim.m->body_pos[3 * box_body_ + k] = vec[k];
-      ep_.obj_init[k] = vec[k];
-    }
-  }
-
-  // the code of button-press-topdown (MT10 spec §2.7)
-  StepInfo evaluate(const Sim& sim, const double act[4], const double obs[39]) override {
-    (void)act;
-    const double* p = obs + 4;
-    double tcp[3];
-    sim.tcp_center(tcp);
-    double tcp_to_obj = dist3(p, tcp);
-    double obj_to_target = std::fabs(target_[2] - p[2]);
-    double near = tolerance(tcp_to_obj, 0, 0.01, dist3(p, sim.init_tcp), Sigmoid::long_tail);
-    double pressed =
-        tolerance(obj_to_target, 0, 0.005, ep_.obj_to_target_init, Sigmoid::long_tail);
-    StepInfo info;
-    info.reward = 5 * hamacher(1 - obs[3], near);
-    if (tcp_to_obj <= 0.03) info.reward += 5 * pressed;
-    info.success = obj_to_target <= 0.02;
-    info.near_object = tcp_to_obj <= 0.05;
-    info.grasp_success = obs[3] > 0;
-    info.grasp_reward = near;
-    info.in_place_reward = pressed;
-    info.obj_to_target = obj_to_target;
-    return info;
+    move_box(sim, vec);
   }
 
   void expert(const double obs[39], double act[4]) const override {
@@ -144,36 +171,25 @@ class ButtonPressTopdownWallTask : public ButtonBoxTask {
   }
 };
 
+// the unturned box (the button pushed along +y, the observed point on its -y side), placed fresh
+class FrontBoxTask : public ButtonBoxTask {
+ public:
+  void reset(Sim& sim, const double* vec) override { place_fresh(sim, vec); }
+
+ protected:
+  FrontBoxTask() : ButtonBoxTask(1, -1) {}
+};
+
 //---- button-press (P1.6) ----
 
-class ButtonPressTask : public ButtonBoxTask {
+class ButtonPressTask : public FrontBoxTask {
  public:
-  ButtonPressTask() : ButtonBoxTask(1, -1) {}
   const TaskSpec& spec() const override { return kPressSpec; }
-
-  void reset(Sim& sim, const double* vec) override { place_fresh(sim, vec); }
 
   StepInfo evaluate(const Sim& sim, const double act[4], const double obs[39]) override {
     (void)act;
-    const double* p = obs + 4;
-    double tcp[3];
-    sim.tcp_center(tcp);
-    double tcp_to_obj = dist3(p, tcp);
-    double obj_to_target = std::fabs(target_[1] - p[1]);
-    double near = tolerance(tcp_to_obj, 0, 0.05, dist3(p, sim.init_tcp), Sigmoid::long_tail);
-    double pressed =
-        tolerance(obj_to_target, 0, 0.005, ep_.obj_to_target_init, Sigmoid::long_tail);
-    StepInfo info;
-    // V2 calls the first factor "closed" but feeds it the openness: an open gripper earns more
-    info.reward = 2 * hamacher(std::max(obs[3], 0.0), near);
-    if (tcp_to_obj <= 0.05) info.reward += 8 * pressed;
-    info.success = obj_to_target <= 0.02;
-    info.near_object = tcp_to_obj <= 0.05;
-    info.grasp_success = obs[3] > 0;
-    info.grasp_reward = near;
-    info.in_place_reward = pressed;
-    info.obj_to_target = obj_to_target;
-    return info;
+    ButtonReading b = read_button(sim, obs, target_, 1, 0.05, ep_.obj_to_target_init);
+    return button_info(b, button_push_reward(b, obs), 0.02, obs);
   }
 
   void expert(const double obs[39], double act[4]) const override {
@@ -192,36 +208,17 @@ class ButtonPressTask : public ButtonBoxTask {
 
 //---- button-press-wall (P1.7) ----
 
-class ButtonPressWallTask : public ButtonBoxTask {
+class ButtonPressWallTask : public FrontBoxTask {
  public:
-  ButtonPressWallTask() : ButtonBoxTask(1, -1) {}
   const TaskSpec& spec() const override { return kPressWallSpec; }
-
-  void reset(Sim& sim, const double* vec) override { place_fresh(sim, vec); }
 
   StepInfo evaluate(const Sim& sim, const double act[4], const double obs[39]) override {
     (void)act;
-    const double* p = obs + 4;
-    double tcp[3];
-    sim.tcp_center(tcp);
-    double tcp_to_obj = dist3(p, tcp);
-    double obj_to_target = std::fabs(target_[1] - p[1]);
-    double near = tolerance(tcp_to_obj, 0, 0.01, dist3(p, sim.init_tcp), Sigmoid::long_tail);
-    double pressed =
-        tolerance(obj_to_target, 0, 0.005, ep_.obj_to_target_init, Sigmoid::long_tail);
-    StepInfo info;
+    ButtonReading b = read_button(sim, obs, target_, 1, 0.01, ep_.obj_to_target_init);
     // far: a closed gripper is favoured; near: an open one (the reward jumps at 7 cm)
-    if (tcp_to_obj > 0.07)
-      info.reward = 2 * hamacher((1 - obs[3]) / 2, near);
-    else
-      info.reward = 2 + 2 * (1 + obs[3]) + 4 * pressed * pressed;
-    info.success = obj_to_target <= 0.03;
-    info.near_object = tcp_to_obj <= 0.05;
-    info.grasp_success = obs[3] > 0;
-    info.grasp_reward = near;
-    info.in_place_reward = pressed;
-    info.obj_to_target = obj_to_target;
-    return info;
+    double reward = b.tcp_to_obj > 0.07 ? 2 * hamacher((1 - obs[3]) / 2, b.near)
+                                        : 2 + 2 * (1 + obs[3]) + 4 * b.pressed * b.pressed;
+    return button_info(b, reward, 0.03, obs);
   }
 
   void expert(const double obs[39], double act[4]) const override {
@@ -250,6 +247,9 @@ class ButtonPressWallTask : public ButtonBoxTask {
 
 }  // namespace
 
+std::unique_ptr<Task> make_button_press_topdown_task() {
+  return std::make_unique<ButtonPressTopdownTask>();
+}
 std::unique_ptr<Task> make_button_press_topdown_wall_task() {
   return std::make_unique<ButtonPressTopdownWallTask>();
 }

@@ -92,24 +92,9 @@ class CoffeeButtonTask : public CoffeeTask {
 
   StepInfo evaluate(const Sim& sim, const double act[4], const double obs[39]) override {
     (void)act;
-    const double* p = obs + 4;
-    double tcp[3];
-    sim.tcp_center(tcp);
-    double tcp_to_obj = dist3(p, tcp);
-    double obj_to_target = std::fabs(target_[1] - p[1]);
-    double near = tolerance(tcp_to_obj, 0, 0.05, dist3(p, sim.init_tcp), Sigmoid::long_tail);
-    double pressed = tolerance(obj_to_target, 0, 0.005, 0.03, Sigmoid::long_tail);
-    StepInfo info;
-    // V2 calls the first factor "closed" but feeds it the openness (as button-press)
-    info.reward = 2 * hamacher(std::max(obs[3], 0.0), near);
-    if (tcp_to_obj <= 0.05) info.reward += 8 * pressed;
-    info.success = obj_to_target <= 0.02;
-    info.near_object = tcp_to_obj <= 0.05;
-    info.grasp_success = obs[3] > 0;
-    info.grasp_reward = near;
-    info.in_place_reward = pressed;
-    info.obj_to_target = obj_to_target;
-    return info;
+    // button-press's reward, the press's margin max_dist 0.03
+    ButtonReading b = read_button(sim, obs, target_, 1, 0.05, 0.03);
+    return button_info(b, button_push_reward(b, obs), 0.02, obs);
   }
 
   void expert(const double obs[39], double act[4]) const override {

@@ -29,54 +29,100 @@ const TaskSpec kHandlePullSideSpec = {
 // the handle slide is unnamed in the genuine scene: the handle body's joint
 int handle_slide(const Sim& sim) { return sim.m->body_jntadr[sim.body("handle_link")]; }
 
-// the press body to B (a layout edit that mj_resetData keeps), the slide to q, then forward
-void place_press(Sim& sim, int box_body, int slide, const double* vec, double q) {
-  for (int k = 0; k < 3; ++k) sim.m->body_pos[3 * box_body + k] = vec[k];
-  sim.set_joint_qpos(slide, q);
-  sim.forward();
-}
-
-//---- handle-press (P3.1) ----
-
-class HandlePressTask : public Task {
+// what the three share: the press body and the handle's slide, an observed site (its position, no
+// quaternion), a target site, and one point of episode state
+class HandleTask : public Task {
  public:
-  const TaskSpec& spec() const override { return kHandlePressSpec; }
-
   void bind(const Sim& sim) override {
     box_body_ = sim.body("box");
     slide_ = handle_slide(sim);
-    handle_site_ = sim.site("handleStart");
-    press_site_ = sim.site("goalPress");
-  }
-
-  void reset(Sim& sim, const double* vec) override {
-    // the press at B, the handle 1 mm down; the target is goalPress. The base's hand hold ran
-    // with the press still at the previous layout, as in V2 (spec P3.0.1)
-    place_press(sim, box_body_, slide_, vec, -0.001);
-    for (int k = 0; k < 3; ++k) {
-      target_[k] = sim.site_pos(press_site_)[k];
-      ep_.handle_init[k] = sim.site_pos(handle_site_)[k];
-    }
+    point_site_ = sim.site(point_site_name_);
+    goal_site_ = sim.site(goal_site_name_);
   }
 
   void object_obs(const Sim& sim, double pos[3], double quat[4]) const override {
-    // the top of the grip; no quaternion (zeros)
-    const double* s = sim.site_pos(handle_site_);
+    const double* s = sim.site_pos(point_site_);
     pos[0] = s[0], pos[1] = s[1], pos[2] = s[2];
     for (int k = 0; k < 4; ++k) quat[k] = 0;
   }
 
+  EpisodeState episode_state() override { return {init_, 3}; }
+
+ protected:
+  HandleTask(const char* point_site, const char* goal_site)
+      : point_site_name_(point_site), goal_site_name_(goal_site) {}
+
+  // the press body to B (a layout edit that mj_resetData keeps), the slide to q, then forward;
+  // the target is the goal site
+  void place_press(Sim& sim, const double* vec, double q) {
+    for (int k = 0; k < 3; ++k) sim.m->body_pos[3 * box_body_ + k] = vec[k];
+    sim.set_joint_qpos(slide_, q);
+    sim.forward();
+    for (int k = 0; k < 3; ++k) target_[k] = sim.site_pos(goal_site_)[k];
+  }
+
+  // the pull tasks' V2 reward: the caging of the observed point p and its in-place tolerance
+  // combined, a bonus while the closed fingers hold p lifted, 10 within 5 cm of the goal
+  StepInfo pull_info(const Sim& sim, const double act[4], const double obs[39],
+                     double obj_to_target, double in_place_margin, const CagingParams& cp,
+                     double success_radius) const {
+    const double* p = obs + 4;
+    double tcp[3];
+    sim.tcp_center(tcp);
+    double tcp_to_obj = dist3(p, tcp);
+    double in_place = tolerance(obj_to_target, 0, 0.05, in_place_margin, Sigmoid::long_tail);
+    double og = gripper_caging(sim, act, p, init_, cp);
+
+    double r = hamacher(og, in_place);
+    if (tcp_to_obj < 0.035 && obs[3] > 0 && p[2] - 0.01 > init_[2]) r += 1 + 5 * in_place;
+    if (obj_to_target < 0.05) r = 10;
+
+    StepInfo info;
+    info.reward = r;
+    info.success = obj_to_target <= success_radius;
+    info.near_object = tcp_to_obj <= 0.05;
+    info.grasp_success = obs[3] > 0 && p[2] - 0.03 > init_[2];
+    info.grasp_reward = og;
+    info.in_place_reward = in_place;
+    info.obj_to_target = obj_to_target;
+    return info;
+  }
+
+  // the episode's point: handle-press's _handle_init_pos, the pull tasks' obj_init_pos
+  double init_[3] = {0, 0, 0};
+  int box_body_ = -1, slide_ = -1, point_site_ = -1, goal_site_ = -1;
+
+ private:
+  const char* point_site_name_;
+  const char* goal_site_name_;
+};
+
+//---- handle-press (P3.1) ----
+
+class HandlePressTask : public HandleTask {
+ public:
+  // the top of the grip, observed; the target goalPress
+  HandlePressTask() : HandleTask("handleStart", "goalPress") {}
+  const TaskSpec& spec() const override { return kHandlePressSpec; }
+
+  void reset(Sim& sim, const double* vec) override {
+    // the press at B, the handle 1 mm down; the target is goalPress. The base's hand hold ran
+    // with the press still at the previous layout, as in V2 (spec P3.0.1)
+    place_press(sim, vec, -0.001);
+    for (int k = 0; k < 3; ++k) init_[k] = sim.site_pos(point_site_)[k];
+  }
+
   StepInfo evaluate(const Sim& sim, const double act[4], const double obs[39]) override {
     (void)act, (void)obs;
-    const double* k = sim.site_pos(handle_site_);
+    const double* k = sim.site_pos(point_site_);
     double tcp[3];
     sim.tcp_center(tcp);
     const double radius = 0.02;
     double dz = std::fabs(k[2] - target_[2]);
     double tcp_to_obj = dist3(k, tcp);
-    double in_place_margin = std::fabs(std::fabs(ep_.handle_init[2] - target_[2]) - radius);
+    double in_place_margin = std::fabs(std::fabs(init_[2] - target_[2]) - radius);
     double in_place = tolerance(dz, 0, radius, in_place_margin, Sigmoid::long_tail);
-    double reach_margin = std::fabs(dist3(ep_.handle_init, sim.init_tcp) - radius);
+    double reach_margin = std::fabs(dist3(init_, sim.init_tcp) - radius);
     double reach = tolerance(tcp_to_obj, 0, radius, reach_margin, Sigmoid::long_tail);
 
     StepInfo info;
@@ -101,71 +147,29 @@ class HandlePressTask : public Task {
     for (int k = 0; k < 3; ++k) act[k] = 25.0 * (to[k] - hand[k]);
     act[3] = -1.0;
   }
-
-  EpisodeState episode_state() override {
-    return {reinterpret_cast<double*>(&ep_), (int)(sizeof(ep_) / sizeof(double))};
-  }
-
- private:
-  struct Episode {
-    double handle_init[3];  // _handle_init_pos: handleStart after the reset
-  } ep_{};
-  int box_body_ = -1, slide_ = -1, handle_site_ = -1, press_site_ = -1;
 };
 
 //---- handle-pull (P3.3) ----
 
-class HandlePullTask : public Task {
+class HandlePullTask : public HandleTask {
  public:
+  // the right end of the grip, observed; the target goalPull
+  HandlePullTask() : HandleTask("handleRight", "goalPull") {}
   const TaskSpec& spec() const override { return kHandlePullSpec; }
-
-  void bind(const Sim& sim) override {
-    box_body_ = sim.body("box");
-    slide_ = handle_slide(sim);
-    handle_site_ = sim.site("handleRight");
-    pull_site_ = sim.site("goalPull");
-  }
 
   void reset(Sim& sim, const double* vec) override {
     // obj_init_pos is the box position B and stays so (V2 never replaces it by the handle point;
     // the reward margins use it on purpose); the handle starts at its lowest point
-    for (int k = 0; k < 3; ++k) ep_.obj_init[k] = vec[k];
-    place_press(sim, box_body_, slide_, vec, -0.1);
-    for (int k = 0; k < 3; ++k) target_[k] = sim.site_pos(pull_site_)[k];
-  }
-
-  void object_obs(const Sim& sim, double pos[3], double quat[4]) const override {
-    // the right end of the grip; no quaternion (zeros)
-    const double* s = sim.site_pos(handle_site_);
-    pos[0] = s[0], pos[1] = s[1], pos[2] = s[2];
-    for (int k = 0; k < 4; ++k) quat[k] = 0;
+    for (int k = 0; k < 3; ++k) init_[k] = vec[k];
+    place_press(sim, vec, -0.1);
   }
 
   StepInfo evaluate(const Sim& sim, const double act[4], const double obs[39]) override {
+    // the height to the goal counts
     const double* p = obs + 4;
-    double tcp[3];
-    sim.tcp_center(tcp);
-    double dz = std::fabs(target_[2] - p[2]);
-    double tcp_to_obj = dist3(p, tcp);
-    double in_place = tolerance(dz, 0, 0.05, std::fabs(target_[2] - ep_.obj_init[2]),
-                                Sigmoid::long_tail);
     CagingParams cp{0.022, 0.05, 0.01, 0.01, true, false};
-    double og = gripper_caging(sim, act, p, ep_.obj_init, cp);
-
-    // combined reward, a bonus while holding the handle up, 10 at the goal height
-    double r = hamacher(og, in_place);
-    if (tcp_to_obj < 0.035 && obs[3] > 0 && p[2] - 0.01 > ep_.obj_init[2]) r += 1 + 5 * in_place;
-    if (dz < 0.05) r = 10;
-
-    StepInfo info;
-    info.reward = r;
-    info.success = dz <= 0.05;
-    info.near_object = tcp_to_obj <= 0.05;
-    info.grasp_success = obs[3] > 0 && p[2] - 0.03 > ep_.obj_init[2];
-    info.grasp_reward = og;
-    info.in_place_reward = in_place;
-    info.obj_to_target = dz;
-    return info;
+    return pull_info(sim, act, obs, std::fabs(target_[2] - p[2]),
+                     std::fabs(target_[2] - init_[2]), cp, 0.05);
   }
 
   void expert(const double obs[39], double act[4]) const override {
@@ -186,73 +190,28 @@ class HandlePullTask : public Task {
     act[3] = 1.0;
     for (int k = 0; k < 3; ++k) act[k] = 25.0 * (to[k] - hand[k]);
   }
-
-  EpisodeState episode_state() override {
-    return {reinterpret_cast<double*>(&ep_), (int)(sizeof(ep_) / sizeof(double))};
-  }
-
- private:
-  struct Episode {
-    double obj_init[3];  // obj_init_pos = B
-  } ep_{};
-  int box_body_ = -1, slide_ = -1, handle_site_ = -1, pull_site_ = -1;
 };
 
 //---- handle-pull-side (P3.2) ----
 
-class HandlePullSideTask : public Task {
+class HandlePullSideTask : public HandleTask {
  public:
+  // the middle of the arm, observed; the target goalPull
+  HandlePullSideTask() : HandleTask("handleCenter", "goalPull") {}
   const TaskSpec& spec() const override { return kHandlePullSideSpec; }
-
-  void bind(const Sim& sim) override {
-    box_body_ = sim.body("box");
-    slide_ = handle_slide(sim);
-    center_site_ = sim.site("handleCenter");
-    pull_site_ = sim.site("goalPull");
-  }
 
   void reset(Sim& sim, const double* vec) override {
     // the press at B with the handle fully down; target goalPull, obj_init the arm's middle
-    place_press(sim, box_body_, slide_, vec, -0.1);
-    for (int k = 0; k < 3; ++k) {
-      target_[k] = sim.site_pos(pull_site_)[k];
-      ep_.obj_init[k] = sim.site_pos(center_site_)[k];
-    }
-  }
-
-  void object_obs(const Sim& sim, double pos[3], double quat[4]) const override {
-    // the middle of the arm; no quaternion (zeros)
-    const double* s = sim.site_pos(center_site_);
-    pos[0] = s[0], pos[1] = s[1], pos[2] = s[2];
-    for (int k = 0; k < 4; ++k) quat[k] = 0;
+    place_press(sim, vec, -0.1);
+    for (int k = 0; k < 3; ++k) init_[k] = sim.site_pos(point_site_)[k];
   }
 
   StepInfo evaluate(const Sim& sim, const double act[4], const double obs[39]) override {
+    // the distance to the goal counts; "10" needs the handle above its limit (the 4.6 cm x
+    // offset of handleCenter from goalPull, as V2), success within 8 cm
     const double* p = obs + 4;
-    double tcp[3];
-    sim.tcp_center(tcp);
-    double obj_to_target = dist3(p, target_);
-    double tcp_to_obj = dist3(p, tcp);
-    double in_place = tolerance(obj_to_target, 0, 0.05, dist3(ep_.obj_init, target_),
-                                Sigmoid::long_tail);
     CagingParams cp{0.032, 0.06, 0.01, 0.01, true, false};
-    double og = gripper_caging(sim, act, p, ep_.obj_init, cp);
-
-    // combined reward, a bonus while lifting; "10" needs the handle above its limit (the 4.6 cm
-    // x offset of handleCenter from goalPull, as V2)
-    double r = hamacher(og, in_place);
-    if (tcp_to_obj < 0.035 && obs[3] > 0 && p[2] - 0.01 > ep_.obj_init[2]) r += 1 + 5 * in_place;
-    if (obj_to_target < 0.05) r = 10;
-
-    StepInfo info;
-    info.reward = r;
-    info.success = obj_to_target <= 0.08;
-    info.near_object = tcp_to_obj <= 0.05;
-    info.grasp_success = obs[3] > 0 && p[2] - 0.03 > ep_.obj_init[2];
-    info.grasp_reward = og;
-    info.in_place_reward = in_place;
-    info.obj_to_target = obj_to_target;
-    return info;
+    return pull_info(sim, act, obs, dist3(p, target_), dist3(init_, target_), cp, 0.08);
   }
 
   void expert(const double obs[39], double act[4]) const override {
@@ -274,16 +233,6 @@ class HandlePullSideTask : public Task {
     for (int k = 0; k < 3; ++k) act[k] = 25.0 * (to[k] - hand[k]);
     act[3] = held ? 1.0 : (xy > 0.04 || dz > 0.01) ? 0.0 : 1.0;
   }
-
-  EpisodeState episode_state() override {
-    return {reinterpret_cast<double*>(&ep_), (int)(sizeof(ep_) / sizeof(double))};
-  }
-
- private:
-  struct Episode {
-    double obj_init[3];  // obj_init_pos: handleCenter after the reset
-  } ep_{};
-  int box_body_ = -1, slide_ = -1, center_site_ = -1, pull_site_ = -1;
 };
 
 }  // namespace
