@@ -3,7 +3,12 @@
      Names read by task code follow Meta-World: obj, objjoint, objGeom. -->
 <mujoco model="paco_reach_wall">
   <include file="common/physics.xml"/>
-  <include file="objects/wall_standalone.xml"/>
+  <!-- the wall (objects/wall.xml), the first body, as the scene has always had it -->
+  <worldbody>
+    <body name="wall" pos="0.1 0.75 0.06">
+      <include file="objects/wall.xml"/>
+    </body>
+  </worldbody>
   <worldbody>
     <include file="common/table.xml"/>
     <include file="common/gripper.xml"/>
