@@ -1,5 +1,6 @@
-// plate-slide-back-side-v2 (MT50 spec P4.1): drag the plate in +x out of the cabinet's mouth
-// to a goal on the table, the closed fingers pressing on its top.
+// plate-slide-back-side-v2 (MT50 spec P4.1): drag the plate in +x out of the cage's mouth to a
+// goal on the table, the closed fingers pressing on its top. The scene is plate-slide-side's (the
+// genuine tasks share one scene too; Meta-World's code calls the cage a cabinet).
 #include <cmath>
 
 #include "env/registry.h"
@@ -10,7 +11,7 @@ namespace env {
 namespace {
 
 const TaskSpec kPlateSlideBackSideSpec = {
-    "plate-slide-back-side", "plate_slide_back_side.xml", "sawyer_plate_slide_sideway.xml",
+    "plate-slide-back-side", "plate_slide_side.xml", "sawyer_plate_slide_sideway.xml",
     {0, 0.6, 0.2}, 6, {-0.25f, 0.6f, 0.0f, -0.05f, 0.6f, 0.015f},
     {-0.25f, 0.6f, 0.0f, 0.15f, 0.6f, 0.015f}, 0, {-0.05, 0.6, 0.015}, {0.15, 0.6, 0.015}};
 
