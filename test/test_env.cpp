@@ -14,6 +14,7 @@
 #include "env/sawyer.h"
 #include "env/task_vectors.h"
 #include "env/vec_env.h"
+#include "scratch.h"
 #include "seed0_vectors.h"
 #include "util/error.h"
 #include "util/rng.h"
@@ -452,10 +453,11 @@ TEST_CASE("model files: missing, malformed, and missing a required name give one
   };
   one_line_error([] { mj_deleteModel(env::load_model("/nonexistent/scene.xml")); },
                  "/nonexistent/scene.xml");
-  std::string bad = "/tmp/paco_env_test_malformed.xml";
+  const std::string dir = test_util::scratch_dir("paco_test_env", "errors");
+  std::string bad = dir + "/malformed.xml";
   { std::ofstream(bad) << "<mujoco><worldbody><body name='a'><geom size='1'/></body>\n"; }
   one_line_error([&] { mj_deleteModel(env::load_model(bad)); }, bad);
-  std::string noname = "/tmp/paco_env_test_nogripper.xml";
+  std::string noname = dir + "/nogripper.xml";
   { std::ofstream(noname) << "<mujoco><worldbody><body name='hand'><freejoint/>"
                              "<geom size='0.1'/></body></worldbody></mujoco>\n"; }
   one_line_error(

@@ -15,6 +15,7 @@
 
 #include "env/registry.h"
 #include "genuine_assets.h"
+#include "scratch.h"
 #include "util/stats.h"
 
 namespace {
@@ -46,11 +47,17 @@ nlohmann::json run_json(const std::string& args, const std::string& path) {
 
 using test_util::genuine_assets;
 
+// a path in this binary's scratch folder (unique per process, removed at exit)
+std::string scratch(const std::string& name) {
+  static const std::string dir = test_util::scratch_dir("paco_test_env_cli", "files");
+  return dir + "/" + name;
+}
+
 }  // namespace
 
 TEST_CASE("scripted --episodes N --json FILE writes the per-task success JSON") {
   nlohmann::json j =
-      run_json("scripted --episodes 2 --max-steps 120", "/tmp/paco_test_scripted.json");
+      run_json("scripted --episodes 2 --max-steps 120", scratch("scripted.json"));
   CHECK(j["episodes"] == 2);
   CHECK(j["assets"] == "ours");
   for (int t : env::available_tasks()) {
@@ -64,7 +71,7 @@ TEST_CASE("scripted --episodes N --json FILE writes the per-task success JSON") 
 
 TEST_CASE("scripted --benchmark: the listed tasks only, in the JSON's shape; bad names exit 2") {
   nlohmann::json j = run_json("scripted --benchmark reach,push --episodes 1 --max-steps 100",
-                              "/tmp/paco_test_scripted_bench.json");
+                              scratch("scripted_bench.json"));
   CHECK(j["benchmark"] == "reach,push");
   REQUIRE(j["tasks"].size() == 2);
   CHECK(j["tasks"].contains("reach"));
@@ -79,7 +86,7 @@ TEST_CASE("scripted --benchmark: the listed tasks only, in the JSON's shape; bad
 }
 
 TEST_CASE("tasks --benchmark B --vectors F writes the spec's CSV format (mt50: the spec's bytes)") {
-  const std::string path = "/tmp/paco_test_tasks_vectors.csv";
+  const std::string path = scratch("tasks_vectors.csv");
   std::string out;
   std::remove(path.c_str());
   REQUIRE(run("tasks --benchmark mt50 --vectors " + path, &out) == 0);
@@ -119,7 +126,7 @@ TEST_CASE("tasks --benchmark B --vectors F writes the spec's CSV format (mt50: t
 }
 
 TEST_CASE("bench env --json FILE writes both thread counts, their rounds and the raw bound") {
-  nlohmann::json j = run_json("bench env --steps 10 --rounds 3", "/tmp/paco_test_bench_env.json");
+  nlohmann::json j = run_json("bench env --steps 10 --rounds 3", scratch("bench_env.json"));
   CHECK(j["rounds"] == 3);
   CHECK(j["assets"] == "ours");
   REQUIRE(j["results"].size() == 2);
@@ -147,7 +154,7 @@ TEST_CASE("scripted: bad flags and missing assets give one-line errors and exit 
   CHECK(run("scripted --align --episodes 1", &out) == 2);
   CHECK(run("scripted --max-steps 900", &out) == 2);
   // --trace belongs to --align, and an unwritable trace path fails before any simulation
-  CHECK(run("scripted --episodes 1 --trace /tmp/paco_test_trace_unused.csv", &out) == 2);
+  CHECK(run("scripted --episodes 1 --trace " + scratch("trace_unused.csv"), &out) == 2);
   CHECK(out.find("--trace") != std::string::npos);
   const std::string bad_trace = "--trace /nonexistent_dir/t.csv";
   CHECK(run("scripted --align --episodes 1 --assets /tmp " + bad_trace, &out) == 2);
@@ -159,7 +166,7 @@ TEST_CASE("scripted: bad flags and missing assets give one-line errors and exit 
 
 TEST_CASE("bench update --json FILE: the issue's shape, plus the FMA peak of the same run") {
   nlohmann::json j = run_json("bench update --updates 1 --warmup 0 --presets mt-sac --threads 1",
-                              "/tmp/paco_test_bench_update.json");
+                              scratch("bench_update.json"));
   REQUIRE(j["results"].size() == 1);
   const nlohmann::json& r = j["results"][0];
   CHECK(r["preset"] == "mt-sac");
@@ -207,11 +214,11 @@ TEST_CASE("scripted --align: the calibrated hand follows the genuine arm on ever
     MESSAGE("skipped: the genuine Meta-World V2 scenes are absent");
     return;
   }
-  const std::string trace = "/tmp/paco_test_align_trace.csv";
+  const std::string trace = scratch("align_trace.csv");
   std::remove(trace.c_str());
   nlohmann::json j =
       run_json("scripted --align --episodes 5 --trace " + trace + " --assets " + assets,
-               "/tmp/paco_test_align.json");
+               scratch("align.json"));
   // the trace: a header and one row per task, episode and step, whose hands give the JSON's
   // worst deviation per task
   std::map<std::string, double> trace_max;
@@ -291,10 +298,10 @@ TEST_CASE("scripted --align: the same deviations and trace on 1 and 2 threads") 
   std::string trace[2];
   nlohmann::json j[2];
   for (int i = 0; i < 2; ++i) {
-    const std::string tp = "/tmp/paco_test_align_threads_" + std::to_string(i + 1) + ".csv";
+    const std::string tp = scratch("align_threads_" + std::to_string(i + 1) + ".csv");
     j[i] = run_json("scripted --align --episodes 1 --max-steps 60 --threads " +
                         std::to_string(i + 1) + " --trace " + tp + " --assets " + assets,
-                    "/tmp/paco_test_align_threads.json");
+                    scratch("align_threads.json"));
     trace[i] = slurp(tp);
     std::remove(tp.c_str());
   }

@@ -274,26 +274,28 @@ TEST_CASE("render_rollouts: N frames of the tiled size, one tile per task") {
 //---- the subcommand ----
 
 TEST_CASE("render: bad flags and missing files are one-line errors") {
-  check_one_line_error("render --task reach --out /tmp/x/", "exactly one of --ckpt");
-  check_one_line_error("render --scripted --run /tmp --out /tmp/x/", "exactly one of --ckpt");
+  // where a render that should fail would write: a fresh folder of this process
+  const std::string x = test_util::scratch_dir("paco_test_render", "errors") + "/x";
+  check_one_line_error("render --task reach --out " + x + "/", "exactly one of --ckpt");
+  check_one_line_error("render --scripted --run /tmp --out " + x + "/", "exactly one of --ckpt");
   check_one_line_error("render --scripted", "--out");
-  check_one_line_error("render --scripted --out /tmp/x.avi", "must end in .mp4, .gif or /");
-  check_one_line_error("render --scripted --out /tmp/x/ --size 12x", "--size '12x'");
-  check_one_line_error("render --scripted --out /tmp/x/ --size 0x100", "--size '0x100'");
-  check_one_line_error("render --scripted --out /tmp/x/ --size 640x480x2", "--size");
-  check_one_line_error("render --scripted --out /tmp/x/ --episodes 0", "--episodes");
-  check_one_line_error("render --scripted --out /tmp/x/ --max-steps 501", "--max-steps");
-  check_one_line_error("render --scripted --out /tmp/x/ --w 1,2", "--w");
-  check_one_line_error("render --scripted --out /tmp/x/ --bogus", "bogus");
+  check_one_line_error("render --scripted --out " + x + ".avi", "must end in .mp4, .gif or /");
+  check_one_line_error("render --scripted --out " + x + "/ --size 12x", "--size '12x'");
+  check_one_line_error("render --scripted --out " + x + "/ --size 0x100", "--size '0x100'");
+  check_one_line_error("render --scripted --out " + x + "/ --size 640x480x2", "--size");
+  check_one_line_error("render --scripted --out " + x + "/ --episodes 0", "--episodes");
+  check_one_line_error("render --scripted --out " + x + "/ --max-steps 501", "--max-steps");
+  check_one_line_error("render --scripted --out " + x + "/ --w 1,2", "--w");
+  check_one_line_error("render --scripted --out " + x + "/ --bogus", "bogus");
   if (!render::available()) {
-    check_one_line_error("render --scripted --out /tmp/x/", "no headless OpenGL");
+    check_one_line_error("render --scripted --out " + x + "/", "no headless OpenGL");
     return;
   }
-  check_one_line_error("render --ckpt /tmp/paco_no_such.bin --out /tmp/x/",
+  check_one_line_error("render --ckpt /tmp/paco_no_such.bin --out " + x + "/",
                        "/tmp/paco_no_such.bin");
-  check_one_line_error("render --run /tmp/paco_no_such_run --out /tmp/x/", "paco_no_such_run");
-  check_one_line_error("render --scripted --task nope --out /tmp/x/", "--task 'nope'");
-  check_one_line_error("render --scripted --out /tmp/x.mp4", "ffmpeg", "PACO_FFMPEG=/nonexistent");
+  check_one_line_error("render --run /tmp/paco_no_such_run --out " + x + "/", "paco_no_such_run");
+  check_one_line_error("render --scripted --task nope --out " + x + "/", "--task 'nope'");
+  check_one_line_error("render --scripted --out " + x + ".mp4", "ffmpeg", "PACO_FFMPEG=/nonexistent");
 }
 
 TEST_CASE("render --scripted: N PNG frames of the asked size; an unknown camera") {
