@@ -4,15 +4,17 @@
 # replayed against the genuine scenes. Nothing of Meta-World is copied into the project: the
 # hybrid is composed in a scratch clone at run time, by MJCF includes of the user's own files.
 #
-#   bash run/results/env_fidelity/hybrid_arm.sh [ASSETS_DIR] [EPISODES] [OUT_JSON]
+#   bash run/results/env_fidelity/hybrid_arm.sh [ASSETS_DIR] [EPISODES] [OUT_JSON] [BENCHMARK]
 #
 # ASSETS_DIR: a Meta-World V2 assets folder (sawyer_xyz/, objects/assets/xyz_base*.xml, meshes);
-# default ../shared/metaworld_v2_assets. Builds the binary in the scratch clone (~3 min, 2 cores).
+# default ../shared/metaworld_v2_assets. BENCHMARK: the tasks (scripted's --benchmark; default
+# mt50, all fifty). Builds the binary in the scratch clone (~3 min, 2 cores).
 set -euo pipefail
 repo=$(git -C "$(dirname "$0")" rev-parse --show-toplevel)
 assets=$(realpath "${1:-$repo/../shared/metaworld_v2_assets}")
 episodes=${2:-50}
 out=$(realpath -m "${3:-hybrid_align.json}")
+benchmark=${4:-mt50}
 [ -f "$assets/objects/assets/xyz_base.xml" ] || { echo "hybrid_arm: no $assets/objects/assets/xyz_base.xml" >&2; exit 1; }
 
 # a scratch clone of this commit (its scenes are the ones compared) with its own build
@@ -41,5 +43,6 @@ XML
 
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > build.log
 cmake --build build -j "$(nproc)" --target paco_mt10 >> build.log
-./build/paco_mt10 scripted --align --episodes "$episodes" --threads "$(nproc)" --assets "$assets" --json "$out"
+./build/paco_mt10 scripted --align --benchmark "$benchmark" --episodes "$episodes" --threads "$(nproc)" \
+  --assets "$assets" --json "$out"
 rm -rf "$scratch"
