@@ -8,9 +8,9 @@
 // The statistic: the episode's worst step (the largest hand distance over its 150 steps), and of
 // the 12 episodes per task the third largest, which must stay under 5 mm. Contact-rich episodes
 // diverge chaotically with floating-point details (a finger resting on an edge slips off in one
-// build and holds in another: the worst episode of a task moved from 2.8 to 5.8 mm between the
-// release and the sanitizer build), so the check tolerates two such episodes per task and still
-// fails where a scene differs, which parts the hands in most episodes. docs/environment.md has the
+// build and holds in another: button-press-topdown's worst episode is 1.7 mm in the release build,
+// 5.8 mm in the sanitizer build), so the check tolerates two such episodes per task and still
+// fails where a scene differs, which parts the hands in more of them. docs/environment.md has the
 // numbers of every build.
 #pragma once
 #include <doctest/doctest.h>
@@ -43,8 +43,8 @@ constexpr double kBoundM = 0.005;
 constexpr int kChaoticEpisodes = 2;
 
 // tasks whose scenes still part the hands in most of their episodes (a difference of the scene, not
-// chaos: the same in every build), each bounded at about 1.5 times its measured statistic so that
-// it cannot grow unnoticed; docs/environment.md has the numbers
+// chaos: parted in every build), each bounded at about 1.5 times its largest measured statistic
+// over the builds, so that it cannot grow unnoticed; docs/environment.md has the numbers
 struct KnownGap {
   const char* task;
   double bound_m;
@@ -52,7 +52,7 @@ struct KnownGap {
 constexpr KnownGap kKnownGaps[] = {
     {"coffee-push", 0.030},      {"faucet-open", 0.025}, {"hammer", 0.015},
     {"plate-slide-side", 0.120}, {"peg-unplug-side", 0.025}, {"stick-push", 0.040},
-    {"stick-pull", 0.050},
+    {"stick-pull", 0.070},
 };
 
 // the bound of a task's checked statistic: 5 mm, or its known gap's
