@@ -97,7 +97,10 @@ TEST_CASE("every preset x profile resolves as before the tables were merged (JSO
   in >> fx;
   const nlohmann::json& resolved = fx["resolved"];
   const nlohmann::json& hashes = fx["learning_hash"];
-  CHECK(resolved.size() == paco::presets().size() * app::profiles().size() + 1);  // + the toy's
+  // every preset but those added after the fixture was written, x every profile, + the toy's
+  const size_t added_later = 1;  // paco-subspace
+  CHECK(resolved.size() ==
+        (paco::presets().size() - added_later) * app::profiles().size() + 1);
   size_t compared = 0;
   for (auto it = resolved.begin(); it != resolved.end(); ++it) {
     const std::string name = it.key();

@@ -37,7 +37,8 @@ const char* kind_name(nn::LayerKind k) {
 std::vector<Tensor> actor_tensors(const paco::Agent& agent, nlohmann::json* layers) {
   const nn::Mlp& net = agent.actor();
   const int T = agent.num_tasks(), Kw = agent.w_cols();
-  const float* w = agent.w_actor();  // (T, Kw)
+  const std::vector<float> w_used = agent.w_in_use();  // (T, Kw) as the nets read it
+  const float* w = w_used.data();
   std::vector<Tensor> out;
   for (int l = 0; l < net.num_layers(); ++l) {
     const nn::CompLinearShape& s = net.layer_shape(l);

@@ -13,6 +13,7 @@
 #include "sac/losses.h"
 #include "util/error.h"
 #include "util/memory.h"
+#include "paco/w_normalize.h"
 
 namespace paco {
 
@@ -246,6 +247,28 @@ Agent::Agent(const Config& cfg) : config_(cfg) {
     dw_critic_.assign(w_critic_.size(), 0.f);
   }
   if (config_.polyak_w) w_target_ = separate() ? w_critic_ : w_actor_;
+  if (config_.w_normalize) {
+    w_unit_.assign(w_actor_.size(), 0.f);
+    w_norm_.assign(num_tasks_, 0.f);
+  }
+  // frozen sets: the ranges of each net's parameters that still learn (the sets past
+  // frozen_sets of every compositional layer; other layers are frozen whole)
+  auto trainable_ranges = [&](const nn::Mlp& net) {
+    std::vector<ParamRange> r;
+    const size_t F = (size_t)config_.frozen_sets;
+    for (int l = 0; l < net.num_layers(); ++l) {
+      const nn::CompLinearShape& sh = net.layer_shape(l);
+      if (sh.kind != nn::LayerKind::compositional || (size_t)sh.K <= F) continue;
+      const size_t phi = net.layer_phi(l) - net.params(), phib = net.layer_phib(l) - net.params();
+      r.push_back({phi + F * sh.in * sh.out, (sh.K - F) * sh.in * sh.out});
+      r.push_back({phib + F * sh.out, (sh.K - F) * sh.out});
+    }
+    return r;
+  };
+  if (config_.frozen_sets > 0) {
+    actor_trainable_ = trainable_ranges(actor_);
+    critic_trainable_ = trainable_ranges(critic_[0]);
+  }
   log_alpha_.assign(num_tasks_, (float)config_.log_alpha_init);
   dlog_alpha_.assign(num_tasks_, 0.f);
   alpha_.assign(num_tasks_, 0.f);
@@ -338,7 +361,7 @@ void Agent::act(const float* obs, const int* offset, bool deterministic, util::R
   // the actor's input, composed weights and forward (no gradient kept beyond the net's buffers)
   build_actor_input(obs, offset, actor_in_obs_.data());
   if (!actor_composed_) {
-    actor_.compose(w_actor_.data());
+    actor_.compose(refresh_nets_w());
     actor_composed_ = true;
   }
   actor_.forward(offset, actor_in_obs_.data());
@@ -475,10 +498,11 @@ void Agent::draw_policy_noise(const float* eps_next, const float* eps_cur) {
 // is composed already when act() ran since the last update changed it (the trainer acts once per
 // vector step, then updates): composing is memory-bound, so do it once
 void Agent::compose_nets() {
-  if (!actor_composed_) actor_.compose(w_actor_.data());
+  const float* wa = refresh_nets_w();
+  if (!actor_composed_) actor_.compose(wa);
   actor_composed_ = true;
-  float* wc = w_critic();
-  float* wt = w_target();
+  const float* wc = critic_nets_w();
+  const float* wt = target_nets_w();
   for_both_critics([&](int i) {
     critic_[i].compose(wc);
     target_[i].compose(wt);
@@ -562,7 +586,7 @@ int Agent::td_target_and_masks(const sac::Batch& b) {
 // fixed order
 void Agent::backward_critics(bool pi_paired) {
   const int* off = batch_offset_.data();
-  float* wc = w_critic();
+  const float* wc = critic_nets_w();
   sac::critic_loss(num_tasks_, off, q_batch_[0].data(), q_batch_[1].data(), td_target_.data(),
                    row_mask_.data(), dq_[0].data(), dq_[1].data(), task_loss_.data());
   for (int t = 0; t < num_tasks_; ++t) stats_.task[t].critic_loss = task_loss_[t];
@@ -575,7 +599,7 @@ void Agent::backward_critics(bool pi_paired) {
     g.dw = critic_[i].uses_w() && learn_wc ? dw_per_critic_[i].data() : nullptr;
     critic_[i].backward(off, critic_in_batch_.data(), dq_[i].data(), wc, g);
     if (config_.actor_sees_updated_critics) {
-      critic_adam_[i].step(critic_[i].params(), critic_[i].grads());
+      step_net(critic_adam_[i], critic_[i], critic_trainable_);
       critic_[i].compose(wc);
     }
     if (!pi_paired) {
@@ -621,7 +645,7 @@ void Agent::actor_and_alpha_losses() {
 // (larger) selection takes.
 void Agent::action_grads_and_critic_steps(bool pi_paired) {
   std::fill(daction_.begin(), daction_.end(), 0.f);
-  float* wc = w_critic();
+  const float* wc = critic_nets_w();
   const int a_col = critic_in_width_ - act_dim_;
   // Both critics' Adam steps and Polyak averages, as chunks shared by the two threads (each takes
   // the next chunk once its selection is done, so the one with fewer rows does more), when the
@@ -629,7 +653,8 @@ void Agent::action_grads_and_critic_steps(bool pi_paired) {
   // composed weights) and each critic has one thread. Elementwise: the same bits in any split.
   const float tau = (float)config_.tau, keep = 1.f - tau;
   const bool pool_steps = critic_all_compositional_ && omp_get_max_threads() == 2 &&
-                          !omp_in_parallel() && !config_.actor_sees_updated_critics;
+                          !omp_in_parallel() && !config_.actor_sees_updated_critics &&
+                          config_.frozen_sets == 0;
   constexpr long kStepChunk = 32768;
   const long np = (long)critic_[0].num_params();
   const long chunks_per = (np + kStepChunk - 1) / kStepChunk;
@@ -667,9 +692,18 @@ void Agent::action_grads_and_critic_steps(bool pi_paired) {
       return;
     }
     if (!config_.actor_sees_updated_critics)
-      critic_adam_[i].step(critic_[i].params(), critic_[i].grads());
+      step_net(critic_adam_[i], critic_[i], critic_trainable_);
     float* pt = target_[i].params();
     const float* p = critic_[i].params();
+    if (config_.frozen_sets > 0) {
+      // frozen sets: only the learning ranges move their targets (the rest keep their values)
+      for (const ParamRange& r : critic_trainable_) {
+        const long b = (long)r.begin, e = (long)(r.begin + r.count);
+#pragma omp parallel for schedule(static)
+        for (long j = b; j < e; ++j) pt[j] = keep * pt[j] + tau * p[j];
+      }
+      return;
+    }
 #pragma omp parallel for schedule(static)
     for (long j = 0; j < np; ++j) pt[j] = keep * pt[j] + tau * p[j];
   });
@@ -715,9 +749,14 @@ void Agent::backward_actor_and_step() {
   g.params = true;
   g.accumulate = false;
   g.dw = config_.learn_w && actor_.uses_w() ? dw_actor_.data() : nullptr;
-  actor_.backward(batch_offset_.data(), actor_in_obs_.data(), dhead_.data(), wa, g);
-  actor_adam_.step(actor_.params(), actor_.grads());
+  actor_.backward(batch_offset_.data(), actor_in_obs_.data(), dhead_.data(),
+                  config_.w_normalize ? w_unit_.data() : wa, g);
+  step_net(actor_adam_, actor_, actor_trainable_);
   if (!(config_.learn_w && w_cols_ > 0)) return;
+  // normalised w: the nets' gradient wrt w / ||w|| becomes the gradient wrt w
+  if (config_.w_normalize)
+    normalize_w_rows_backward(num_tasks_, w_cols_, w_unit_.data(), w_norm_.data(),
+                              dw_actor_.data());
   auto step_w = [&](nn::Adam& adam, float* w, const float* dw) {
     adam.begin_step();
     for (int t = 0; t < num_tasks_; ++t)
@@ -789,6 +828,32 @@ void Agent::record_stats(int num_extreme, int num_reset) {
   stats_.all_exploded = num_extreme == num_tasks_;
   stats_.stop_relaunch = config_.stop_relaunch && num_extreme > 0;
   stats_.update_index = num_updates_;
+}
+
+const float* Agent::refresh_nets_w() {
+  if (!config_.w_normalize) return w_actor_.data();
+  normalize_w_rows(num_tasks_, w_cols_, w_actor_.data(), w_unit_.data(), w_norm_.data());
+  return w_unit_.data();
+}
+
+std::vector<float> Agent::w_in_use() const {
+  if (w_cols_ == 0) return {};
+  std::vector<float> w = w_actor_;
+  if (config_.w_normalize) {
+    std::vector<float> norm(num_tasks_);
+    normalize_w_rows(num_tasks_, w_cols_, w_actor_.data(), w.data(), norm.data());
+  }
+  return w;
+}
+
+void Agent::step_net(nn::Adam& adam, nn::Mlp& net, const std::vector<ParamRange>& trainable) {
+  if (config_.frozen_sets == 0) {
+    adam.step(net.params(), net.grads());
+    return;
+  }
+  adam.begin_step();
+  for (const ParamRange& r : trainable)
+    adam.step_range(net.params(), net.grads(), r.begin, r.count);
 }
 
 double Agent::gemm_flops_per_update() const {

@@ -41,6 +41,12 @@
 //      alpha:  per task, -log alpha_tau * mean(log pi(a|s) + target_entropy)
 //    alpha_tau is the value before this update's alpha step; all policy noise comes from the
 //    agent's own "update-noise" stream (or from the caller, for fixtures).
+//  * w_normalize (off by default): every net reads u_t = w_t / ||w_t|| (the paper's "normalize
+//    activation" of its subspace study, §5.4); w's Adam step takes dL/dw through the
+//    normalisation (w_normalize.h). w-reset acts on the raw w.
+//  * frozen_sets (0 by default; transfer on a frozen Phi): sets [0, frozen_sets) of every
+//    compositional layer and every non-compositional layer take no Adam step, and the target
+//    critics' copies of them no Polyak average (they keep the values they were loaded with).
 #pragma once
 #include <cstdint>
 #include <string>
@@ -115,6 +121,9 @@ class Agent {
   float* w_target() { return config_.polyak_w ? w_target_.data() : w_critic(); }  // (T, K)
   float* log_alpha() { return log_alpha_.data(); }                                // (T)
   const float* dw_actor() const { return dw_actor_.data(); }  // (T, K) last update's w grads
+  // (T, K) the task vectors as the nets read them: w itself, or its rows normalised
+  // (w_normalize); empty when no net uses w
+  std::vector<float> w_in_use() const;
   // mark parameters as changed from outside (tests writing params or w): recompose before use
   void invalidate() { actor_composed_ = false; }
 
@@ -141,6 +150,17 @@ class Agent {
   void polyak_target_w();
   int reset_extreme_tasks(int num_extreme);
   void record_stats(int num_extreme, int num_reset);
+  // the w the nets read: w_actor_, or (w_normalize) its rows normalised into w_unit_ now
+  const float* refresh_nets_w();
+  // the w the critics and the targets read (after refresh_nets_w in this update)
+  const float* critic_nets_w() { return config_.w_normalize ? w_unit_.data() : w_critic(); }
+  const float* target_nets_w() { return config_.w_normalize ? w_unit_.data() : w_target(); }
+  // a range of a net's flat parameter buffer
+  struct ParamRange {
+    size_t begin = 0, count = 0;
+  };
+  // one Adam step of a net: every parameter, or only `trainable` when sets are frozen
+  void step_net(nn::Adam& adam, nn::Mlp& net, const std::vector<ParamRange>& trainable);
 
   Config config_;
   int num_tasks_, rows_per_task_, batch_rows_, act_dim_, obs_dim_;
@@ -162,6 +182,11 @@ class Agent {
   std::vector<float> dlog_alpha_;  // (T)
   std::vector<float> alpha_;       // (T) alpha used by this update
   std::vector<float> task_loss_;   // (T) per-task loss scratch
+  std::vector<float> w_unit_;      // (T, K) rows of w normalised (w_normalize only)
+  std::vector<float> w_norm_;      // (T) their norms (w_normalize only)
+  // the parameters that learn when sets are frozen (frozen_sets > 0): the actor's, the critics'
+  // (the same layout for both critics and their targets)
+  std::vector<ParamRange> actor_trainable_, critic_trainable_;
 
   // workspace (all (N, ...) for the update; act uses the first B rows)
   std::vector<int> batch_offset_;      // (T+1) row offsets of the update batch

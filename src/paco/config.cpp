@@ -69,6 +69,16 @@ void add_fields(util::ConfigTable& t, Config* c, const std::string& p) {
               "upper clip of the policy's log std");
   t.add_int(p + "replay_capacity", &c->replay_capacity, 1, 1e15,
             "replay transitions in total, split evenly over the tasks");
+  // keys added after runs were checkpointed: out of the learning hash at their defaults, so
+  // those runs still resume
+  t.add_bool(p + "w_normalize", &c->w_normalize,
+             "every net reads w / ||w|| (policies on the unit circle for K = 2; the paper's "
+             "subspace study), gradients through the normalisation");
+  t.mark_added_later(p + "w_normalize", "false");
+  t.add_int(p + "frozen_sets", &c->frozen_sets, 0, 256,
+            "transfer: parameter sets [0, n) of the compositional layers and every other layer "
+            "are frozen (no Adam step, no Polyak average); 0 = none");
+  t.mark_added_later(p + "frozen_sets", "0");
 }
 
 // the presets: each starts from the paper defaults (Config{}) and changes only what it names
@@ -122,6 +132,9 @@ const std::vector<Preset>& presets() {
         {"maskout", "false"},
         {"reset", "false"},
         {"stop_relaunch", "true"}}},
+      {"paco-subspace",
+       "PaCo with K=2 and w normalised onto the unit circle (the paper's 3-task subspace study)",
+       {{"K", "2"}, {"w_normalize", "true"}}},
   };
   return p;
 }
@@ -176,6 +189,14 @@ void validate(const Config& c, const std::string& prefix) {
   need(!c.reset || c.maskout, "reset=true needs maskout=true (reset acts on masked tasks)");
   need(c.log_std_min < c.log_std_max, "log_std_min must be < log_std_max");
   need(c.replay_capacity >= c.num_tasks, "replay_capacity must be >= num_tasks");
+  const bool compositional =
+      c.layout == "ac-shared" || c.layout == "actor-only" || c.layout == "output-only";
+  need(!c.w_normalize || (compositional && c.learn_w),
+       "w_normalize=true needs a compositional layout (ac-shared, actor-only, output-only) "
+       "with learn_w=true");
+  need(!c.w_normalize || (!c.separate_w && !c.polyak_w),
+       "w_normalize=true needs separate_w=false and polyak_w=false (one w, read live)");
+  need(c.frozen_sets <= c.K, "frozen_sets must be <= K");
 }
 
 }  // namespace paco

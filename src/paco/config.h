@@ -71,6 +71,14 @@ struct Config {
   // replay
   int64_t replay_capacity = 1000000;  // transitions in total, split evenly over tasks
 
+  // every net reads w_t / ||w_t|| (the paper's "normalize activation", §5.4: policies on the unit
+  // circle of w-space for K = 2), with the gradient through the normalisation (w_normalize.h)
+  bool w_normalize = false;
+  // transfer on a frozen Phi: parameter sets [0, frozen_sets) of every compositional layer, and
+  // every layer that is not compositional, take no Adam step and no Polyak average (w and alpha
+  // still learn); 0 = nothing frozen
+  int frozen_sets = 0;
+
   uint64_t seed = 1;
 };
 

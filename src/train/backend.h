@@ -75,6 +75,8 @@ class Learner {
   // methods without a w (MT-SAC, MH-SAC, single-task SAC)
   // the PaCo-SAC agent behind this learner (export, render); null for other learners
   virtual const paco::Agent* paco_agent() const { return nullptr; }
+  // the same, to write into (transfer: the source's parameter sets copied in)
+  virtual paco::Agent* mutable_paco_agent() { return nullptr; }
   virtual std::vector<float> task_vectors(int* K) const {
     *K = 0;
     return {};

@@ -86,10 +86,11 @@ class Mt10Learner : public Learner {
   }
   int num_tasks() const override { return num_tasks_; }
 
-  // the actor's w (the one w of every net unless separate_w)
+  // the actor's w as the nets read it (the one w of every net unless separate_w; normalised
+  // with sac.w_normalize)
   std::vector<float> task_vectors(int* K) const override {
     *K = agent_.w_cols();
-    return std::vector<float>(agent_.w_actor(), agent_.w_actor() + (size_t)num_tasks_ * *K);
+    return agent_.w_in_use();
   }
 
   bool set_task_vector(int task, const float* w, int K) override {
@@ -161,6 +162,7 @@ class Mt10Learner : public Learner {
   }
   size_t replay_size() const override { return (size_t)replay_.total_size(); }
   const paco::Agent* paco_agent() const override { return &agent_; }
+  paco::Agent* mutable_paco_agent() override { return &agent_; }
 
  private:
   paco::Agent agent_;

@@ -68,6 +68,12 @@ void ConfigTable::mark_run_control(const std::string& key) {
 
 void ConfigTable::mark_hidden(const std::string& key) { must_find(key, "internal").hidden = true; }
 
+void ConfigTable::mark_added_later(const std::string& key, const std::string& legacy_value) {
+  ConfigField& f = must_find(key, "internal");
+  f.hash_omitted = true;
+  f.hash_omitted_value = legacy_value;
+}
+
 const ConfigField* ConfigTable::find(const std::string& key) const {
   for (auto& f : fields_)
     if (f.key == key) return &f;
@@ -321,6 +327,7 @@ uint64_t ConfigTable::learning_hash() const {
   uint64_t h = 0xcbf29ce484222325ull;
   for (auto& f : fields_) {
     if (f.run_control) continue;
+    if (f.hash_omitted && value_text(f.key) == f.hash_omitted_value) continue;
     std::string s = f.key + "=" + value_json(f).dump() + ";";
     for (unsigned char ch : s) h = (h ^ ch) * 0x100000001b3ull;
   }

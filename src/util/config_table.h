@@ -28,6 +28,10 @@ struct ConfigField {
   std::string help;                  // one line: what the key means
   bool run_control = false;          // may change on --resume (does not change what is learned)
   bool hidden = false;               // left out of --help and the docs (test fixtures' keys)
+  // a key added after checkpoints existed: left out of the learning hash while its value (as
+  // value_text) is `hash_omitted_value`, the behaviour of the runs from before it
+  bool hash_omitted = false;
+  std::string hash_omitted_value;
 };
 
 // "no range": any finite number
@@ -49,6 +53,9 @@ class ConfigTable {
   void mark_run_control(const std::string& key);
   // mark keys kept out of --help and the docs (they still work, e.g. for tests)
   void mark_hidden(const std::string& key);
+  // mark a key added after runs existed: while it holds `legacy_value` (what those runs did) the
+  // learning hash leaves it out, so their config.json and checkpoints keep their hash
+  void mark_added_later(const std::string& key, const std::string& legacy_value);
 
   // set one key from text ("--set key=value"); `origin` names where it came from in errors
   void set_text(const std::string& key, const std::string& value, const std::string& origin);
