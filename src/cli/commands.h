@@ -18,6 +18,7 @@ int cmd_act_server(int argc, char** argv);
 int cmd_config(int argc, char** argv);    // config --markdown: the key, preset, profile tables
 int cmd_render(int argc, char** argv);    // render episodes to a video (cmd_render.cpp)
 int cmd_subspace(int argc, char** argv);  // subspace --ckpt FILE: policies on the w circle
+int cmd_transfer(int argc, char** argv);  // transfer --from CKPT --task T: a new w on frozen Phi
 
 // bench subcommands (src/bench/bench_<what>.cpp); argv[0] is "env" / "update" / "train"
 int bench_env(int argc, char** argv);

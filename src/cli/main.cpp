@@ -22,6 +22,7 @@ static void usage() {
       "       paco_mt10 analyse --run DIR    the w-space figures of a PaCo run\n"
       "       paco_mt10 export --ckpt FILE --out F.safetensors   the actor for other programs\n"
       "       paco_mt10 subspace --ckpt FILE policies on the w circle of a K = 2 PaCo model\n"
+      "       paco_mt10 transfer --from CKPT --task T   a new task's w on a frozen Phi\n"
       "       paco_mt10 config --markdown    every config key, preset and profile (Markdown)\n"
       "       paco_mt10 SUBCOMMAND --help    flags of a subcommand\n");
 }
@@ -68,6 +69,7 @@ int main(int argc, char** argv) {
     if (cmd == "config") return app::cmd_config(argc - 1, argv + 1);
     if (cmd == "render") return app::cmd_render(argc - 1, argv + 1);
     if (cmd == "subspace") return app::cmd_subspace(argc - 1, argv + 1);
+    if (cmd == "transfer") return app::cmd_transfer(argc - 1, argv + 1);
     if (cmd == "help") {
       usage();
       return 0;

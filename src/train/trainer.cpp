@@ -11,6 +11,7 @@
 #include "train/eval.h"
 #include "run/progress.h"
 #include "train/render_clips.h"
+#include "train/transfer.h"
 #include "util/error.h"
 #include "util/bytes.h"
 #include "util/fs.h"
@@ -44,6 +45,7 @@ std::unique_ptr<Setup> make_setup(const std::string& backend_name, const std::st
   s->backend = make_backend(backend_name);
   add_train_fields(s->table, s->train);
   s->backend->add_fields(s->table);
+  add_transfer_fields(s->table, &s->transfer);
   s->table.set_text("backend", backend_name, "--backend");
   s->table.set_text("preset", preset, "--preset");
   s->backend->apply_preset(preset);
@@ -115,6 +117,8 @@ Trainer::Trainer(Setup& s, bool resume, const std::string& from_ckpt)
   task_names_ = setup_.backend->task_names();
   envs_ = setup_.backend->make_envs(config_, "train", 0, Backend::Copies{});
   learner_ = setup_.backend->make_learner(config_);
+  // a new transfer run starts from its source's parameter sets (a resumed one from its own state)
+  if (!resume && !setup_.transfer.from.empty()) init_transfer_learner(*learner_, setup_);
   int n = envs_->size(), T = learner_->num_tasks();
   PACO_CHECK((int)task_names_.size() == T, "backend task names and learner tasks differ");
   actions_.assign((size_t)n * envs_->act_dim(), 0.0f);

@@ -21,6 +21,11 @@ namespace app {
 struct Setup {
   TrainConfig train;
   std::unique_ptr<Backend> backend;
+  // a transfer run's source (train/transfer.h); empty for other runs
+  struct Transfer {
+    std::string from;       // the source checkpoint (absolute path)
+    std::string from_hash;  // "crc32c:XXXXXXXX size:N" of its bytes when the run was made
+  } transfer;
   ConfigTable table;
   // config.json content: every key plus a "build" object (commit, flags, seed, threads, ...)
   nlohmann::json resolved() const;
