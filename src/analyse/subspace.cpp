@@ -86,7 +86,7 @@ nlohmann::json subspace_json(const SubspaceSweep& s) {
 std::string subspace_svg(const SubspaceSweep& s, const std::string& title) {
   const int T = (int)s.tasks.size(), S = (int)s.angle.size();
   // one column per task: the circle panel, then the return strip
-  const double col = 300, R = 100, top = 60, strip_top = top + 2 * R + 70, strip_h = 110;
+  const double col = 300, R = 100, top = 60, strip_top = top + 2 * R + 84, strip_h = 110;
   const double width = std::max(1, T) * col, height = strip_top + strip_h + 95;
   Svg svg(width, height);
   svg.text(width / 2, 24, title, 16, "middle");
@@ -101,8 +101,8 @@ std::string subspace_svg(const SubspaceSweep& s, const std::string& title) {
   for (double r : s.learned_return) rmax = std::max(rmax, std::isfinite(r) ? r : 0.0);
   if (rmax <= 0) rmax = 1;
   for (int t = 0; t < T; ++t) {
-    const double cx = t * col + col / 2, cy = top + 20 + R;
-    svg.text(cx, top + 4, s.tasks[t], 13, "middle");
+    const double cx = t * col + col / 2, cy = top + 34 + R;
+    svg.text(cx, top + 2, s.tasks[t], 13, "middle");
     // the circle and the w axes
     svg.line(cx - R - 14, cy, cx + R + 14, cy, "#cccccc");
     svg.line(cx, cy - R - 14, cx, cy + R + 14, "#cccccc");
