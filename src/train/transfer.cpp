@@ -14,6 +14,7 @@
 #include "nn/mlp.h"
 #include "paco/agent.h"
 #include "run/checkpoint.h"
+#include "train/benchmark_key.h"
 #include "train/from_checkpoint.h"
 #include "util/crc32c.h"
 #include "util/error.h"
@@ -23,16 +24,14 @@ namespace app {
 
 namespace {
 
-// the setup a checkpoint was trained with (its config section)
-std::unique_ptr<Setup> setup_of_checkpoint(const CheckpointReader& r) {
-  nlohmann::json cj;
-  try {
-    cj = nlohmann::json::parse(r.section("config").get_string());
-  } catch (const nlohmann::json::exception&) {
-    util::fail("%s: config section is not valid JSON", r.path().c_str());
-  }
-  auto s = make_setup(cj.value("backend", std::string("mt10")), "paco", "paper");
+// a checkpoint's run config on another benchmark: made for `benchmark` (so the preset and the
+// profile resolve for its number of tasks), then every key of the checkpoint's config but the
+// benchmark, which sets the learner and run sizes as the source had them
+std::unique_ptr<Setup> setup_on_benchmark(const CheckpointReader& r, const std::string& benchmark) {
+  nlohmann::json cj = checkpoint_config(r);
+  auto s = make_setup(cj.value("backend", std::string("mt10")), "paco", "paper", benchmark);
   cj.erase("build");
+  cj.erase("benchmark");
   s->table.apply_json(cj, r.path() + " [config]");
   return s;
 }
@@ -98,7 +97,15 @@ std::unique_ptr<Setup> make_transfer_setup(const std::string& from_ckpt, const s
   if (!util::file_exists(from_ckpt))
     util::fail("transfer: --from %s: no such file", from_ckpt.c_str());
   CheckpointReader r(from_ckpt);
-  std::unique_ptr<Setup> s = setup_of_checkpoint(r);
+  const env::Benchmark source_tasks = checkpoint_benchmark(r, checkpoint_config(r));
+  const env::Benchmark target = benchmark_of_text(task);
+  if (target.size() != 1 || target.goals() != env::Benchmark::Goals::mt50)
+    util::fail("transfer: --task '%s' must name one task (e.g. drawer-close)", task.c_str());
+  if (source_tasks.index(target.tasks()[0]) >= 0)
+    util::fail("transfer: %s is already one of the source's tasks (%s)",
+               target.tasks()[0].c_str(), source_tasks.text().c_str());
+  // the source's config with one task: the learner and run sizes as the source had them
+  std::unique_ptr<Setup> s = setup_on_benchmark(r, target.text());
   // what the new task can be learned on: a PaCo learner with one learned w, on inputs that do
   // not depend on the number of tasks
   auto key = [&](const char* k) { return s->table.value_text(k); };
@@ -114,18 +121,10 @@ std::unique_ptr<Setup> make_transfer_setup(const std::string& from_ckpt, const s
                from_ckpt.c_str(), layout.c_str(), key("sac.append_task_id").c_str(),
                key("sac.learn_w").c_str(), key("sac.separate_w").c_str(),
                key("sac.polyak_w").c_str());
-  const env::Benchmark source_tasks = env::Benchmark::parse(s->table.value_text("benchmark"));
-  const env::Benchmark target = env::Benchmark::parse(task);
-  if (target.size() != 1 || target.goals() != env::Benchmark::Goals::mt50)
-    util::fail("transfer: --task '%s' must name one task (e.g. drawer-close)", task.c_str());
-  if (source_tasks.index(target.tasks()[0]) >= 0)
-    util::fail("transfer: %s is already one of the source's tasks (%s)",
-               target.tasks()[0].c_str(), source_tasks.text().c_str());
   const int K = std::stoi(key("sac.K")), Kn = grow > 0 ? grow : K;
   if (Kn < K) util::fail("transfer: --grow %d is below the source's K = %d", Kn, K);
   // the source's config with one task on K' sets, the first K frozen
   const std::string abs = std::filesystem::absolute(from_ckpt).lexically_normal().string();
-  s->table.set_text("benchmark", target.text(), "transfer --task");
   s->table.set_text("sac.K", std::to_string(Kn), "transfer --grow");
   s->table.set_text("sac.frozen_sets", std::to_string(K), "transfer");
   s->table.set_text("transfer.from", abs, "transfer --from");
@@ -168,7 +167,7 @@ bool write_merged_checkpoint(const std::string& transfer_ckpt, const std::string
   if (ts.transfer.from.empty())
     util::fail("%s is not a checkpoint of a transfer run", transfer_ckpt.c_str());
   RestoredLearner src = restore_learner(ts.transfer.from);
-  const env::Benchmark old = env::Benchmark::parse(src.setup->table.value_text("benchmark"));
+  const env::Benchmark old = benchmark_of_text(src.setup->train.benchmark);
   if (old.goals() != env::Benchmark::Goals::mt50) {
     *why = util::fmt("the source's benchmark %s draws its goals from %s; with a task added the "
                      "list's goals (MT50's) would differ for the old tasks",
@@ -178,9 +177,9 @@ bool write_merged_checkpoint(const std::string& transfer_ckpt, const std::string
   // the source's config with the new task appended, on the transfer's K' sets (nothing frozen:
   // a checkpoint to evaluate, render or analyse; its Adam moments are zero)
   CheckpointReader sr(ts.transfer.from);
-  std::unique_ptr<Setup> merged = setup_of_checkpoint(sr);
-  const std::string task = ts.table.value_text("benchmark");
-  merged->table.set_text("benchmark", old.text() + "," + task, "merged");
+  const std::string task = ts.train.benchmark;
+  const env::Benchmark all = benchmark_of_text(old.text() + "," + task);
+  std::unique_ptr<Setup> merged = setup_on_benchmark(sr, all.text());
   merged->table.set_text("sac.K", ts.table.value_text("sac.K"), "merged");
   merged->table.set_text("note",
                          util::fmt("merged: the tasks of %s and %s (transfer run %s)",
@@ -209,6 +208,7 @@ bool write_merged_checkpoint(const std::string& transfer_ckpt, const std::string
   w.header.updates = tr.header.updates;
   w.header.config_hash = merged->table.learning_hash();
   ml->save(w, false);
+  write_benchmark_record(w, all);
   w.section("config").put_string(merged->resolved().dump());
   w.write(out);
   return true;
