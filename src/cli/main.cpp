@@ -22,6 +22,8 @@ static void usage() {
       "       paco_mt10 analyse --run DIR    the w-space figures of a PaCo run\n"
       "       paco_mt10 summarize DIR...  tables, t-tests and curves of many runs (a sweep)\n"
       "       paco_mt10 export --ckpt FILE --out F.safetensors   the actor for other programs\n"
+      "       paco_mt10 subspace --ckpt FILE policies on the w circle of a K = 2 PaCo model\n"
+      "       paco_mt10 transfer --from CKPT --task T   a new task's w on a frozen Phi\n"
       "       paco_mt10 config --markdown    every config key, preset and profile (Markdown)\n"
       "       paco_mt10 sweep --plan P.json  a grid of runs, locally or on Slurm (docs/sweeps.md)\n"
       "       paco_mt10 SUBCOMMAND --help    flags of a subcommand\n");
@@ -70,6 +72,8 @@ int main(int argc, char** argv) {
     if (cmd == "render") return app::cmd_render(argc - 1, argv + 1);
     if (cmd == "summarize" || cmd == "summarise") return app::cmd_summarize(argc - 1, argv + 1);
     if (cmd == "sweep") return app::cmd_sweep(argc - 1, argv + 1);
+    if (cmd == "subspace") return app::cmd_subspace(argc - 1, argv + 1);
+    if (cmd == "transfer") return app::cmd_transfer(argc - 1, argv + 1);
     if (cmd == "help") {
       usage();
       return 0;

@@ -74,6 +74,16 @@ void add_fields(util::ConfigTable& t, Config* c, const std::string& p) {
              "at half weight: the reference's length-2 sequences");
   // added after checkpoints existed: off, it keeps their learning hash
   t.mark_hash_neutral(p + "actor_two_step", false);
+  // keys added after runs were checkpointed: out of the learning hash at their defaults, so
+  // those runs still resume
+  t.add_bool(p + "w_normalize", &c->w_normalize,
+             "every net reads w / ||w|| (policies on the unit circle for K = 2; the paper's "
+             "subspace study), gradients through the normalisation");
+  t.mark_hash_neutral(p + "w_normalize", false);
+  t.add_int(p + "frozen_sets", &c->frozen_sets, 0, 256,
+            "transfer: parameter sets [0, n) of the compositional layers and every other layer "
+            "are frozen (no Adam step, no Polyak average); 0 = none");
+  t.mark_hash_neutral(p + "frozen_sets", 0);
 }
 
 int paper_K(int num_tasks) { return num_tasks >= 50 ? 20 : 5; }
@@ -143,6 +153,9 @@ const std::vector<Preset>& presets() {
         {"maskout", "false"},
         {"reset", "false"},
         {"stop_relaunch", "true"}}},
+      {"paco-subspace",
+       "PaCo with K=2 and w normalised onto the unit circle (the paper's 3-task subspace study)",
+       {{"K", "2"}, {"w_normalize", "true"}}},
   };
   return p;
 }
@@ -199,6 +212,14 @@ void validate(const Config& c, const std::string& prefix) {
   need(!c.reset || c.maskout, "reset=true needs maskout=true (reset acts on masked tasks)");
   need(c.log_std_min < c.log_std_max, "log_std_min must be < log_std_max");
   need(c.replay_capacity >= c.num_tasks, "replay_capacity must be >= num_tasks");
+  const bool compositional =
+      c.layout == "ac-shared" || c.layout == "actor-only" || c.layout == "output-only";
+  need(!c.w_normalize || (compositional && c.learn_w),
+       "w_normalize=true needs a compositional layout (ac-shared, actor-only, output-only) "
+       "with learn_w=true");
+  need(!c.w_normalize || (!c.separate_w && !c.polyak_w),
+       "w_normalize=true needs separate_w=false and polyak_w=false (one w, read live)");
+  need(c.frozen_sets <= c.K, "frozen_sets must be <= K");
 }
 
 }  // namespace paco

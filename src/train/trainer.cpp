@@ -13,6 +13,7 @@
 #include "train/from_checkpoint.h"
 #include "run/progress.h"
 #include "train/render_clips.h"
+#include "train/transfer.h"
 #include "util/error.h"
 #include "util/bytes.h"
 #include "util/fs.h"
@@ -46,6 +47,7 @@ std::unique_ptr<Setup> make_setup(const std::string& backend_name, const std::st
   add_train_fields(s->table, s->train);
   s->backend = make_backend(backend_name, s->train);
   s->backend->add_fields(s->table);
+  add_transfer_fields(s->table, &s->transfer);
   s->table.set_text("backend", backend_name, "--backend");
   // the benchmark first, in its canonical spelling: the preset (K = T, the replay per task) and
   // the profile (run lengths per task) are resolved for its number of tasks
@@ -126,6 +128,8 @@ Trainer::Trainer(Setup& s, bool resume, const std::string& from_ckpt)
   task_names_ = setup_.backend->task_names();
   envs_ = setup_.backend->make_envs(config_, "train", 0, Backend::Copies{});
   learner_ = setup_.backend->make_learner(config_);
+  // a new transfer run starts from its source's parameter sets (a resumed one from its own state)
+  if (!resume && !setup_.transfer.from.empty()) init_transfer_learner(*learner_, setup_);
   int n = envs_->size(), T = learner_->num_tasks();
   PACO_CHECK((int)task_names_.size() == T, "backend task names and learner tasks differ");
   actions_.assign((size_t)n * envs_->act_dim(), 0.0f);
