@@ -807,7 +807,7 @@ TEST_CASE("config: presets, key=value round trip and validation errors") {
     }());
     CHECK(probe_cfg_only.batch_rows() == 2 * c.num_tasks);
   }
-  CHECK(paco::preset_names().size() == 12);
+  CHECK(paco::preset_names().size() == 13);  // ... paco-reference, paco-subspace
   paco::Config c;
   CHECK_THROWS_AS(paco::apply_preset("paco-k4", &c), util::Error);
   paco::apply_preset("mt-sac", &c);
