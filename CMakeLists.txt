@@ -169,6 +169,9 @@ add_test(NAME sweep_slurm
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(sweep_slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 
+#---- the house style: every C++ file as clang-format writes it (.clang-format; run/format.sh) ----
+add_test(NAME format COMMAND bash ${CMAKE_SOURCE_DIR}/test/format_test.sh ${CMAKE_SOURCE_DIR})
+
 #---- our scenes and code share no line with Meta-World's genuine scene files ----
 add_test(NAME originality COMMAND bash ${CMAKE_SOURCE_DIR}/test/originality_test.sh ${CMAKE_SOURCE_DIR})
 

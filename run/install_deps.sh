@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs every Debian package that the build, the tests and the benchmarks use (Debian 12).
 set -euo pipefail
-pkgs=(build-essential cmake git libmujoco-dev libeigen3-dev libopenblas-dev libcxxopts-dev
+pkgs=(build-essential cmake git clang-format libmujoco-dev libeigen3-dev libopenblas-dev
+      libcxxopts-dev
       doctest-dev nlohmann-json3-dev python3 python3-numpy
       # rendering (optional for the build): headless EGL with Mesa's software renderer,
       # zlib for PNG frames, ffmpeg for MP4 / GIF

@@ -50,7 +50,7 @@ struct KnownGap {
   double bound_m;
 };
 constexpr KnownGap kKnownGaps[] = {
-    {"coffee-push", 0.030},      {"faucet-open", 0.025}, {"hammer", 0.015},
+    {"coffee-push", 0.030},      {"faucet-open", 0.025},     {"hammer", 0.015},
     {"plate-slide-side", 0.120}, {"peg-unplug-side", 0.025}, {"stick-push", 0.040},
     {"stick-pull", 0.070},
 };
@@ -64,8 +64,7 @@ inline double bound_for(const std::string& task) {
 
 inline int episodes() {
   const char* e = std::getenv("PACO_HYBRID_EPISODES");
-  return e ? std::max(kChaoticEpisodes + 1, std::min(env::kGoalsPerTask, std::atoi(e)))
-           : kEpisodes;
+  return e ? std::max(kChaoticEpisodes + 1, std::min(env::kGoalsPerTask, std::atoi(e))) : kEpisodes;
 }
 
 inline std::string read_text(const std::string& path) {
@@ -98,16 +97,17 @@ inline std::string compose(const std::string& root, const std::string& assets) {
   write_text(models + "/common/physics.xml", physics);
   write_text(models + "/common/gripper.xml",
              "<mujoco>\n  <include file=\"gen/xyz_base.xml\"/>\n</mujoco>\n");
-  write_text(models + "/common/gripper_control.xml",
-             "<mujoco>\n"
-             "  <actuator>\n"
-             "    <position joint=\"r_close\" kp=\"400\" ctrllimited=\"true\" ctrlrange=\"-1 1\"/>\n"
-             "    <position joint=\"l_close\" kp=\"400\" ctrllimited=\"true\" ctrlrange=\"-1 1\"/>\n"
-             "  </actuator>\n"
-             "  <equality>\n"
-             "    <weld body1=\"mocap\" body2=\"hand\" solref=\"0.02 1\"/>\n"
-             "  </equality>\n"
-             "</mujoco>\n");
+  write_text(
+      models + "/common/gripper_control.xml",
+      "<mujoco>\n"
+      "  <actuator>\n"
+      "    <position joint=\"r_close\" kp=\"400\" ctrllimited=\"true\" ctrlrange=\"-1 1\"/>\n"
+      "    <position joint=\"l_close\" kp=\"400\" ctrllimited=\"true\" ctrlrange=\"-1 1\"/>\n"
+      "  </actuator>\n"
+      "  <equality>\n"
+      "    <weld body1=\"mocap\" body2=\"hand\" solref=\"0.02 1\"/>\n"
+      "  </equality>\n"
+      "</mujoco>\n");
   return models;
 }
 
@@ -173,11 +173,11 @@ void check_tasks(const std::vector<std::string>& tasks, const char* label, Vecto
       sorted += cell;
     }
     const double bound = bound_for(name);
-    std::printf("hybrid %-26s median %.2f mm, checked (%d-th of %d) %.2f mm < %.0f mm%s, worst "
-                "%.2f mm; episodes' worst steps (mm):%s\n",
-                name.c_str(), 1e3 * util::median(em), n - kChaoticEpisodes, n, 1e3 * checked,
-                1e3 * bound, bound > kBoundM ? " (known gap)" : "", 1e3 * em.back(),
-                sorted.c_str());
+    std::printf(
+        "hybrid %-26s median %.2f mm, checked (%d-th of %d) %.2f mm < %.0f mm%s, worst "
+        "%.2f mm; episodes' worst steps (mm):%s\n",
+        name.c_str(), 1e3 * util::median(em), n - kChaoticEpisodes, n, 1e3 * checked, 1e3 * bound,
+        bound > kBoundM ? " (known gap)" : "", 1e3 * em.back(), sorted.c_str());
     CHECK(checked < bound);
   }
 }

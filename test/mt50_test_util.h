@@ -78,7 +78,8 @@ inline std::vector<double> vectors(const std::string& name, int n, uint32_t seed
   env::NumpyLegacyRng rng(seed);
   std::vector<double> out((size_t)n * 6, 0.0);
   for (int i = 0; i < n; ++i)
-    env::draw_task_vector(task->spec(), [&] { return rng.next_double(); }, out.data() + 6 * i);
+    env::draw_task_vector(
+        task->spec(), [&] { return rng.next_double(); }, out.data() + 6 * i);
   return out;
 }
 

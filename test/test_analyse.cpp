@@ -22,7 +22,8 @@ struct Known {
   int n = 8, K = 4;
   std::vector<double> u = {0.5, 0.5, 0.5, 0.5}, v = {0.5, -0.5, 0.5, -0.5};
   std::vector<double> mean = {1.0, -2.0, 0.5, 3.0};
-  std::vector<double> a = {3, -3, 2, -2, 1, -1, 0.5, -0.5}, b = {1, 1, -1, -1, 0.5, 0.5, -0.5, -0.5};
+  std::vector<double> a = {3, -3, 2, -2, 1, -1, 0.5, -0.5},
+                      b = {1, 1, -1, -1, 0.5, 0.5, -0.5, -0.5};
   std::vector<double> x;
   Known() {
     for (int i = 0; i < n; ++i)
@@ -148,7 +149,8 @@ TEST_CASE("w-space files: CSVs with every task and snapshot, SVGs with one mark 
     const std::string s = slurp(dir + "/" + svg);
     CHECK(s.rfind("<svg xmlns=", 0) == 0);
     CHECK(s.find("</svg>") != std::string::npos);
-    for (int i = 0; i < k.n; ++i) CHECK(s.find(">task" + std::to_string(i) + "<") != std::string::npos);
+    for (int i = 0; i < k.n; ++i)
+      CHECK(s.find(">task" + std::to_string(i) + "<") != std::string::npos);
   }
   // pca.svg: one dot per task; the history: a hollow start and a filled end per task
   CHECK(count(slurp(dir + "/pca.svg"), "<circle") == (size_t)k.n);

@@ -33,17 +33,16 @@ std::string make_run(const std::string& root, const std::string& name, const std
                      const std::string& extra = "") {
   const std::string d = root + "/" + name;
   util::make_dirs(d);
-  write(d + "/config.json",
-        "{\"preset\": \"" + preset + "\", \"seed\": " + std::to_string(seed) +
-            ", \"env_steps\": " + std::to_string(env_steps) +
-            ", \"stop_after\": 0, \"threads\": " + std::to_string(seed) +
-            ", \"build\": {\"seed\": 1}" + extra + "}");
+  write(d + "/config.json", "{\"preset\": \"" + preset + "\", \"seed\": " + std::to_string(seed) +
+                                ", \"env_steps\": " + std::to_string(env_steps) +
+                                ", \"stop_after\": 0, \"threads\": " + std::to_string(seed) +
+                                ", \"build\": {\"seed\": 1}" + extra + "}");
   std::string csv =
       "env_steps,updates,episodes_per_task,success_mean,return_mean,success_reach,success_push,"
       "return_reach,return_push\n";
   for (const Row& r : rows)
-    csv += std::to_string(r.steps) + ",0,10," + std::to_string(0.5 * (r.reach + r.push)) +
-           ",1," + std::to_string(r.reach) + "," + std::to_string(r.push) + ",1,1\n";
+    csv += std::to_string(r.steps) + ",0,10," + std::to_string(0.5 * (r.reach + r.push)) + ",1," +
+           std::to_string(r.reach) + "," + std::to_string(r.push) + ",1,1\n";
   write(d + "/eval.csv", csv);
   return d;
 }
@@ -346,12 +345,13 @@ TEST_CASE("summarize: folder names without configs, stability counts, --until, b
   const std::string d3 = make_run(root, "paco_s3", "paco", 3, 300, {{100, 0.2, 0.2}});
   std::remove((d3 + "/config.json").c_str());
   // events: two single lines (one masked and reset) and a window's summed line; one past --until
-  write(root + "/paco_s1/events.jsonl",
-        "{\"env_steps\": 150, \"task\": \"reach\", \"J\": 4000, \"masked\": true, \"reset\": true}\n"
-        "{\"env_steps\": 120, \"task\": \"push\", \"J\": 5000, \"masked\": false, \"reset\": false}\n"
-        "{\"env_steps\": 190, \"task\": \"push\", \"summed_updates\": 5, \"masked_updates\": 3, "
-        "\"reset_updates\": 1}\n"
-        "{\"env_steps\": 250, \"task\": \"push\", \"J\": 5000, \"masked\": true, \"reset\": true}\n");
+  write(
+      root + "/paco_s1/events.jsonl",
+      "{\"env_steps\": 150, \"task\": \"reach\", \"J\": 4000, \"masked\": true, \"reset\": true}\n"
+      "{\"env_steps\": 120, \"task\": \"push\", \"J\": 5000, \"masked\": false, \"reset\": false}\n"
+      "{\"env_steps\": 190, \"task\": \"push\", \"summed_updates\": 5, \"masked_updates\": 3, "
+      "\"reset_updates\": 1}\n"
+      "{\"env_steps\": 250, \"task\": \"push\", \"J\": 5000, \"masked\": true, \"reset\": true}\n");
   write(root + "/paco_s1/train.csv",
         "env_steps,total_masked,total_resets,env_faults\n100,0,0,0\n200,4,2,1\n300,9,5,1\n");
 

@@ -40,7 +40,9 @@ std::string tiny_run(const std::string& dir, const std::string& preset) {
   std::string out;
   REQUIRE_MESSAGE(run("train --profile tiny --preset " + preset +
                           " --env-steps 600 --eval-every 300 --warmup-vec-steps 5 --threads 1 "
-                          "--run-dir " + run_dir, &out) == 0,
+                          "--run-dir " +
+                          run_dir,
+                      &out) == 0,
                   out);
   return run_dir;
 }
@@ -62,9 +64,10 @@ TEST_CASE("analyse and export a PaCo run; the numpy loader acts as we do") {
     CHECK_MESSAGE(util::file_exists(run_dir + "/analysis/" + f), f);
   // export with recorded observations
   const std::string actor = dir + "/actor.safetensors", rec = dir + "/rec.csv";
-  REQUIRE_MESSAGE(run("export --run " + run_dir + " --out " + actor + " --record " + rec +
-                          " --record-steps 4", &out) == 0,
-                  out);
+  REQUIRE_MESSAGE(
+      run("export --run " + run_dir + " --out " + actor + " --record " + rec + " --record-steps 4",
+          &out) == 0,
+      out);
   const app::SafetensorsFile f = app::read_safetensors(actor);
   const nlohmann::json d = nlohmann::json::parse(f.metadata.at("paco"));
   CHECK(d["tasks"].size() == 10);
@@ -85,7 +88,8 @@ TEST_CASE("analyse and export a PaCo run; the numpy loader acts as we do") {
     for (int t = 0; t < 10; ++t)
       for (int64_t i = 0; i < in * outd; i += 7) {
         double s = 0;
-        for (int64_t k = 0; k < K; ++k) s += (double)w->data[t * 5 + k] * phi->data[k * in * outd + i];
+        for (int64_t k = 0; k < K; ++k)
+          s += (double)w->data[t * 5 + k] * phi->data[k * in * outd + i];
         worst = std::max(worst, std::fabs(s - W->data[t * in * outd + i]));
       }
     CHECK(worst < 1e-5);
@@ -98,7 +102,8 @@ TEST_CASE("analyse and export a PaCo run; the numpy loader acts as we do") {
     return;
   }
   REQUIRE_MESSAGE(run("/usr/bin/python3 " + std::string(PACO_SOURCE_DIR) + "/run/load_actor.py " +
-                          actor + " --check " + rec + " --tol 1e-5", &py, false) == 0,
+                          actor + " --check " + rec + " --tol 1e-5",
+                      &py, false) == 0,
                   py);
   CHECK(py.find("40 rows") != std::string::npos);
 }

@@ -95,7 +95,8 @@ TEST_CASE("subspace on a tiny paco-subspace run: every angle and task; a K = 5 r
   const std::string d = test_util::scratch_dir("paco_test_cli_subspace", "run");
   std::string out;
   REQUIRE_MESSAGE(run("train --profile tiny --preset paco-subspace --env-steps 400 "
-                      "--eval-every 0 --warmup-vec-steps 5 --threads 1 --run-dir " + d + "/s",
+                      "--eval-every 0 --warmup-vec-steps 5 --threads 1 --run-dir " +
+                          d + "/s",
                       &out) == 0,
                   out);
   REQUIRE_MESSAGE(run("subspace --run " + d + "/s --samples 4 --episodes 1 --threads 1", &out) == 0,
@@ -126,7 +127,8 @@ TEST_CASE("subspace on a tiny paco-subspace run: every angle and task; a K = 5 r
     }
   // bad input: one line each
   REQUIRE(run("train --profile tiny --preset paco --env-steps 200 --eval-every 0 "
-              "--warmup-vec-steps 5 --threads 1 --run-dir " + d + "/k5",
+              "--warmup-vec-steps 5 --threads 1 --run-dir " +
+                  d + "/k5",
               &out) == 0);
   CHECK(run("subspace --run " + d + "/k5 --samples 4", &out) == 2);
   CHECK(one_line_error(out));

@@ -74,16 +74,18 @@ TEST_CASE("transfer: a new task's w on the frozen sets; old tasks unchanged; res
   const std::string d = test_util::scratch_dir("paco_test_cli_transfer", "t");
   std::string out;
   // the source: PaCo with K = 3 on three tasks
-  REQUIRE_MESSAGE(run("train --profile tiny --preset paco-k3 --benchmark reach,door-open,drawer-open"
-                      " --env-steps 600" + std::string(kTiny) + "--run-dir " + d + "/src",
-                      &out) == 0,
-                  out);
+  REQUIRE_MESSAGE(
+      run("train --profile tiny --preset paco-k3 --benchmark reach,door-open,drawer-open"
+          " --env-steps 600" +
+              std::string(kTiny) + "--run-dir " + d + "/src",
+          &out) == 0,
+      out);
   const std::string src = app::read_latest(d + "/src/ckpt");
   REQUIRE(!src.empty());
   const std::string src_hash = app::file_hash(src);
   // the transfer: drawer-close on the frozen sets plus one new set
-  const std::string tr = "transfer --from " + src + " --task drawer-close --grow 4 --env-steps 300" +
-                         kTiny;
+  const std::string tr =
+      "transfer --from " + src + " --task drawer-close --grow 4 --env-steps 300" + kTiny;
   REQUIRE_MESSAGE(run(tr + "--run-dir " + d + "/x --dump-params " + d + "/x.bin", &out) == 0, out);
   CHECK(out.find("merged.ckpt") != std::string::npos);
   CHECK(app::file_hash(src) == src_hash);  // the source file is untouched
@@ -136,9 +138,10 @@ TEST_CASE("transfer: a new task's w on the frozen sets; old tasks unchanged; res
     m.learner->act(obs.data(), task, 3, true, act_m.data());
     CHECK(act_s == act_m);
   }
-  REQUIRE(run("eval --ckpt " + src + " --episodes 2 --threads 1 --json " + d + "/es.json", &out) == 0);
-  REQUIRE(run("eval --ckpt " + merged + " --episodes 2 --threads 1 --json " + d + "/em.json", &out) ==
+  REQUIRE(run("eval --ckpt " + src + " --episodes 2 --threads 1 --json " + d + "/es.json", &out) ==
           0);
+  REQUIRE(run("eval --ckpt " + merged + " --episodes 2 --threads 1 --json " + d + "/em.json",
+              &out) == 0);
   const nlohmann::json es = nlohmann::json::parse(slurp(d + "/es.json"));
   const nlohmann::json em = nlohmann::json::parse(slurp(d + "/em.json"));
   for (const char* t : {"reach", "door-open", "drawer-open"}) {
@@ -151,7 +154,8 @@ TEST_CASE("transfer: a new task's w on the frozen sets; old tasks unchanged; res
   // stopped half-way and resumed: the same learner state as the uninterrupted run
   REQUIRE_MESSAGE(run(tr + "--run-dir " + d + "/y --stop-after 150", &out) == 0, out);
   CHECK_FALSE(util::file_exists(d + "/y/merged.ckpt"));
-  REQUIRE_MESSAGE(run("transfer --resume " + d + "/y --dump-params " + d + "/y.bin", &out) == 0, out);
+  REQUIRE_MESSAGE(run("transfer --resume " + d + "/y --dump-params " + d + "/y.bin", &out) == 0,
+                  out);
   CHECK(util::file_exists(d + "/y/merged.ckpt"));
   const std::string px = slurp(d + "/x.bin"), py = slurp(d + "/y.bin");
   REQUIRE(px.size() > 1000);
@@ -161,8 +165,8 @@ TEST_CASE("transfer: a new task's w on the frozen sets; old tasks unchanged; res
   CHECK(run("transfer --from " + src + " --task reach --run-dir " + d + "/e1", &out) == 2);
   CHECK(one_line_error(out));
   CHECK(out.find("already one of the source's tasks") != std::string::npos);
-  CHECK(run("transfer --from " + src + " --task drawer-close --grow 2 --run-dir " + d + "/e2", &out) ==
-        2);
+  CHECK(run("transfer --from " + src + " --task drawer-close --grow 2 --run-dir " + d + "/e2",
+            &out) == 2);
   CHECK(one_line_error(out));
   CHECK(run("transfer --task drawer-close", &out) == 2);
   CHECK(one_line_error(out));
@@ -173,6 +177,7 @@ TEST_CASE("transfer: a new task's w on the frozen sets; old tasks unchanged; res
   REQUIRE(run("train --profile tiny --preset mt-sac --benchmark reach,push --env-steps 100" +
                   std::string(kTiny) + "--run-dir " + d + "/mt",
               &out) == 0);
-  CHECK(run("transfer --from " + app::read_latest(d + "/mt/ckpt") + " --task drawer-close", &out) == 2);
+  CHECK(run("transfer --from " + app::read_latest(d + "/mt/ckpt") + " --task drawer-close", &out) ==
+        2);
   CHECK(one_line_error(out));
 }

@@ -108,8 +108,10 @@ TEST_CASE("base caging reward matches the spec formula at a hand-placed state") 
   auto H = [](double a, double b) { return a + b - a * b > 0 ? a * b / (a + b - a * b) : 0.0; };
   const double* lp = s.body_pos(s.ids.leftpad);
   const double* rp = s.body_pos(s.ids.rightpad);
-  double cl = lt(std::fabs(lp[1] - puck[1]), 0.015, 0.05, std::fabs(std::fabs(lp[1] - o0[1]) - 0.05));
-  double cr = lt(std::fabs(rp[1] - puck[1]), 0.015, 0.05, std::fabs(std::fabs(rp[1] - o0[1]) - 0.05));
+  double cl =
+      lt(std::fabs(lp[1] - puck[1]), 0.015, 0.05, std::fabs(std::fabs(lp[1] - o0[1]) - 0.05));
+  double cr =
+      lt(std::fabs(rp[1] - puck[1]), 0.015, 0.05, std::fabs(std::fabs(rp[1] - o0[1]) - 0.05));
   double tcp[3];
   s.tcp_center(tcp);
   double xz = std::hypot(tcp[0] - puck[0], tcp[2] - puck[2]);
@@ -349,8 +351,8 @@ TEST_CASE("push: success within 5 cm, reward 10 there, 2 x caging far from the p
   env::StepInfo i2 = e->task().evaluate(e->sim(), act, obs);
   CHECK_FALSE(i2.success);
   const double* o0 = e->task().episode_state().data;
-  double og = env::gripper_caging(e->sim(), act, obs + 4, o0,
-                                  {0.015, 0.05, 0.01, 0.005, true, false});
+  double og =
+      env::gripper_caging(e->sim(), act, obs + 4, o0, {0.015, 0.05, 0.01, 0.005, true, false});
   CHECK(i2.reward == doctest::Approx(2 * og).epsilon(1e-12));
   CHECK(i2.grasp_reward == doctest::Approx(og));
   // in_place by hand: long_tail with margin |o0 - g|
@@ -460,12 +462,12 @@ TEST_CASE("model files: missing, malformed, and missing a required name give one
   { std::ofstream(bad) << "<mujoco><worldbody><body name='a'><geom size='1'/></body>\n"; }
   one_line_error([&] { mj_deleteModel(env::load_model(bad)); }, bad);
   std::string noname = dir + "/nogripper.xml";
-  { std::ofstream(noname) << "<mujoco><worldbody><body name='hand'><freejoint/>"
-                             "<geom size='0.1'/></body></worldbody></mujoco>\n"; }
+  {
+    std::ofstream(noname) << "<mujoco><worldbody><body name='hand'><freejoint/>"
+                             "<geom size='0.1'/></body></worldbody></mujoco>\n";
+  }
   one_line_error(
-      [&] {
-        env::SawyerEnv e(env::make_task("reach"), env::load_model(noname), noname);
-      },
+      [&] { env::SawyerEnv e(env::make_task("reach"), env::load_model(noname), noname); },
       "leftpad");
   std::remove(bad.c_str());
   std::remove(noname.c_str());
@@ -516,7 +518,8 @@ TEST_CASE("VecEnv determinism: same seed identical, other seed differs, 1 vs 2 t
   CHECK(std::memcmp(f1.data(), f2.data(), f1.size() * sizeof(float)) == 0);
 }
 
-TEST_CASE("VecEnv schedules: MT50's 50 instances give the same bits at 1 and 2 threads, both splits") {
+TEST_CASE(
+    "VecEnv schedules: MT50's 50 instances give the same bits at 1 and 2 threads, both splits") {
   const env::Benchmark mt50 = env::Benchmark::parse("mt50");
   if (!mt50.unavailable().empty()) {
     MESSAGE("skipped: not every MT50 task is in this build");
@@ -751,7 +754,8 @@ TEST_CASE("VecEnv: any mix of tasks with copies; copies draw their own vectors")
   CHECK_THROWS_AS(env::VecEnv bad(cfg), util::Error);
 }
 
-TEST_CASE("VecEnv scene hash: equal for the same scenes, different for other tasks or scene files") {
+TEST_CASE(
+    "VecEnv scene hash: equal for the same scenes, different for other tasks or scene files") {
   env::VecEnvConfig cfg;
   cfg.seed = 3;
   env::VecEnv a(cfg), b(cfg);

@@ -35,7 +35,8 @@ TEST_CASE("VecEnv::step allocates nothing, across auto-resets and NaN actions, 1
     CHECK_MESSAGE(g_allocs.load() == 0, "threads ", threads);
     // the counted window did cross episode ends and sanitise actions
     uint64_t episodes = 0, nan_steps = 0;
-    for (int i = 0; i < n; ++i) episodes += venv.stats(i).episodes, nan_steps += venv.stats(i).nan_action_steps;
+    for (int i = 0; i < n; ++i)
+      episodes += venv.stats(i).episodes, nan_steps += venv.stats(i).nan_action_steps;
     CHECK(episodes >= (uint64_t)n * 2);
     CHECK(nan_steps > 0);
   }

@@ -148,8 +148,8 @@ TEST_CASE("MT50(seed=0) vectors: the spec's spot checks") {
   CHECK(row(0, 0)[1] == 0.6000000238418579);
   CHECK(row(0, 0)[3] == 0.008976636733141682);
   CHECK(row(0, 0)[4] == 0.792365490034608);
-  CHECK(row(12, 0)[0] == 0.07706361117939382);  // disassemble's reversed range
-  CHECK(row(31, 0)[0] == 0.08655419883051407);  // MT50's reach starts at output 16500
+  CHECK(row(12, 0)[0] == 0.07706361117939382);    // disassemble's reversed range
+  CHECK(row(31, 0)[0] == 0.08655419883051407);    // MT50's reach starts at output 16500
   CHECK(row(46, 0)[0] == -0.026805129893357857);  // sweep-into (fixed-point rule)
   CHECK(row(42, 49)[2] == 8.400041699966213e-05);
   CHECK(row(49, 49)[1] == 0.7612930161467719);  // the last row
@@ -234,11 +234,10 @@ TEST_CASE("benchmark mt10 (the default) is exactly the previous task list and ve
   CHECK(def.text() == "mt10");
   CHECK(def.goals() == env::Benchmark::Goals::mt10);
   CHECK(def.goals_text() == "MT10(seed=0)");
-  const std::vector<std::string> want = {"reach",        "push",
-                                         "pick-place",   "door-open",
-                                         "drawer-open",  "drawer-close",
-                                         "button-press-topdown", "peg-insert-side",
-                                         "window-open",  "window-close"};
+  const std::vector<std::string> want = {
+      "reach",       "push",         "pick-place",           "door-open",
+      "drawer-open", "drawer-close", "button-press-topdown", "peg-insert-side",
+      "window-open", "window-close"};
   CHECK(def.tasks() == want);
   for (int t = 0; t < env::kMT10Count; ++t) CHECK(def.index(env::kMT10Names[t]) == t);
   CHECK(def.index("pick-place-v2") == 2);
@@ -356,8 +355,8 @@ TEST_CASE("VecEnv mt1: every reset draws from MT1(task, seed=0)") {
   for (int ep = 0; ep < 5; ++ep) {
     bool found = false;
     for (int g = 0; g < 50; ++g)
-      found = found ||
-              std::memcmp(venv.task_vector(0), &mt1[(size_t)g * 6], 6 * sizeof(double)) == 0;
+      found =
+          found || std::memcmp(venv.task_vector(0), &mt1[(size_t)g * 6], 6 * sizeof(double)) == 0;
     CHECK(found);
     venv.step(act.data());
     venv.step(act.data());

@@ -58,8 +58,7 @@ std::string scratch(const std::string& name) {
 }  // namespace
 
 TEST_CASE("scripted --episodes N --json FILE writes the per-task success JSON") {
-  nlohmann::json j =
-      run_json("scripted --episodes 2 --max-steps 120", scratch("scripted.json"));
+  nlohmann::json j = run_json("scripted --episodes 2 --max-steps 120", scratch("scripted.json"));
   CHECK(j["episodes"] == 2);
   CHECK(j["assets"] == "ours");
   for (int t : env::available_tasks()) {
@@ -146,9 +145,11 @@ TEST_CASE("bench env --json FILE writes both thread counts, their rounds and the
   CHECK(out.find("--rounds") != std::string::npos);
 }
 
-TEST_CASE("bench env --benchmark B --copies C: the instances, the split comparison, the cost table") {
-  nlohmann::json j = run_json("bench env --benchmark reach,push --copies 2 --steps 10 --rounds 2",
-                              "/tmp/paco_test_bench_env_list_" + std::to_string(getpid()) + ".json");
+TEST_CASE(
+    "bench env --benchmark B --copies C: the instances, the split comparison, the cost table") {
+  nlohmann::json j =
+      run_json("bench env --benchmark reach,push --copies 2 --steps 10 --rounds 2",
+               "/tmp/paco_test_bench_env_list_" + std::to_string(getpid()) + ".json");
   CHECK(j["benchmark"] == "reach,push");
   CHECK(j["instances"] == 4);
   CHECK(j["copies"] == 2);
@@ -163,8 +164,7 @@ TEST_CASE("bench env --benchmark B --copies C: the instances, the split comparis
   for (const auto& row : j["task_costs"]) {
     CHECK(row["env_step_us"].get<double>() > 0.0);
     CHECK(row["raw_step_us"].get<double>() > 0.0);
-    CHECK(row["mj_step_us"].get<double>() ==
-          doctest::Approx(row["raw_step_us"].get<double>() / 5));
+    CHECK(row["mj_step_us"].get<double>() == doctest::Approx(row["raw_step_us"].get<double>() / 5));
     mean_rel += row["relative_to_mean"].get<double>() / 2;
   }
   CHECK(mean_rel == doctest::Approx(1.0));
@@ -212,9 +212,9 @@ TEST_CASE("bench update --json FILE: the issue's shape, plus the FMA peak of the
   CHECK(j["benchmark"] == "mt10");
   CHECK(r["K"] == 1);
   CHECK(r["batch_rows"] == 1280);
-  for (const char* key : {"updates_per_s", "gemm_gflop_per_update", "achieved_gflops",
-                          "sgemm_probe_gflops", "peak_rss_mb", "fma_peak_gflops",
-                          "cpu_ms_per_update", "fraction_of_fma_peak_cpu_time"}) {
+  for (const char* key :
+       {"updates_per_s", "gemm_gflop_per_update", "achieved_gflops", "sgemm_probe_gflops",
+        "peak_rss_mb", "fma_peak_gflops", "cpu_ms_per_update", "fraction_of_fma_peak_cpu_time"}) {
     CAPTURE(key);
     CHECK(r[key].get<double>() > 0);
   }

@@ -11,7 +11,8 @@
 #include "env/task_vectors.h"
 #include "hybrid_arm_util.h"
 
-TEST_CASE("MT10: our scenes with the genuine arm keep the hand within 5 mm of the genuine scenes'") {
+TEST_CASE(
+    "MT10: our scenes with the genuine arm keep the hand within 5 mm of the genuine scenes'") {
   const std::vector<double> vecs = env::mt10_task_vectors(0);  // (10 x 50, 6)
   std::vector<std::string> tasks;
   for (int t : env::available_tasks()) tasks.push_back(env::kMT10Names[t]);

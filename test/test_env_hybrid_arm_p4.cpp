@@ -5,7 +5,8 @@
 
 #include "hybrid_arm_util.h"
 
-TEST_CASE("MT50 part 4: our scenes with the genuine arm keep the hand within 5 mm of the genuine "
-          "scenes'") {
+TEST_CASE(
+    "MT50 part 4: our scenes with the genuine arm keep the hand within 5 mm of the genuine "
+    "scenes'") {
   hybrid_arm::check_mt50_part(4);
 }

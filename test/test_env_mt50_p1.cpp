@@ -59,8 +59,10 @@ double ref_caging(const Sim& s, double a3, const double* p, const double* o0, do
                   double pad_s, double rho, double xi, double effort, bool high, bool medium) {
   const double* lp = s.body_pos(s.body("leftpad"));
   const double* rp = s.body_pos(s.body("rightpad"));
-  double cl = ref_tol(std::fabs(lp[1] - p[1]), r, pad_s, std::fabs(std::fabs(lp[1] - o0[1]) - pad_s));
-  double cr = ref_tol(std::fabs(rp[1] - p[1]), r, pad_s, std::fabs(std::fabs(rp[1] - o0[1]) - pad_s));
+  double cl =
+      ref_tol(std::fabs(lp[1] - p[1]), r, pad_s, std::fabs(std::fabs(lp[1] - o0[1]) - pad_s));
+  double cr =
+      ref_tol(std::fabs(rp[1] - p[1]), r, pad_s, std::fabs(std::fabs(rp[1] - o0[1]) - pad_s));
   double tcp[3];
   ref_tcp(s, tcp);
   double xz = std::hypot(tcp[0] - p[0], tcp[2] - p[2]);
@@ -131,9 +133,16 @@ void check_expert(const std::string& name, double ours_min, double genuine_min) 
 //---- the registry rows ----
 
 TEST_CASE("mt50 part 1: the implemented tasks are in the MT50 table with their specs") {
-  const char* names[] = {"button-press-topdown-wall", "button-press", "button-press-wall",
-                         "coffee-button", "coffee-pull", "coffee-push", "bin-picking",
-                         "basketball", "assembly", "box-close"};
+  const char* names[] = {"button-press-topdown-wall",
+                         "button-press",
+                         "button-press-wall",
+                         "coffee-button",
+                         "coffee-pull",
+                         "coffee-push",
+                         "bin-picking",
+                         "basketball",
+                         "assembly",
+                         "box-close"};
   for (const char* n : names) {
     CAPTURE(n);
     int i = mt50_index(n);
@@ -196,9 +205,12 @@ TEST_CASE("button-press-topdown-wall: stale target and first observation, V2 rew
   EpisodeState ep = env->task().episode_state();
   REQUIRE(ep.n == 4);
   CHECK(ep.data[3] == doctest::Approx(0.0935).epsilon(1e-4));
-  struct State { double q, hx, hy, hz; double grip; };
-  const State states[] = {{0.0, 0.05, -0.2, 0.2, -1.0}, {0.0, 0.0, 0.0, 0.045, 1.0},
-                          {-0.075, 0.0, -0.01, 0.05, -1.0}};
+  struct State {
+    double q, hx, hy, hz;
+    double grip;
+  };
+  const State states[] = {
+      {0.0, 0.05, -0.2, 0.2, -1.0}, {0.0, 0.0, 0.0, 0.045, 1.0}, {-0.075, 0.0, -0.01, 0.05, -1.0}};
   for (const State& st : states) {
     s.set_joint_qpos(btn, st.q);
     s.forward();
@@ -256,9 +268,13 @@ TEST_CASE("button-press: unturned box, fresh target, V2 reward (openness factor)
   CHECK(ep.data[3] == doctest::Approx(0.0935).epsilon(1e-9));
 
   int btn = s.joint("btnbox_joint");
-  struct State { double q, hx, hy, hz, grip; };
-  const State states[] = {{0.0, 0.0, -0.2, 0.05, -1}, {0.0, 0.0, -0.01, -0.07, -1},
-                          {-0.05, 0.01, -0.02, -0.06, 1}, {-0.08, 0.0, -0.005, -0.07, -1}};
+  struct State {
+    double q, hx, hy, hz, grip;
+  };
+  const State states[] = {{0.0, 0.0, -0.2, 0.05, -1},
+                          {0.0, 0.0, -0.01, -0.07, -1},
+                          {-0.05, 0.01, -0.02, -0.06, 1},
+                          {-0.08, 0.0, -0.005, -0.07, -1}};
   for (const State& st : states) {
     s.set_joint_qpos(btn, st.q);
     s.forward();
@@ -306,9 +322,13 @@ TEST_CASE("button-press-wall: the wall on the path, the two-regime V2 reward, ex
   CHECK(g[2] == doctest::Approx(v[2]).epsilon(1e-12));
 
   int btn = s.joint("btnbox_joint");
-  struct State { double q, hx, hy, hz, grip; };
-  const State states[] = {{0.0, 0.0, -0.2, 0.05, 1}, {0.0, 0.0, -0.2, 0.05, -1},
-                          {-0.03, 0.0, -0.01, -0.045, -1}, {-0.065, 0.005, -0.01, -0.045, 1}};
+  struct State {
+    double q, hx, hy, hz, grip;
+  };
+  const State states[] = {{0.0, 0.0, -0.2, 0.05, 1},
+                          {0.0, 0.0, -0.2, 0.05, -1},
+                          {-0.03, 0.0, -0.01, -0.045, -1},
+                          {-0.065, 0.005, -0.01, -0.045, 1}};
   for (const State& st : states) {
     s.set_joint_qpos(btn, st.q);
     s.forward();
@@ -323,8 +343,8 @@ TEST_CASE("button-press-wall: the wall on the path, the two-regime V2 reward, ex
     double d = dist(p, tcp), dy = std::fabs(g[1] - p[1]);
     double near = ref_tol(d, 0, 0.01, dist(p, s.init_tcp));
     double pressed = ref_tol(dy, 0, 0.005, 0.0935);
-    double r = d > 0.07 ? 2 * ham((1 - obs[3]) / 2, near)
-                        : 2 + 2 * (1 + obs[3]) + 4 * pressed * pressed;
+    double r =
+        d > 0.07 ? 2 * ham((1 - obs[3]) / 2, near) : 2 + 2 * (1 + obs[3]) + 4 * pressed * pressed;
     CAPTURE(st.q);
     CAPTURE(d);
     CHECK(info.reward == doctest::Approx(r).epsilon(1e-9));
@@ -376,9 +396,13 @@ TEST_CASE("coffee-button: machine at M, mug under the spout, pushed-in target, V
   CHECK(s.m->jnt_stiffness[btn] == 0.0);
   CHECK(s.m->body_mass[s.body("cmbutton")] == doctest::Approx(0.1));
 
-  struct State { double q, hx, hy, hz, grip; };
-  const State states[] = {{0.0, 0.0, -0.25, -0.05, -1}, {0.0, 0.0, -0.02, -0.07, -1},
-                          {0.012, 0.0, -0.01, -0.07, 1}, {0.028, 0.005, -0.005, -0.07, -1}};
+  struct State {
+    double q, hx, hy, hz, grip;
+  };
+  const State states[] = {{0.0, 0.0, -0.25, -0.05, -1},
+                          {0.0, 0.0, -0.02, -0.07, -1},
+                          {0.012, 0.0, -0.01, -0.07, 1},
+                          {0.028, 0.005, -0.005, -0.07, -1}};
   for (const State& st : states) {
     s.set_joint_qpos(btn, st.q);
     s.forward();
@@ -449,9 +473,12 @@ void check_mug_task(const std::string& name, int vec_index, bool machine_at_mug)
                      (a[2] - b[2]) * (a[2] - b[2]));
   };
   int mug_joint = s.m->body_jntadr[s.body("obj")];
-  struct State { double mx, my, hx, hy, hz, grip; };
+  struct State {
+    double mx, my, hx, hy, hz, grip;
+  };
   // mug at the start or near the goal; the hand away, around it (open, closed, half effort)
-  const State states[] = {{v[0], v[1], 0.0, -0.15, 0.15, -1}, {v[0], v[1], 0, 0.0, 0.05, 1},
+  const State states[] = {{v[0], v[1], 0.0, -0.15, 0.15, -1},
+                          {v[0], v[1], 0, 0.0, 0.05, 1},
                           {v[0], v[1], 0, 0.003, 0.045, 0.5},
                           {g[0] + 0.02, g[1] + 0.015, 0, 0.0, 0.05, 0.7},
                           {g[0] + 0.05, g[1], 0, 0.0, 0.05, 1}};
@@ -546,15 +573,15 @@ TEST_CASE("bin-picking: two bins, cube placement, mocap floor 0.07, V2 reward, e
   int cube = s.m->body_jntadr[s.body("obj")];
   auto funnel = [](double r) { return r > 0.03 ? 0.02 * std::log(r - 0.03) + 0.2 : 0.0; };
   int grasped_states = 0;
-  struct State { double cx, cy, cz, hx, hy, hz, grip; };
+  struct State {
+    double cx, cy, cz, hx, hy, hz, grip;
+  };
   // the cube in bin A, lifted in the hand, over bin B; the hand low between the funnels
-  const State states[] = {{v[0], v[1], 0.03, 0.0, 0.0, 0.15, -1},
-                          {v[0], v[1], 0.03, 0.0, 0.0, 0.033, 1},
-                          {-0.05, 0.7, 0.09, 0.0, 0.0, 0.033, 1},
-                          {0.0, 0.7, 0.12, 0.0, 0.0, 0.033, 0.6},
-                          {0.0, 0.7, 0.12, 0.0, 0.0, 0.033, -1},
-                          {0.0, 0.7, 0.12, 0.03, 0.0, -0.08, 0.6},
-                          {0.12, 0.71, 0.06, 0.0, 0.0, 0.033, 1}};
+  const State states[] = {
+      {v[0], v[1], 0.03, 0.0, 0.0, 0.15, -1}, {v[0], v[1], 0.03, 0.0, 0.0, 0.033, 1},
+      {-0.05, 0.7, 0.09, 0.0, 0.0, 0.033, 1}, {0.0, 0.7, 0.12, 0.0, 0.0, 0.033, 0.6},
+      {0.0, 0.7, 0.12, 0.0, 0.0, 0.033, -1},  {0.0, 0.7, 0.12, 0.03, 0.0, -0.08, 0.6},
+      {0.12, 0.71, 0.06, 0.0, 0.0, 0.033, 1}};
   for (const State& st : states) {
     double cp[3] = {st.cx, st.cy, st.cz};
     s.set_free_joint_pos(cube, cp);
@@ -664,9 +691,11 @@ TEST_CASE("basketball: V2's wrong-index placement (ball never moved, hand displa
                      4 * (a[2] - 0.3) * (a[2] - 0.3));
   };
   int lifted_states = 0;
-  struct State { double bx, by, bz, hz, grip; };
-  const State states[] = {{0.0, 0.6, 0.03, 0.2, -1}, {0.0, 0.6, 0.03, 0.035, 1},
-                          {0.0, 0.6, 0.1, 0.033, -1}, {g[0], g[1] - 0.1, 0.31, 0.033, -1},
+  struct State {
+    double bx, by, bz, hz, grip;
+  };
+  const State states[] = {{0.0, 0.6, 0.03, 0.2, -1},           {0.0, 0.6, 0.03, 0.035, 1},
+                          {0.0, 0.6, 0.1, 0.033, -1},          {g[0], g[1] - 0.1, 0.31, 0.033, -1},
                           {g[0], g[1] - 0.05, 0.31, 0.033, 1}, {g[0] + 0.1, g[1], 0.2, 0.1, 1}};
   for (const State& st : states) {
     double bp[3] = {st.bx, st.by, st.bz};
@@ -749,7 +778,9 @@ TEST_CASE("assembly: wrench at the fixed start, peg top at the goal, V2 reward, 
     for (int k = 0; k < 6; ++k) s.d->qvel[s.m->jnt_dofadr[nut] + k] = 0;
     s.forward();
   };
-  struct State { double cx, cy, cz, tilt, hdx, hz, grip; };
+  struct State {
+    double cx, cy, cz, tilt, hdx, hz, grip;
+  };
   // at rest, held by the handle, lifted over the peg, tilted, threaded
   const State states[] = {{v[0], v[1], 0.02, 0, 0.0, 0.2, -1},
                           {v[0], v[1], 0.02, 0, -0.02, 0.045, 1},
@@ -771,8 +802,8 @@ TEST_CASE("assembly: wrench at the fixed start, peg top at the goal, V2 reward, 
     bool ok = rho < 0.02 && e[2] > 0;
     double w[3] = {obs[4], obs[5], obs[6]};
     if (std::fabs(w[0] - h[0]) < 0.01) w[0] = h[0];
-    double qn = std::sqrt((obs[7] - 0.707) * (obs[7] - 0.707) + obs[8] * obs[8] +
-                          obs[9] * obs[9] + (obs[10] - 0.707) * (obs[10] - 0.707));
+    double qn = std::sqrt((obs[7] - 0.707) * (obs[7] - 0.707) + obs[8] * obs[8] + obs[9] * obs[9] +
+                          (obs[10] - 0.707) * (obs[10] - 0.707));
     double quat = std::max(1 - qn / 0.4, 0.0);
     double grab = ref_caging(s, st.grip, w, o0, 0.015, 0.02, 0.01, 0.01, 1.0, false, true);
     double tau = ok ? 0.02 : 0.01;
@@ -839,9 +870,12 @@ TEST_CASE("box-close: box at the goal, the lid dropped at the start, V2 reward, 
     for (int k = 0; k < 6; ++k) s.d->qvel[s.m->jnt_dofadr[lid] + k] = 0;
     s.forward();
   };
-  struct State { double lx, ly, lz, tilt, hdz, hdy, a3; };
+  struct State {
+    double lx, ly, lz, tilt, hdz, hdy, a3;
+  };
   // on the table with the hand high / at the bar; lifted, tilted, near and on the box
-  const State states[] = {{v[0], v[1], 0.016, 0, 0.2, 0, -1}, {v[0], v[1], 0.016, 0, 0.03, 0, 1},
+  const State states[] = {{v[0], v[1], 0.016, 0, 0.2, 0, -1},
+                          {v[0], v[1], 0.016, 0, 0.03, 0, 1},
                           {v[0], v[1], 0.06, 0.1, 0.06, 0.01, 0.5},
                           {g[0], g[1] - 0.1, 0.09, 0, 0.065, 0, 1},
                           {g[0] + 0.03, g[1], 0.0756, 0.05, 0.2, 0.05, -0.3}};
@@ -853,8 +887,8 @@ TEST_CASE("box-close: box at the goal, the lid dropped at the start, V2 reward, 
     const double* h = obs;
     double l[3] = {obs[4], obs[5], obs[6] + 0.02};
     double grab = (std::min(std::max(st.a3, -1.0), 1.0) + 1) / 2;
-    double qn = std::sqrt((obs[7] - 0.707) * (obs[7] - 0.707) + obs[8] * obs[8] +
-                          obs[9] * obs[9] + (obs[10] - 0.707) * (obs[10] - 0.707));
+    double qn = std::sqrt((obs[7] - 0.707) * (obs[7] - 0.707) + obs[8] * obs[8] + obs[9] * obs[9] +
+                          (obs[10] - 0.707) * (obs[10] - 0.707));
     double quat = std::max(1 - qn / 0.2, 0.0);
     double rho = std::hypot(h[0] - l[0], h[1] - l[1]);
     double fl = rho <= 0.02 ? 0 : 0.04 * std::log(rho - 0.02) + 0.4;

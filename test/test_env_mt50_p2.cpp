@@ -128,7 +128,7 @@ TEST_CASE("faucet-open/close: observed points, targets, success bands and V2 rew
     struct Case {
       double theta;
       bool open_ok, close_ok;
-    } cases[] = {{0.0, false, false}, {1.35, false, false}, {1.40, true, false},
+    } cases[] = {{0.0, false, false},   {1.35, false, false}, {1.40, true, false},
                  {-1.24, false, false}, {-1.28, false, true}, {-1.5, false, true}};
     for (const Case& c : cases) {
       sim.set_joint_qpos(j, c.theta);
@@ -172,8 +172,9 @@ TEST_CASE("dial scene: knob hinge, mass and the contype-0 geoms") {
     }
 }
 
-TEST_CASE("dial-turn: rim point, target, success either way and the reward with the stale push "
-          "point") {
+TEST_CASE(
+    "dial-turn: rim point, target, success either way and the reward with the stale push "
+    "point") {
   auto e = make_env("dial-turn");
   double obs[39];
   const double D1[3] = {0.05, 0.75, 0.0}, D2[3] = {-0.07, 0.72, 0.0};
@@ -436,8 +437,8 @@ TEST_CASE("hammer: hammer and nail models, two observed objects, success and the
     double dq = std::sqrt((obs[7] - 1) * (obs[7] - 1) + obs[8] * obs[8] + obs[9] * obs[9] +
                           obs[10] * obs[10]);
     double quat = std::max(1 - dq / 0.4, 0.0);
-    double in_place = 0.1 * (head[2] > 0.02) + 0.9 * tol_long_tail(dist(obs + 36, head), 0, 0.02,
-                                                                   0.2);
+    double in_place =
+        0.1 * (head[2] > 0.02) + 0.9 * tol_long_tail(dist(obs + 36, head), 0, 0.02, 0.2);
     double r = (2 * info.grasp_reward + 6 * in_place) * quat;
     CAPTURE(q);
     CHECK(info.success == (q > 0.09));
@@ -487,8 +488,8 @@ TEST_CASE("disassemble: wrench and peg, reversed x bounds, placement, success an
     const double* c = sim.site_pos(sim.site("RoundNut"));
     const double rg[3] = {v[0], v[1], 0.275};
     double in_place = 0.1 * (c[2] > 0.02) + 0.9 * tol_long_tail(dist(rg, c), 0, 0.02, 0.2);
-    double dq = std::sqrt((obs[7] - 0.707) * (obs[7] - 0.707) + obs[8] * obs[8] +
-                          obs[9] * obs[9] + (obs[10] - 0.707) * (obs[10] - 0.707));
+    double dq = std::sqrt((obs[7] - 0.707) * (obs[7] - 0.707) + obs[8] * obs[8] + obs[9] * obs[9] +
+                          (obs[10] - 0.707) * (obs[10] - 0.707));
     double quat = std::max(1 - dq / 0.4, 0.0);
     CAPTURE(z);
     CHECK(info.success == (obs[6] > 0.175));
@@ -535,8 +536,7 @@ TEST_CASE("part-2 observed points, quaternions and targets agree with the genuin
             Sim& s = e->sim();
             int b = s.body(c.body);
             // the dial's hinge is on its child body
-            int j = s.m->body_jntadr[b] >= 0 ? s.m->body_jntadr[b]
-                                              : s.m->body_jntadr[b + 1];
+            int j = s.m->body_jntadr[b] >= 0 ? s.m->body_jntadr[b] : s.m->body_jntadr[b + 1];
             s.set_joint_qpos(j, c.q[step - 1]);
             s.forward();
           }
@@ -563,9 +563,9 @@ struct ExpertCase {
   double genuine_min;
 };
 const ExpertCase kExpertCases[] = {
-    {"dial-turn", 0.9},  {"disassemble", 0.9}, {"door-close", 0.9},   {"door-lock", 0.9},
-    {"door-unlock", 0.9}, {"hand-insert", 0.9},  {"faucet-open", 0.9},
-    {"faucet-close", 0.9}, {"hammer", 0.9},      {"handle-press-side", 0.9},
+    {"dial-turn", 0.9},   {"disassemble", 0.9},       {"door-close", 0.9},  {"door-lock", 0.9},
+    {"door-unlock", 0.9}, {"hand-insert", 0.9},       {"faucet-open", 0.9}, {"faucet-close", 0.9},
+    {"hammer", 0.9},      {"handle-press-side", 0.9},
 };
 }  // namespace
 

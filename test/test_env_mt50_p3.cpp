@@ -44,8 +44,9 @@ void set_handle(SawyerEnv& e, double q) {
 }
 }  // namespace
 
-TEST_CASE("handle press: a 2 g handle on a damped slide of range [-0.1, 0], the press touches "
-          "the gripper only") {
+TEST_CASE(
+    "handle press: a 2 g handle on a damped slide of range [-0.1, 0], the press touches "
+    "the gripper only") {
   auto e = make_env("handle-press");
   const mjModel* m = e->sim().m;
   int link = e->sim().body("handle_link");
@@ -88,8 +89,8 @@ TEST_CASE("handle-press: placement, success at a 7.7 cm press and the V2 reward"
     e->sim().tcp_center(tcp);
     double dz = std::fabs(obs[6] - obs[38]);
     double in_place = tol_long_tail(dz, 0, 0.02, std::fabs(std::fabs(k0[2] - obs[38]) - 0.02));
-    double reach = tol_long_tail(dist(obs + 4, tcp), 0, 0.02,
-                                 std::fabs(dist(k0, e->sim().init_tcp) - 0.02));
+    double reach =
+        tol_long_tail(dist(obs + 4, tcp), 0, 0.02, std::fabs(dist(k0, e->sim().init_tcp) - 0.02));
     CAPTURE(q);
     CHECK(obs[6] == doctest::Approx(B[2] + 0.172 + q).epsilon(1e-3));
     CHECK(info.success == (q <= -0.0775));
@@ -99,8 +100,9 @@ TEST_CASE("handle-press: placement, success at a 7.7 cm press and the V2 reward"
   }
 }
 
-TEST_CASE("handle-pull: obj_init is the box, the handle starts fully down, success at a 5.8 cm "
-          "lift") {
+TEST_CASE(
+    "handle-pull: obj_init is the box, the handle starts fully down, success at a 5.8 cm "
+    "lift") {
   auto e = make_env("handle-pull");
   const double B[3] = {-0.04, 0.82, 0.0};
   double obs[39];
@@ -129,8 +131,9 @@ TEST_CASE("handle-pull: obj_init is the box, the handle starts fully down, succe
   }
 }
 
-TEST_CASE("handle-pull-side: the sideways press, success at q >= -0.0435, reward 10 only above "
-          "the slide's upper limit") {
+TEST_CASE(
+    "handle-pull-side: the sideways press, success at q >= -0.0435, reward 10 only above "
+    "the slide's upper limit") {
   auto e = make_env("handle-pull-side");
   const double B[3] = {-0.3, 0.7, 0.0};
   double obs[39];
@@ -151,16 +154,16 @@ TEST_CASE("handle-pull-side: the sideways press, success at q >= -0.0435, reward
     double d = dist(obs + 4, obs + 36);
     CAPTURE(q);
     CHECK(info.success == (q >= -0.0435));
-    CHECK(info.in_place_reward ==
-          doctest::Approx(tol_long_tail(d, 0, 0.05, dist(o0, obs + 36))));
+    CHECK(info.in_place_reward == doctest::Approx(tol_long_tail(d, 0, 0.05, dist(o0, obs + 36))));
     CHECK((info.reward == 10.0) == (q > 0.0024));
   }
 }
 
 //---- lever-pull (P3.4) ----
 
-TEST_CASE("lever-pull: a 4 g lever whose range [0, 1.57] excludes the task's motion, success "
-          "band, quaternion and the V2 reward") {
+TEST_CASE(
+    "lever-pull: a 4 g lever whose range [0, 1.57] excludes the task's motion, success "
+    "band, quaternion and the V2 reward") {
   auto e = make_env("lever-pull");
   Sim& sim = e->sim();
   const mjModel* m = sim.m;
@@ -202,9 +205,8 @@ TEST_CASE("lever-pull: a 4 g lever whose range [0, 1.57] excludes the task's mot
     double in_place = tol_long_tail(dist(obs + 4, obs + 36), 0, 0.04, dist(k0, obs + 36));
     CHECK(info.reward == doctest::Approx(10 * ham(ready, in_place)));
     CHECK(info.obj_to_target == doctest::Approx(dist(s, zero)));
-    CHECK(info.in_place_reward ==
-          doctest::Approx(tol_long_tail(std::fabs(-q - M_PI / 2), 0, M_PI / 48,
-                                        M_PI / 2 - M_PI / 12)));
+    CHECK(info.in_place_reward == doctest::Approx(tol_long_tail(std::fabs(-q - M_PI / 2), 0,
+                                                                M_PI / 48, M_PI / 2 - M_PI / 12)));
   }
   // at rest the observed quaternion (x, y, z, w) is about (0.6628, -0.2473, 0.2471, 0.6622)
   sim.set_joint_qpos(j, 0.0);
@@ -301,8 +303,9 @@ TEST_CASE("plate-slide, -side, -back: placement, success and the V2 rewards at s
 
 //---- push-back (P3.7) ----
 
-TEST_CASE("push-back: the target at the block's rest height; the caging reward with the pads "
-          "aliased to the current ones") {
+TEST_CASE(
+    "push-back: the target at the block's rest height; the caging reward with the pads "
+    "aliased to the current ones") {
   auto e = make_env("push-back");
   Sim& sim = e->sim();
   const double v[6] = {0.03, 0.82, 0.02, -0.05, 0.64, 0.02};
@@ -354,8 +357,9 @@ TEST_CASE("push-back: the target at the block's rest height; the caging reward w
 
 //---- pick-place-wall (P3.5) ----
 
-TEST_CASE("pick-place-wall: the wall's extent, the puck starting inside the table, the via-point "
-          "reward") {
+TEST_CASE(
+    "pick-place-wall: the wall's extent, the puck starting inside the table, the via-point "
+    "reward") {
   auto e = make_env("pick-place-wall");
   Sim& sim = e->sim();
   const double* w = sim.m->body_pos + 3 * sim.body("wall");
@@ -380,8 +384,7 @@ TEST_CASE("pick-place-wall: the wall's extent, the puck starting inside the tabl
     double tcp[3];
     sim.tcp_center(tcp);
     const double* hp = sim.hand_pos();
-    const double hand[3] = {hp[0] + pt[0] - tcp[0], hp[1] + pt[1] - tcp[1],
-                            hp[2] + pt[2] - tcp[2]};
+    const double hand[3] = {hp[0] + pt[0] - tcp[0], hp[1] + pt[1] - tcp[1], hp[2] + pt[2] - tcp[2]};
     place_hand(*e, hand);
     const double a[4] = {0, 0, 0, 1};
     info = eval_now(*e, a, obs);
@@ -409,8 +412,9 @@ TEST_CASE("pick-place-wall: the wall's extent, the puck starting inside the tabl
 
 //---- pick-out-of-hole (P3.6) ----
 
-TEST_CASE("pick-out-of-hole: the puck rests in the hole, the mocap may go 5 cm under the table, "
-          "success and reward") {
+TEST_CASE(
+    "pick-out-of-hole: the puck rests in the hole, the mocap may go 5 cm under the table, "
+    "success and reward") {
   auto e = make_env("pick-out-of-hole");
   Sim& sim = e->sim();
   CHECK(e->task().spec().mocap_low[2] == doctest::Approx(-0.05));
@@ -439,8 +443,7 @@ TEST_CASE("pick-out-of-hole: the puck rests in the hole, the mocap may go 5 cm u
     double tcp[3];
     sim.tcp_center(tcp);
     const double* hp = sim.hand_pos();
-    const double hand[3] = {hp[0] + pt[0] - tcp[0], hp[1] + pt[1] - tcp[1],
-                            hp[2] + pt[2] - tcp[2]};
+    const double hand[3] = {hp[0] + pt[0] - tcp[0], hp[1] + pt[1] - tcp[1], hp[2] + pt[2] - tcp[2]};
     place_hand(*e, hand);
     const double a[4] = {0, 0, 0, 0.1};
     info = eval_now(*e, a, obs);
@@ -532,9 +535,9 @@ struct ExpertCase {
   double genuine_min;
 };
 const ExpertCase kExpertCases[] = {
-    {"handle-press", 0.9, 0.9},      {"handle-pull-side", 0.8, 0.9}, {"handle-pull", 0.9, 0.9},
-    {"push-back", 0.9, 0.9},         {"plate-slide", 0.9, 0.9},      {"plate-slide-side", 0.9, 0.9},
-    {"plate-slide-back", 0.9, 0.9},  {"pick-place-wall", 0.9, 0.9},  {"pick-out-of-hole", 0.9, 0.9},
+    {"handle-press", 0.9, 0.9},     {"handle-pull-side", 0.8, 0.9}, {"handle-pull", 0.9, 0.9},
+    {"push-back", 0.9, 0.9},        {"plate-slide", 0.9, 0.9},      {"plate-slide-side", 0.9, 0.9},
+    {"plate-slide-back", 0.9, 0.9}, {"pick-place-wall", 0.9, 0.9},  {"pick-out-of-hole", 0.9, 0.9},
     {"lever-pull", 0.9, 0.9},
 };
 // PACO_P3_ONLY=name restricts the expert runs to one task (for the report's runs)

@@ -206,8 +206,7 @@ TEST_CASE("reach-wall and plate-slide-back-side rewards at set hand positions") 
     StepInfo info = eval_now(*p, act, obs);
     double tcp[3];
     p->sim().tcp_center(tcp);
-    double reach = tol_long_tail(dist(tcp, obs + 4), 0, 0.05,
-                                 dist(p->sim().init_tcp, o0) - 0.05);
+    double reach = tol_long_tail(dist(tcp, obs + 4), 0, 0.05, dist(p->sim().init_tcp, o0) - 0.05);
     double in_place = tol_long_tail(dist(obs + 4, w + 3), 0, 0.05, dist(o0, w + 3) - 0.05);
     bool down = tcp[2] <= 0.03 && dist(tcp, obs + 4) < 0.07;
     CAPTURE(hz);
@@ -246,9 +245,7 @@ TEST_CASE("sweep-into: success is an XY distance; the reward with the tolerance 
   double ygrip = ham(tol_long_tail(dr, 0.02, 0.025, mr), tol_long_tail(dl, 0.02, 0.025, ml));
   double tcp[3];
   s.tcp_center(tcp);
-  auto xz = [](const double* a, const double* b) {
-    return std::hypot(a[0] - b[0], a[2] - b[2]);
-  };
+  auto xz = [](const double* a, const double* b) { return std::hypot(a[0] - b[0], a[2] - b[2]); };
   double cxz = tol_long_tail(xz(tcp, p), 0, 0.01, xz(o0, s.init_tcp) - 0.01);
   double cage = ham(ycage, cxz);
   double og = (cage + (cage > 0.95 ? ygrip : 0.0)) / 2;
@@ -415,9 +412,9 @@ TEST_CASE("part-4 observed points, quaternions and targets agree with the genuin
     MESSAGE("skipped: the genuine Meta-World V2 scenes are absent");
     return;
   }
-  const char* names[] = {"reach-wall", "push-wall", "sweep", "sweep-into",
-                         "plate-slide-back-side", "soccer", "shelf-place", "stick-push",
-                         "stick-pull", "peg-unplug-side"};
+  const char* names[] = {
+      "reach-wall", "push-wall",   "sweep",      "sweep-into", "plate-slide-back-side",
+      "soccer",     "shelf-place", "stick-push", "stick-pull", "peg-unplug-side"};
   for (const char* name : names) {
     auto vecs = mt50_vectors(name, 3);
     auto ours = make_env(name);
@@ -446,9 +443,15 @@ struct ExpertCase {
   double ours_min = 0.9;  // on our scenes over the test's episodes
 };
 const ExpertCase kExpertCases[] = {
-    {"reach-wall", 0.9}, {"push-wall", 0.9},   {"sweep", 0.9},
-    {"sweep-into", 0.9}, {"plate-slide-back-side", 0.9}, {"shelf-place", 0.9},
-    {"soccer", 0.9},     {"stick-push", 0.9}, {"stick-pull", 0.9},
+    {"reach-wall", 0.9},
+    {"push-wall", 0.9},
+    {"sweep", 0.9},
+    {"sweep-into", 0.9},
+    {"plate-slide-back-side", 0.9},
+    {"shelf-place", 0.9},
+    {"soccer", 0.9},
+    {"stick-push", 0.9},
+    {"stick-pull", 0.9},
     // below the 0.95 target: 46 of 50 on our scenes (8 of the CSV's first 10), 43 of 50 on the
     // genuine ones; a known shortfall of this expert, pinned here so a regression still shows
     {"peg-unplug-side", 0.8, 0.8},

@@ -300,8 +300,8 @@ TEST_CASE("drawer-open: success needs the slide at or past its -0.16 limit") {
   struct Case {
     double q;
     bool success;
-  } cases[] = {{0.0, false}, {-0.15, false}, {-0.1595, false}, {-0.1605, true}, {-0.2, true},
-               {-0.2205, false}};
+  } cases[] = {{0.0, false},    {-0.15, false}, {-0.1595, false},
+               {-0.1605, true}, {-0.2, true},   {-0.2205, false}};
   for (const Case& c : cases) {
     sim.set_joint_qpos(j, c.q);
     StepInfo info = eval_now(*e, act, obs);
@@ -323,11 +323,11 @@ TEST_CASE("drawer-open: V2 reward at hand-set states matches the spec formula") 
     double hand[3];
     double grip;
   } cases[] = {
-      {0.0, {0.0, 0.6, 0.2}, -1},      // start
-      {0.0, {0.03, 0.73, 0.08}, -1},   // at the handle
-      {-0.08, {0.03, 0.64, 0.09}, 1},  // halfway, hand close
-      {-0.1, {0.2, 0.5, 0.3}, 0},      // halfway, hand away
-      {-0.15, {0.03, 0.58, 0.07}, -1}, // nearly open
+      {0.0, {0.0, 0.6, 0.2}, -1},       // start
+      {0.0, {0.03, 0.73, 0.08}, -1},    // at the handle
+      {-0.08, {0.03, 0.64, 0.09}, 1},   // halfway, hand close
+      {-0.1, {0.2, 0.5, 0.3}, 0},       // halfway, hand away
+      {-0.15, {0.03, 0.58, 0.07}, -1},  // nearly open
   };
   for (const Case& c : cases) {
     sim.set_joint_qpos(j, c.q);
@@ -403,11 +403,11 @@ TEST_CASE("drawer-close: V2 reward at hand-set states matches the spec formula")
     double hand[3];
     double grip;
   } cases[] = {
-      {-0.15, {0.0, 0.6, 0.2}, 1},     // start
-      {-0.15, {0.03, 0.58, 0.185}, 1}, // tcp right at the point
-      {-0.15, {0.03, 0.57, 0.19}, 0},  // no closing effort: no reach reward
-      {-0.1, {0.03, 0.62, 0.2}, 0.4},  // pushing, partial effort
-      {-0.05, {0.1, 0.7, 0.3}, 1},     // nearly closed, hand away
+      {-0.15, {0.0, 0.6, 0.2}, 1},      // start
+      {-0.15, {0.03, 0.58, 0.185}, 1},  // tcp right at the point
+      {-0.15, {0.03, 0.57, 0.19}, 0},   // no closing effort: no reach reward
+      {-0.1, {0.03, 0.62, 0.2}, 0.4},   // pushing, partial effort
+      {-0.05, {0.1, 0.7, 0.3}, 1},      // nearly closed, hand away
   };
   for (const Case& c : cases) {
     sim.set_joint_qpos(j, c.q);
@@ -660,8 +660,8 @@ void replay_deviation(const std::string& name, const std::string& hybrid, const 
     gen->step(act, og, &info);
     hyb->step(act, oh, &info);
     *hand_dev = std::max(*hand_dev, norm(og[0] - oh[0], og[1] - oh[1], og[2] - oh[2]));
-    *joint_dev = std::max(*joint_dev,
-                          std::fabs(gen->sim().joint_qpos(jg) - hyb->sim().joint_qpos(jh)));
+    *joint_dev =
+        std::max(*joint_dev, std::fabs(gen->sim().joint_qpos(jg) - hyb->sim().joint_qpos(jh)));
   }
 }
 

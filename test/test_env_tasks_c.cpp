@@ -140,14 +140,38 @@ TEST_CASE("tasks c: specs carry the spec's ranges, hand start and goal space") {
     double goal_low[3], goal_high[3];
   };
   const Expect expect[4] = {
-      {kButton, "button-press-topdown", {0, 0.4, 0.2}, 3, {-0.1, 0.8, 0.115}, {0.1, 0.9, 0.115},
-       {-0.5, 0.4, 0.05}, {0.5, 1, 0.5}},
-      {kPeg, "peg-insert-side", {0, 0.6, 0.2}, 6, {0, 0.5, 0.02, -0.35, 0.4, -0.001},
-       {0.2, 0.7, 0.02, -0.25, 0.7, 0.001}, {-0.32, 0.4, 0.129}, {-0.22, 0.7, 0.131}},
-      {kWindowOpen, "window-open", {0, 0.4, 0.2}, 3, {-0.1, 0.7, 0.16}, {0.1, 0.9, 0.16},
-       {-0.5, 0.4, 0.05}, {0.5, 1, 0.5}},
-      {kWindowClose, "window-close", {0, 0.4, 0.2}, 3, {0, 0.75, 0.2}, {0, 0.9, 0.2},
-       {-0.5, 0.4, 0.05}, {0.5, 1, 0.5}},
+      {kButton,
+       "button-press-topdown",
+       {0, 0.4, 0.2},
+       3,
+       {-0.1, 0.8, 0.115},
+       {0.1, 0.9, 0.115},
+       {-0.5, 0.4, 0.05},
+       {0.5, 1, 0.5}},
+      {kPeg,
+       "peg-insert-side",
+       {0, 0.6, 0.2},
+       6,
+       {0, 0.5, 0.02, -0.35, 0.4, -0.001},
+       {0.2, 0.7, 0.02, -0.25, 0.7, 0.001},
+       {-0.32, 0.4, 0.129},
+       {-0.22, 0.7, 0.131}},
+      {kWindowOpen,
+       "window-open",
+       {0, 0.4, 0.2},
+       3,
+       {-0.1, 0.7, 0.16},
+       {0.1, 0.9, 0.16},
+       {-0.5, 0.4, 0.05},
+       {0.5, 1, 0.5}},
+      {kWindowClose,
+       "window-close",
+       {0, 0.4, 0.2},
+       3,
+       {0, 0.75, 0.2},
+       {0, 0.9, 0.2},
+       {-0.5, 0.4, 0.05},
+       {0.5, 1, 0.5}},
   };
   for (const Expect& e : expect) {
     CAPTURE(e.name);
@@ -224,7 +248,10 @@ TEST_CASE("button-press-topdown: reset layout, observation and the V2 reward") {
 
   // hand-placed states: far above, on the point (pressing), and with the button pressed in
   int btn = s.joint("btnbox_joint");
-  struct State { double q, hx, hy, hz_above_point; double grip; };
+  struct State {
+    double q, hx, hy, hz_above_point;
+    double grip;
+  };
   const State states[] = {{0.0, 0.05, 0.6, 0.2, 1.0},
                           {0.0, 0.0, 0.0, 0.045, 1.0},
                           {-0.04, 0.0, 0.0, 0.05, -1.0},
@@ -313,7 +340,11 @@ TEST_CASE("peg-insert-side: reset layout, observation and the V2 reward") {
 
   // head positions: on the table (reset), inside the lower prism, in front of the hole, and in
   // it; the hand on the grasp site or away
-  struct State { double head[3]; bool hand_on_peg; double grip; };
+  struct State {
+    double head[3];
+    bool hand_on_peg;
+    double grip;
+  };
   const State states[] = {
       {{v[0] - 0.1, v[1], v[2]}, false, 0.0},
       {{v[0] - 0.1, v[1], v[2]}, true, 1.0},
@@ -325,8 +356,10 @@ TEST_CASE("peg-insert-side: reset layout, observation and the V2 reward") {
   for (const State& st : states) {
     place_head(st.head[0], st.head[1], st.head[2]);
     const double* grasp = s.site_pos(s.site("pegGrasp"));
-    if (st.hand_on_peg) place_hand(*env, grasp[0], grasp[1] + 0.003, grasp[2] + 0.045);
-    else place_hand(*env, 0.1, 0.55, 0.25);
+    if (st.hand_on_peg)
+      place_hand(*env, grasp[0], grasp[1] + 0.003, grasp[2] + 0.045);
+    else
+      place_hand(*env, 0.1, 0.55, 0.25);
     double act[4] = {0.2, -0.1, 0.3, st.grip};
     StepInfo info = observe_and_evaluate(*env, act, obs);
 
@@ -405,7 +438,8 @@ TEST_CASE("window-open and window-close: reset layout, observation and the V2 re
     CHECK(g[0] == doctest::Approx(v[0] + (open ? 0.2 : 0.0)).epsilon(1e-12));
     CHECK(g[1] == v[1]);
     CHECK(g[2] == v[2]);
-    // the point: handleOpenStart = W + (-0.04 + q, -0.095, 0), handleCloseStart = W + (0.01 + q, ..)
+    // the point: handleOpenStart = W + (-0.04 + q, -0.095, 0), handleCloseStart = W + (0.01 + q,
+    // ..)
     double q0 = s.joint_qpos(slide);
     CHECK(obs[4] == doctest::Approx(v[0] + (open ? -0.04 : 0.01) + q0).epsilon(1e-9));
     CHECK(obs[5] == doctest::Approx(v[1] - 0.095).epsilon(1e-9));
@@ -415,17 +449,23 @@ TEST_CASE("window-open and window-close: reset layout, observation and the V2 re
     // handle_init, read after forward (our decision on V2's stale read)
     double handle_init[3] = {v[0] + (open ? -0.04 : 0.21), v[1] - 0.095, v[2]};
 
-    struct State { double q, hx, hy, hz; };
-    const State states[] = {{0.0, 0.0, 0.4, 0.2}, {0.05, -0.03, -0.03, -0.08},
-                            {0.12, 0.01, 0.0, 0.045}, {0.2, 0.0, -0.02, 0.0},
+    struct State {
+      double q, hx, hy, hz;
+    };
+    const State states[] = {{0.0, 0.0, 0.4, 0.2},
+                            {0.05, -0.03, -0.03, -0.08},
+                            {0.12, 0.01, 0.0, 0.045},
+                            {0.2, 0.0, -0.02, 0.0},
                             {0.195, -0.05, 0.2, 0.1}};
     for (const State& st : states) {
       s.set_joint_qpos(slide, st.q);
       s.forward();
       const double* site = s.site_pos(s.site(open ? "handleOpenStart" : "handleCloseStart"));
       double p[3] = {site[0], site[1], site[2]};
-      if (st.hy == 0.4) place_hand(*env, 0.0, 0.4, 0.2);
-      else place_hand(*env, p[0] + st.hx, p[1] + st.hy, p[2] + st.hz);
+      if (st.hy == 0.4)
+        place_hand(*env, 0.0, 0.4, 0.2);
+      else
+        place_hand(*env, p[0] + st.hx, p[1] + st.hy, p[2] + st.hz);
       double act[4] = {0, 0, 0, 1};
       StepInfo info = observe_and_evaluate(*env, act, obs);
       double tcp[3];

@@ -920,7 +920,7 @@ TEST_CASE("mlp planned_bytes: exactly what a net of every layer kind allocates")
   for (int variant = 0; variant < 8; ++variant) {
     nn::MlpConfig m;
     m.dims = {13, 64, 64, variant % 2 ? 20 : 1};
-    m.kinds = variant < 2 ? std::vector<nn::LayerKind>{C, C, C}
+    m.kinds = variant < 2   ? std::vector<nn::LayerKind>{C, C, C}
               : variant < 4 ? std::vector<nn::LayerKind>{S, S, P}
               : variant < 6 ? std::vector<nn::LayerKind>{S, C, S}
                             : std::vector<nn::LayerKind>{C, P, C};

@@ -947,9 +947,10 @@ TEST_CASE("update() and act() allocate nothing after construction") {
   }
 }
 
-TEST_CASE("agent planned_bytes: what every layout allocates; a learner over the budget is refused") {
-  std::vector<std::string> presets = {"paco", "mt-sac", "mh-sac", "single-task-sac",
-                                      "paco-actor-only", "paco-output-only"};
+TEST_CASE(
+    "agent planned_bytes: what every layout allocates; a learner over the budget is refused") {
+  std::vector<std::string> presets = {
+      "paco", "mt-sac", "mh-sac", "single-task-sac", "paco-actor-only", "paco-output-only"};
   for (const std::string& p : presets) {
     for (bool bf16 : {false, true}) {
       if (bf16 && !nn::bf16_native()) continue;
@@ -1071,7 +1072,8 @@ TEST_CASE("update: parameters after 3 updates are bit-identical to the recorded 
   const std::map<std::string, std::vector<uint64_t>> recorded = {
       {"avx512",
        {0x9f8d8e0461fe9915ull, 0x6c95acb964b65243ull, 0x5dbca0b6e589239cull, 0x03a1f4bb961178fbull,
-        0x540f4ef037a96b2dull, 0xf9f445fa09fdc00cull, 0xa9d3c662429a0d07ull, 0xe896d8ff708ce4fbull}},
+        0x540f4ef037a96b2dull, 0xf9f445fa09fdc00cull, 0xa9d3c662429a0d07ull,
+        0xe896d8ff708ce4fbull}},
   };
   auto it = recorded.find(isa);
   const bool have = it != recorded.end() && it->second.size() == cases.size();
@@ -1154,7 +1156,8 @@ TEST_CASE("actor_two_step: the actor grad is the mean of the one-step grads at s
   check_close("two-step actor grad", t2.agent->actor().grads(), mean, 1e-5, 1e-9);
   // the one-step actor grad is not that mean (the test can tell the two apart)
   double apart = 0;
-  for (size_t i = 0; i < g1.size(); ++i) apart = std::max(apart, (double)std::fabs(g1[i] - mean[i]));
+  for (size_t i = 0; i < g1.size(); ++i)
+    apart = std::max(apart, (double)std::fabs(g1[i] - mean[i]));
   CHECK(apart > 1e-4);
   for (int i = 0; i < 2; ++i) {
     std::vector<float> half = a1.grads(a1.agent->critic(i));

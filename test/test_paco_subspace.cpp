@@ -236,8 +236,8 @@ TEST_CASE("frozen_sets: the frozen sets (nets and targets) stay bit-identical, t
       };
       auto sets = [&](paco::Agent& ag, int k) {
         std::vector<std::vector<float>> all;
-        for (nn::Mlp* net : {&ag.actor(), &ag.critic(0), &ag.critic(1), &ag.target(0),
-                             &ag.target(1)})
+        for (nn::Mlp* net :
+             {&ag.actor(), &ag.critic(0), &ag.critic(1), &ag.target(0), &ag.target(1)})
           for (int l = 0; l < net->num_layers(); ++l) all.push_back(set_of(*net, l, k));
         return all;
       };

@@ -295,7 +295,8 @@ TEST_CASE("render: bad flags and missing files are one-line errors") {
                        "/tmp/paco_no_such.bin");
   check_one_line_error("render --run /tmp/paco_no_such_run --out " + x + "/", "paco_no_such_run");
   check_one_line_error("render --scripted --task nope --out " + x + "/", "--task 'nope'");
-  check_one_line_error("render --scripted --out " + x + ".mp4", "ffmpeg", "PACO_FFMPEG=/nonexistent");
+  check_one_line_error("render --scripted --out " + x + ".mp4", "ffmpeg",
+                       "PACO_FFMPEG=/nonexistent");
 }
 
 TEST_CASE("render --scripted: N PNG frames of the asked size; an unknown camera") {

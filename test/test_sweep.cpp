@@ -35,7 +35,9 @@ namespace {
 
 using test_util::slurp;
 
-std::string scratch(const std::string& name) { return test_util::scratch_dir("paco_test_sweep", name); }
+std::string scratch(const std::string& name) {
+  return test_util::scratch_dir("paco_test_sweep", name);
+}
 
 // a plan file in dir with the given JSON
 std::string write_plan(const std::string& dir, const std::string& name, const nlohmann::json& j) {
@@ -107,7 +109,9 @@ bool wait_until(Pred pred, pid_t pid) {
 nlohmann::json tiny_grid(const std::string& sweep_dir) {
   return {{"dir", sweep_dir},
           {"base", {{"profile", "tiny"}, {"ckpt_every", 200}, {"eval_every", 1000}}},
-          {"grid", {{"preset", nlohmann::json::array({"paco", "mt-sac"})}, {"seed", nlohmann::json::array({1, 2})}}}};
+          {"grid",
+           {{"preset", nlohmann::json::array({"paco", "mt-sac"})},
+            {"seed", nlohmann::json::array({1, 2})}}}};
 }
 
 }  // namespace
@@ -126,17 +130,20 @@ TEST_CASE("sweep plan: points in order, names, every key through the trainer's t
     CHECK(p.method == (i < 2 ? "paco" : "mt-sac"));
     CHECK(p.seed == 1 + i % 2);
     CHECK(p.profile == "tiny");
-    CHECK(p.env_steps == 2000);  // the tiny profile's
+    CHECK(p.env_steps == 2000);                  // the tiny profile's
     CHECK(p.planned_bytes > 20000u * 84u * 4u);  // at least the tiny replay
   }
   CHECK(!plan.stop_relaunch.enabled);
   // other grid keys join the name (alphabetically, after the preset); base keys do not
-  const sweep::Plan k = sweep::load_plan(write_plan(
-      d, "k.json",
-      {{"dir", d + "/k"},
-       {"base", {{"profile", "tiny"}, {"sac.hidden", 16}}},
-       {"grid", {{"sac.K", nlohmann::json::array({3, 8})}, {"preset", nlohmann::json::array({"paco"})},
-                 {"variation", nlohmann::json::array({"fixed"})}, {"seed", nlohmann::json::array({7})}}}}));
+  const sweep::Plan k =
+      sweep::load_plan(write_plan(d, "k.json",
+                                  {{"dir", d + "/k"},
+                                   {"base", {{"profile", "tiny"}, {"sac.hidden", 16}}},
+                                   {"grid",
+                                    {{"sac.K", nlohmann::json::array({3, 8})},
+                                     {"preset", nlohmann::json::array({"paco"})},
+                                     {"variation", nlohmann::json::array({"fixed"})},
+                                     {"seed", nlohmann::json::array({7})}}}}));
   REQUIRE(k.points.size() == 2);
   CHECK(k.points[0].name == "paco-sac.K=3-variation=fixed-s7");
   CHECK(k.points[1].name == "paco-sac.K=8-variation=fixed-s7");
@@ -156,7 +163,8 @@ TEST_CASE("sweep plan: points in order, names, every key through the trainer's t
                       "/k/runs/paco-sac.K=8-variation=fixed-s7 --threads 3 --seed 7 --set sac.K=8 "
                       "--set sac.hidden=16 --set variation=fixed ");
   const std::vector<std::string> resume = sweep::train_args(k, k.points[1], 7, true, 2);
-  CHECK(resume == std::vector<std::string>{"train", "--resume", d + "/k/runs/paco-sac.K=8-variation=fixed-s7",
+  CHECK(resume == std::vector<std::string>{"train", "--resume",
+                                           d + "/k/runs/paco-sac.K=8-variation=fixed-s7",
                                            "--threads", "2"});
 }
 
@@ -174,23 +182,29 @@ TEST_CASE("sweep plan: a bad plan is one line naming the point, as train words i
   std::string e = plan_error(d, with_base({{"sac.K", 0}}));
   CHECK(e == d + "/bad.json: point paco-s1 (base): " + train_says.substr(0, train_says.size() - 1));
   e = plan_error(d, with_base({{"sac.kk", 3}}));
-  CHECK(e.find("point paco-s1 (base): unknown config key 'sac.kk' (did you mean: sac.K") != std::string::npos);
+  CHECK(e.find("point paco-s1 (base): unknown config key 'sac.kk' (did you mean: sac.K") !=
+        std::string::npos);
   // a value only one point has: that point is named
   nlohmann::json j = tiny_grid(d + "/s");
   j["grid"]["preset"] = nlohmann::json::array({"paco", "pac0"});
   e = plan_error(d, j);
-  CHECK(e.find("point pac0-s1: --preset: config key 'preset' = 'pac0': expected one of paco|") != std::string::npos);
+  CHECK(e.find("point pac0-s1: --preset: config key 'preset' = 'pac0': expected one of paco|") !=
+        std::string::npos);
   // keys checked together, as train does (one-hot w needs K = T)
   e = plan_error(d, with_base({{"sac.w_init", "onehot"}}));
-  CHECK(e.find("point paco-s1: learner keys (sac.*): config: w_init=onehot needs K = num_tasks") != std::string::npos);
+  CHECK(e.find("point paco-s1: learner keys (sac.*): config: w_init=onehot needs K = num_tasks") !=
+        std::string::npos);
   j = tiny_grid(d + "/s");
   j["grid"]["sac.K"] = nlohmann::json::array({3, 0});
   e = plan_error(d, j);
   CHECK(e.find("point paco-sac.K=0-s1 (grid): config key 'sac.K' = '0'") != std::string::npos);
   // the plan's own shape
-  CHECK(plan_error(d, with_base({{"seed", 3}})).find("'seed' is in both base and grid") != std::string::npos);
-  CHECK(plan_error(d, with_base({{"threads", 2}})).find("'threads' cannot be set in a plan") != std::string::npos);
-  CHECK(plan_error(d, with_base({{"run_dir", "x"}})).find("'run_dir' cannot be set") != std::string::npos);
+  CHECK(plan_error(d, with_base({{"seed", 3}})).find("'seed' is in both base and grid") !=
+        std::string::npos);
+  CHECK(plan_error(d, with_base({{"threads", 2}})).find("'threads' cannot be set in a plan") !=
+        std::string::npos);
+  CHECK(plan_error(d, with_base({{"run_dir", "x"}})).find("'run_dir' cannot be set") !=
+        std::string::npos);
   j = tiny_grid(d + "/s");
   j["grid"]["seed"] = nlohmann::json::array();
   CHECK(plan_error(d, j).find("grid: 'seed' must be a non-empty list") != std::string::npos);
@@ -205,9 +219,12 @@ TEST_CASE("sweep plan: a bad plan is one line naming the point, as train words i
   CHECK(plan_error(d, j).find("\"dir\" (the sweep folder) is missing") != std::string::npos);
   j = tiny_grid(d + "/s");
   j["stop_relaunch"] = {{"max_relaunches", 2}, {"seed_offset", 2}};
-  CHECK(plan_error(d, j).find("seed 2 of point paco-s2 is not below seed_offset 2") != std::string::npos);
+  CHECK(plan_error(d, j).find("seed 2 of point paco-s2 is not below seed_offset 2") !=
+        std::string::npos);
   j["stop_relaunch"] = {{"max_relaunches", 0}};
-  CHECK(plan_error(d, j).find("stop_relaunch.max_relaunches = 0: expected an integer in [1, 100]") != std::string::npos);
+  CHECK(
+      plan_error(d, j).find("stop_relaunch.max_relaunches = 0: expected an integer in [1, 100]") !=
+      std::string::npos);
   j = tiny_grid(d + "/s");
   j["slurm"] = {{"mem", "4 GB"}};
   CHECK(plan_error(d, j).find("slurm.mem '4 GB'") != std::string::npos);
@@ -226,7 +243,8 @@ TEST_CASE("sweep plan: a bad plan is one line naming the point, as train words i
     CHECK(m.find("broken.json: not valid JSON") != std::string::npos);
   }
   // every message is one line
-  for (auto& msg : {e, train_says.substr(0, train_says.size() - 1)}) CHECK(msg.find('\n') == std::string::npos);
+  for (auto& msg : {e, train_says.substr(0, train_says.size() - 1)})
+    CHECK(msg.find('\n') == std::string::npos);
   // through the program: exit code 2 and one line; nothing written
   const std::string bad = write_plan(d, "bad2.json", with_base({{"sac.K", 0}}));
   const Result r = run({"sweep", "--plan", bad}, d);
@@ -243,33 +261,37 @@ TEST_CASE("sweep plan: a bad plan is one line naming the point, as train words i
   CHECK(o.code == 2);
   CHECK(o.err.find("holds another plan than") != std::string::npos);
   CHECK(run({"sweep", "--plan", good, "--dir", d + "/s"}, d).code == 2);
-  CHECK(run({"sweep", "--dir", d + "/s", "--point", "4"}, d).err.find("--point 4: the plan has points 0 to 3") != std::string::npos);
+  CHECK(run({"sweep", "--dir", d + "/s", "--point", "4"}, d)
+            .err.find("--point 4: the plan has points 0 to 3") != std::string::npos);
 }
 
 TEST_CASE("sweep slurm: the array script (resources, requeue, signal) without submitting") {
   const std::string d = scratch("slurm");
   nlohmann::json j = tiny_grid(d + "/s");
-  j["slurm"] = {{"cpus_per_task", 3}, {"time", "01:30:00"}, {"partition", "short"},
-                {"account", "lab"}, {"signal_s", 120}, {"extra", nlohmann::json::array({"--qos=low"})}};
+  j["slurm"] = {{"cpus_per_task", 3},   {"time", "01:30:00"},
+                {"partition", "short"}, {"account", "lab"},
+                {"signal_s", 120},      {"extra", nlohmann::json::array({"--qos=low"})}};
   const sweep::Plan plan = sweep::load_plan(write_plan(d, "p.json", j));
   CHECK(sweep::array_spec({0, 1, 2, 5, 7, 8}, 0) == "0-2,5,7-8");
   CHECK(sweep::array_spec({3}, 2) == "3%2");
   // the memory: the largest point's learner plan and the process beside it
   const int64_t mib = sweep::element_memory_mib(plan, {0, 1, 2, 3});
-  CHECK(plan.points[0].process_bytes == plan.points[0].planned_bytes + sweep::process_overhead_bytes(1));
-  CHECK(sweep::process_overhead_bytes(1) == (74u + 66u) << 20);       // the tiny profile's 1 episode
-  CHECK(sweep::process_overhead_bytes(50) == (74u + 660u) << 20);     // a wave is at most 10
+  CHECK(plan.points[0].process_bytes ==
+        plan.points[0].planned_bytes + sweep::process_overhead_bytes(1));
+  CHECK(sweep::process_overhead_bytes(1) == (74u + 66u) << 20);    // the tiny profile's 1 episode
+  CHECK(sweep::process_overhead_bytes(50) == (74u + 660u) << 20);  // a wave is at most 10
   CHECK(mib == (int64_t)std::ceil(plan.points[0].process_bytes / 1048576.0 * 1.1));
-  const std::string s = sweep::sbatch_script(plan, plan.slurm, {1, 2, 3}, "/opt/paco_mt10", "/work");
+  const std::string s =
+      sweep::sbatch_script(plan, plan.slurm, {1, 2, 3}, "/opt/paco_mt10", "/work");
   for (const std::string& line : std::vector<std::string>{
            "#!/bin/bash\n", "#SBATCH --array=1-3\n", "#SBATCH --cpus-per-task=3\n",
-        "#SBATCH --mem=" + std::to_string(sweep::element_memory_mib(plan, {1, 2, 3})) + "M\n",
-        "#SBATCH --time=01:30:00\n", "#SBATCH --partition=short\n", "#SBATCH --account=lab\n",
-        "#SBATCH --requeue\n", "#SBATCH --signal=B:TERM@120\n", "#SBATCH --open-mode=append\n",
-        "#SBATCH --output=" + d + "/s/slurm/%A_%a.out\n", "#SBATCH --chdir=/work\n",
-        "#SBATCH --qos=low\n",
-        "exec '/opt/paco_mt10' sweep --dir '" + d +
-            "/s' --point \"$SLURM_ARRAY_TASK_ID\" --threads \"${SLURM_CPUS_PER_TASK:-3}\"\n"})
+           "#SBATCH --mem=" + std::to_string(sweep::element_memory_mib(plan, {1, 2, 3})) + "M\n",
+           "#SBATCH --time=01:30:00\n", "#SBATCH --partition=short\n", "#SBATCH --account=lab\n",
+           "#SBATCH --requeue\n", "#SBATCH --signal=B:TERM@120\n", "#SBATCH --open-mode=append\n",
+           "#SBATCH --output=" + d + "/s/slurm/%A_%a.out\n", "#SBATCH --chdir=/work\n",
+           "#SBATCH --qos=low\n",
+           "exec '/opt/paco_mt10' sweep --dir '" + d +
+               "/s' --point \"$SLURM_ARRAY_TASK_ID\" --threads \"${SLURM_CPUS_PER_TASK:-3}\"\n"})
     CHECK_MESSAGE(s.find(line) != std::string::npos, line);
   // through the program, flags over the plan's values; the folder gets plan.json and the points
   const Result r = run({"sweep", "--plan", d + "/p.json", "--launcher", "slurm", "--no-submit",
@@ -296,8 +318,8 @@ TEST_CASE("sweep local: killed in the middle and started again, finished points 
   const std::string d = scratch("local");
   const std::string s = d + "/s";
   const std::string plan = write_plan(d, "p.json", tiny_grid(s));
-  const std::vector<std::string> cmd = {"sweep", "--plan", plan, "--launcher", "local",
-                                        "--parallel", "1", "--threads", "1"};
+  const std::vector<std::string> cmd = {"sweep",      "--plan", plan,        "--launcher", "local",
+                                        "--parallel", "1",      "--threads", "1"};
   // stopped (SIGTERM to the sweep) while the second point runs, after its first checkpoint
   const pid_t pid = test_util::spawn_main(cmd, d + "/out1.txt", d + "/err1.txt", false);
   const bool caught = wait_until(
@@ -327,7 +349,8 @@ TEST_CASE("sweep local: killed in the middle and started again, finished points 
   const Result status1 = run({"sweep", "--status", "--dir", s}, d);
   CHECK(status1.code == 0);
   CHECK(status1.out.find("4 points: 1 finished, 3 pending") != std::string::npos);
-  CHECK(status1.out.find(util::fmt("paco-s2    pending (resumes at %lld of 2000 env steps)", (long long)stopped_at)) != std::string::npos);
+  CHECK(status1.out.find(util::fmt("paco-s2    pending (resumes at %lld of 2000 env steps)",
+                                   (long long)stopped_at)) != std::string::npos);
   const std::string log1 = slurp(s + "/runs/paco-s1/output.log");
   const std::string eval1 = slurp(s + "/runs/paco-s1/eval.csv");
 
@@ -335,13 +358,15 @@ TEST_CASE("sweep local: killed in the middle and started again, finished points 
   const Result r2 = run(cmd, d);
   REQUIRE_MESSAGE(r2.code == 0, (r2.out + r2.err));
   CHECK(r2.out.find("paco-s1: finished at 2000 env steps: skipped") != std::string::npos);
-  CHECK(r2.out.find(util::fmt("paco-s2: resuming at %lld env steps", (long long)stopped_at)) != std::string::npos);
+  CHECK(r2.out.find(util::fmt("paco-s2: resuming at %lld env steps", (long long)stopped_at)) !=
+        std::string::npos);
   CHECK(r2.out.find("4 finished, 0 failed") != std::string::npos);
   CHECK(slurp(s + "/runs/paco-s1/output.log") == log1);  // not run again
   CHECK(slurp(s + "/runs/paco-s1/eval.csv") == eval1);
   // one resumed attempt (the sweep heads each attempt's part of the log with its command)
   CHECK(count(slurp(s + "/runs/paco-s2/output.log"), "\n[sweep] ") == 1);
-  CHECK(count(slurp(s + "/runs/paco-s2/output.log"), "train --resume " + s + "/runs/paco-s2 --threads 1\n") == 1);
+  CHECK(count(slurp(s + "/runs/paco-s2/output.log"),
+              "train --resume " + s + "/runs/paco-s2 --threads 1\n") == 1);
   CHECK(count(slurp(s + "/runs/paco-s1/output.log"), "[sweep] ") == 1);
   for (const std::string p : {"paco-s1", "paco-s2", "mt-sac-s1", "mt-sac-s2"}) {
     INFO(p);
@@ -365,15 +390,20 @@ TEST_CASE("sweep local: killed in the middle and started again, finished points 
   CHECK(status.out.find("mt-sac-s1  finished at 2000 env steps") != std::string::npos);
 }
 
-TEST_CASE("sweep stop-relaunch: a task loss past epsilon relaunches the point with the next seed, at most R times") {
+TEST_CASE(
+    "sweep stop-relaunch: a task loss past epsilon relaunches the point with the next seed, at "
+    "most R times") {
   const std::string d = scratch("relaunch");
   const std::string s = d + "/s";
   // epsilon 1e-9: every MT-SAC update passes it (its detector is on); PaCo's maskout masks
   // instead and the run goes on (its preset has no detector)
   const nlohmann::json j = {
       {"dir", s},
-      {"base", {{"profile", "tiny"}, {"env_steps", 400}, {"eval_every", 0}, {"sac.loss_threshold", 1e-9}}},
-      {"grid", {{"preset", nlohmann::json::array({"mt-sac", "paco"})}, {"seed", nlohmann::json::array({1})}}},
+      {"base",
+       {{"profile", "tiny"}, {"env_steps", 400}, {"eval_every", 0}, {"sac.loss_threshold", 1e-9}}},
+      {"grid",
+       {{"preset", nlohmann::json::array({"mt-sac", "paco"})},
+        {"seed", nlohmann::json::array({1})}}},
       {"stop_relaunch", {{"max_relaunches", 2}, {"seed_offset", 100}}}};
   const Result r = run({"sweep", "--plan", write_plan(d, "p.json", j), "--threads", "1"}, d);
   CHECK(r.code == 1);  // a point failed
@@ -395,8 +425,10 @@ TEST_CASE("sweep stop-relaunch: a task loss past epsilon relaunches the point wi
     CHECK(!util::file_exists(t + "/ckpt/latest"));  // ended without a checkpoint
   }
   CHECK(nlohmann::json::parse(slurp(s + "/runs/mt-sac-s1/config.json"))["seed"] == 201);
-  CHECK(nlohmann::json::parse(slurp(s + "/runs/mt-sac-s1/config.json"))["stop_relaunch_exit"] == true);
-  CHECK(slurp(s + "/runs/mt-sac-s1/output.log").find("stop-relaunch: the loss of") != std::string::npos);
+  CHECK(nlohmann::json::parse(slurp(s + "/runs/mt-sac-s1/config.json"))["stop_relaunch_exit"] ==
+        true);
+  CHECK(slurp(s + "/runs/mt-sac-s1/output.log").find("stop-relaunch: the loss of") !=
+        std::string::npos);
   const nlohmann::json p = point_json(s, "paco-s1");
   CHECK(p["state"] == "finished");
   CHECK(p["relaunches"] == 0);
@@ -409,9 +441,19 @@ TEST_CASE("sweep stop-relaunch: a task loss past epsilon relaunches the point wi
   CHECK(again.code == 1);
   CHECK(again.out.find("mt-sac-s1: failed earlier") != std::string::npos);
   // the trainer without stop_relaunch_exit only reports (exit 0 at the end), with it ends (exit 3)
-  const std::vector<std::string> train = {"train", "--preset", "mt-sac", "--profile", "tiny",
-                                          "--env-steps", "300", "--eval-every", "0", "--threads",
-                                          "1", "--set", "sac.loss_threshold=1e-9"};
+  const std::vector<std::string> train = {"train",
+                                          "--preset",
+                                          "mt-sac",
+                                          "--profile",
+                                          "tiny",
+                                          "--env-steps",
+                                          "300",
+                                          "--eval-every",
+                                          "0",
+                                          "--threads",
+                                          "1",
+                                          "--set",
+                                          "sac.loss_threshold=1e-9"};
   std::vector<std::string> a = train, b = train;
   a.insert(a.end(), {"--run-dir", d + "/a"});
   b.insert(b.end(), {"--run-dir", d + "/b", "--set", "stop_relaunch_exit=true"});

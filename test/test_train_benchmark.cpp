@@ -86,8 +86,8 @@ nlohmann::json last_json_line(const std::string& path) {
 
 // the tiny profile's short run, one thread
 std::vector<std::string> tiny_run(const std::string& run_dir, std::vector<std::string> more) {
-  std::vector<std::string> a = {"train", "--profile", "tiny", "--threads", "1", "--run-dir",
-                                run_dir};
+  std::vector<std::string> a = {"train", "--profile", "tiny", "--threads",
+                                "1",     "--run-dir", run_dir};
   a.insert(a.end(), more.begin(), more.end());
   return a;
 }
@@ -113,12 +113,15 @@ TEST_CASE("benchmark key: mt10 by default, canonical spelling, one-line errors n
     CHECK(e.find("config key 'benchmark'") != std::string::npos);
     CHECK(e.find('\n') == std::string::npos);
   }
-  CHECK(error_of([] { app::make_setup("mt10", "paco", "paper", "mt5"); })
-            .find("did you mean: mt50") != std::string::npos);
-  CHECK(error_of([] { app::make_setup("mt10", "paco", "paper", "push,drawer-opn"); })
-            .find("drawer-open") != std::string::npos);
-  CHECK(error_of([] { app::make_setup("mt10", "paco", "paper", "reach,reach"); })
-            .find("listed twice") != std::string::npos);
+  CHECK(error_of([] {
+          app::make_setup("mt10", "paco", "paper", "mt5");
+        }).find("did you mean: mt50") != std::string::npos);
+  CHECK(error_of([] {
+          app::make_setup("mt10", "paco", "paper", "push,drawer-opn");
+        }).find("drawer-open") != std::string::npos);
+  CHECK(error_of([] {
+          app::make_setup("mt10", "paco", "paper", "reach,reach");
+        }).find("listed twice") != std::string::npos);
   // set after the preset and profile were resolved for MT10's ten tasks: refused, not half-applied
   s->table.set_text("benchmark", "mt50", "test");
   const std::string late = error_of([&] { s->backend->validate(); });
@@ -227,15 +230,15 @@ TEST_CASE("benchmark memory plan: counts T = 50 and refuses at start what cannot
 TEST_CASE("benchmark runs: MT10 as before; mt1, a 3-task list and mt50 end to end; records") {
   const std::string d = scratch("runs");
   // MT10, tiny: the default and --benchmark mt10 give the same bytes
-  const std::vector<std::string> mt10 = {"--env-steps", "600", "--eval-every", "300",
-                                         "--seed", "3"};
+  const std::vector<std::string> mt10 = {"--env-steps", "600",    "--eval-every",
+                                         "300",         "--seed", "3"};
   auto with = [](std::vector<std::string> a, const std::vector<std::string>& more) {
     a.insert(a.end(), more.begin(), more.end());
     return a;
   };
   REQUIRE(run_main(tiny_run(d + "/def", with(mt10, {"--dump-params", d + "/def.bin"})), d) == 0);
-  REQUIRE(run_main(tiny_run(d + "/flag", with(mt10, {"--benchmark", "mt10", "--dump-params",
-                                                     d + "/flag.bin"})),
+  REQUIRE(run_main(tiny_run(d + "/flag",
+                            with(mt10, {"--benchmark", "mt10", "--dump-params", d + "/flag.bin"})),
                    d) == 0);
   const std::string params = slurp(d + "/def.bin"), eval_csv = slurp(d + "/def/eval.csv");
   REQUIRE(params.size() > 10000);
@@ -255,9 +258,9 @@ TEST_CASE("benchmark runs: MT10 as before; mt1, a 3-task list and mt50 end to en
       {"avx512", {0xbdfbec96e7c00fecull, 0xa5f3cdd80e763a80ull}},
   };
   const auto it = before.find(nn::tile_gemm_isa());
-  const std::string got = util::fmt("params 0x%016llxull, eval.csv 0x%016llxull",
-                                    (unsigned long long)fnv1a(params),
-                                    (unsigned long long)fnv1a(eval_csv));
+  const std::string got =
+      util::fmt("params 0x%016llxull, eval.csv 0x%016llxull", (unsigned long long)fnv1a(params),
+                (unsigned long long)fnv1a(eval_csv));
   if (it != before.end()) {
     CHECK_MESSAGE(fnv1a(params) == it->second.first, got);
     CHECK_MESSAGE(fnv1a(eval_csv) == it->second.second, got);
@@ -324,8 +327,7 @@ TEST_CASE("benchmark runs: MT10 as before; mt1, a 3-task list and mt50 end to en
     CHECK(train[15] == "success_assembly");
     CHECK(train[15 + 49] == "success_window-close");
   }
-  REQUIRE(run_main({"eval", "--run", m, "--episodes", "1", "--threads", "1", "--benchmark",
-                    "mt50"},
+  REQUIRE(run_main({"eval", "--run", m, "--episodes", "1", "--threads", "1", "--benchmark", "mt50"},
                    d) == 0);
   {
     const auto j = nlohmann::json::parse(slurp(m + "/eval_final.json"));
@@ -401,8 +403,9 @@ TEST_CASE("benchmark runs: MT10 as before; mt1, a 3-task list and mt50 end to en
     CHECK(app::checkpoint_benchmark(old, app::checkpoint_config(old)).text() == "mt10");
     std::remove((d + "/err.txt").c_str());
     CHECK(run_main({"eval", "--ckpt", latest, "--episodes", "1", "--benchmark", "mt50"}, d) == 2);
-    CHECK(slurp(d + "/err.txt").find("checkpoint was trained on mt10 (10 tasks), this run asks "
-                                     "for mt50 (50 tasks)") != std::string::npos);
+    CHECK(slurp(d + "/err.txt")
+              .find("checkpoint was trained on mt10 (10 tasks), this run asks "
+                    "for mt50 (50 tasks)") != std::string::npos);
     CHECK(run_main({"eval", "--ckpt", latest, "--episodes", "1"}, d) == 0);
     CHECK_MESSAGE(run_main({"train", "--resume", d + "/def", "--env-steps", "700"}, d) == 0,
                   slurp(d + "/err.txt"));

@@ -78,8 +78,10 @@ std::string other_value(const app::ConfigTable& t, const app::ConfigField& f) {
       if (ranged && (y > f.hi || y < f.lo)) y = 0.5 * (f.lo + f.hi);
       return util::fmt("%.17g", y);
     }
-    case Type::Bool: return v.get<bool>() ? "false" : "true";
-    case Type::String: return v.get<std::string>() + "other value/with spaces";
+    case Type::Bool:
+      return v.get<bool>() ? "false" : "true";
+    case Type::String:
+      return v.get<std::string>() + "other value/with spaces";
     case Type::Choice:
       for (auto& c : f.choices)
         if (c != v.get<std::string>()) return c;
@@ -102,8 +104,7 @@ TEST_CASE("every preset x profile resolves as before the tables were merged (JSO
   const nlohmann::json& hashes = fx["learning_hash"];
   // every preset but those added after the fixture was written, x every profile, + the toy's
   const size_t added_later = 1;  // paco-subspace
-  CHECK(resolved.size() ==
-        (paco::presets().size() - added_later) * app::profiles().size() + 1);
+  CHECK(resolved.size() == (paco::presets().size() - added_later) * app::profiles().size() + 1);
   size_t compared = 0;
   for (auto it = resolved.begin(); it != resolved.end(); ++it) {
     const std::string name = it.key();
@@ -210,8 +211,8 @@ TEST_CASE("--help and config --markdown list every key but the test fixture's") 
   for (auto& p : paco::presets()) {
     CHECK(help.find(p.meaning) != std::string::npos);
     CHECK(md.find("| `" + p.name + "` | " + p.meaning) != std::string::npos);
-    for (auto& kv : p.sets) CHECK(md.find("`sac." + kv.first + "=" + kv.second + "`") !=
-                                  std::string::npos);
+    for (auto& kv : p.sets)
+      CHECK(md.find("`sac." + kv.first + "=" + kv.second + "`") != std::string::npos);
   }
   for (auto& p : app::profiles()) {
     CHECK(help.find(p.meaning) != std::string::npos);
@@ -220,8 +221,7 @@ TEST_CASE("--help and config --markdown list every key but the test fixture's") 
   // the key table's row for one key, in full
   CHECK(md.find("| `sac.tau` | number | 0.005 | (0, 1] | fixed | Polyak rate of the target "
                 "critics |") != std::string::npos);
-  CHECK(md.find("| `env_steps` | int | 20000000 | [1, 1e+12] | may change |") !=
-        std::string::npos);
+  CHECK(md.find("| `env_steps` | int | 20000000 | [1, 1e+12] | may change |") != std::string::npos);
   std::string out;
   CHECK(run_main("config", d, &out) == 2);
   CHECK(slurp(d + "/err.txt").find("--markdown") != std::string::npos);

@@ -355,9 +355,8 @@ TEST_CASE("a log write that fails (file size limit) stops the run with one line;
 TEST_CASE("one trainer per run folder: a second one is refused; the lock dies with its holder") {
   std::string d = scratch("lock");
   const std::string run_dir = d + "/r";
-  pid_t pid = spawn(with(kToy, {"--env-steps", "2000000", "--ckpt-every", "20000", "--run-dir",
-                                run_dir}),
-                    d);
+  pid_t pid = spawn(
+      with(kToy, {"--env-steps", "2000000", "--ckpt-every", "20000", "--run-dir", run_dir}), d);
   REQUIRE(wait_for_file(run_dir + "/ckpt/latest", pid));
   // while it runs: --resume of the same folder, and a new run into it, are one-line errors
   for (const auto& args : {std::vector<std::string>{"train", "--resume", run_dir},

@@ -64,20 +64,23 @@ TEST_CASE("mt10 tiny: kill -9 after a checkpoint, resume: bit-identical learner 
   std::string d = "/tmp/paco_test_mt10_" + std::to_string(getpid());
   REQUIRE(std::system(("rm -rf '" + d + "'").c_str()) == 0);
   util::make_dirs(d);
-  std::vector<std::string> common = {"train", "--profile", "tiny", "--env-steps", "1200",
-                                     "--warmup-vec-steps", "20", "--ckpt-every", "300",
-                                     "--eval-every", "0", "--log-every", "100", "--threads", "2"};
+  std::vector<std::string> common = {"train", "--profile",          "tiny", "--env-steps",
+                                     "1200",  "--warmup-vec-steps", "20",   "--ckpt-every",
+                                     "300",   "--eval-every",       "0",    "--log-every",
+                                     "100",   "--threads",          "2"};
   auto with = [&](std::vector<std::string> more) {
     std::vector<std::string> a = common;
     a.insert(a.end(), more.begin(), more.end());
     return a;
   };
-  REQUIRE(run_wait(with({"--run-dir", d + "/a", "--dump-params", d + "/a.bin"}), d, false, "") == 0);
+  REQUIRE(run_wait(with({"--run-dir", d + "/a", "--dump-params", d + "/a.bin"}), d, false, "") ==
+          0);
   int killed = run_wait(with({"--run-dir", d + "/b"}), d, true, d + "/b/ckpt/latest");
   REQUIRE_MESSAGE(killed == -9, slurp(d + "/err.txt"));
   app::CheckpointReader ck(app::read_latest(d + "/b/ckpt"));
   CHECK(ck.header.env_steps < 1200);
-  REQUIRE(run_wait({"train", "--resume", d + "/b", "--dump-params", d + "/b.bin"}, d, false, "") == 0);
+  REQUIRE(run_wait({"train", "--resume", d + "/b", "--dump-params", d + "/b.bin"}, d, false, "") ==
+          0);
   std::string pa = slurp(d + "/a.bin"), pb = slurp(d + "/b.bin");
   REQUIRE(pa.size() > 10000);
   CHECK(pa == pb);
@@ -175,7 +178,8 @@ TEST_CASE("mt10 train: a learner or a replay larger than the machine is one line
   const std::vector<Case> cases = {
       {{"--set", "sac.replay_capacity=100000000000"},
        "not enough memory: the replay (100000000000 transitions)"},
-      {{"--set", "sac.hidden=16384", "--set", "sac.K=256"}, "not enough memory: this learner needs"},
+      {{"--set", "sac.hidden=16384", "--set", "sac.K=256"},
+       "not enough memory: this learner needs"},
   };
   for (const Case& c : cases) {
     std::vector<std::string> args = {"train", "--profile", "tiny", "--run-dir", d + "/run"};
@@ -205,10 +209,10 @@ TEST_CASE("mt10 eval: episodes in waves give the same episodes as all side by si
 TEST_CASE("bench train (tiny): JSON has the agreed shape") {
   std::string d = "/tmp/paco_test_bench_" + std::to_string(getpid());
   util::make_dirs(d);
-  REQUIRE(run_wait({"bench", "train", "--profile", "tiny", "--env-steps", "50",
-                    "--warmup-vec-steps", "10", "--no-full-replay", "--threads", "1", "--json",
-                    d + "/b.json"},
-                   d, false, "") == 0);
+  REQUIRE(
+      run_wait({"bench", "train", "--profile", "tiny", "--env-steps", "50", "--warmup-vec-steps",
+                "10", "--no-full-replay", "--threads", "1", "--json", d + "/b.json"},
+               d, false, "") == 0);
   auto j = nlohmann::json::parse(slurp(d + "/b.json"));
   CHECK(j["preset"] == "paco");
   CHECK(j["threads"] == 1);
@@ -225,9 +229,9 @@ TEST_CASE("mt10 train: --assets runs the same task code on genuine scenes; a bad
   const ScratchFolder scratch("/tmp/paco_test_assets_");
   const std::string& base = scratch.path;
   // a folder without the scene files: exit code 2 and one stderr line naming the missing file
-  int rc = run_wait({"train", "--profile", "tiny", "--assets", base + "/none", "--run-dir",
-                     base + "/bad"},
-                    base, false, "");
+  int rc = run_wait(
+      {"train", "--profile", "tiny", "--assets", base + "/none", "--run-dir", base + "/bad"}, base,
+      false, "");
   CHECK(rc == 2);
   std::string err = slurp(base + "/err.txt");
   CHECK(err.find("sawyer_reach_v2.xml") != std::string::npos);
@@ -287,9 +291,9 @@ TEST_CASE("mt10 train: a checkpoint resumes only on the scene files it was writt
   const std::string& base = scratch.path;
   // a private copy of the scene files, trained on for 200 env steps
   REQUIRE(std::system(("cp -r '" + genuine + "' '" + base + "/assets'").c_str()) == 0);
-  std::vector<std::string> train = {"train", "--profile", "tiny", "--assets", base + "/assets",
-                                    "--env-steps", "200", "--eval-every", "0", "--run-dir",
-                                    base + "/run"};
+  std::vector<std::string> train = {
+      "train", "--profile",    "tiny", "--assets",  base + "/assets", "--env-steps",
+      "200",   "--eval-every", "0",    "--run-dir", base + "/run"};
   REQUIRE(run_wait(train, base, false, "") == 0);
   // unchanged scenes: the resume goes on
   std::remove((base + "/err.txt").c_str());
@@ -303,8 +307,7 @@ TEST_CASE("mt10 train: a checkpoint resumes only on the scene files it was writt
   xml.replace(at, 12, "damping=\"11\"");
   std::ofstream(arm) << xml;
   std::remove((base + "/err.txt").c_str());
-  CHECK(run_wait({"train", "--resume", base + "/run", "--env-steps", "400"}, base, false, "") ==
-        2);
+  CHECK(run_wait({"train", "--resume", base + "/run", "--env-steps", "400"}, base, false, "") == 2);
   std::string err = slurp(base + "/err.txt");
   CHECK(err.find("other scene files") != std::string::npos);
   CHECK(err.find("ckpt-000000000300.bin") != std::string::npos);
@@ -317,10 +320,27 @@ TEST_CASE("mt10 train: a diverging learner stops with one line; the last checkpo
   // MT-SAC (no loss maskout) with absurd learning rates: its first Adam steps send the weights
   // to 1e8, the next forward overflows. Checkpoints at 100 and 200 env steps, updates from 210.
   const std::string run = base + "/run";
-  int rc = run_wait({"train", "--profile", "tiny", "--preset", "mt-sac", "--env-steps", "3000",
-                     "--warmup-vec-steps", "20", "--ckpt-every", "100", "--eval-every", "0",
-                     "--threads", "1", "--set", "sac.critic_lr=1e8", "--set", "sac.actor_lr=1e8",
-                     "--run-dir", run},
+  int rc = run_wait({"train",
+                     "--profile",
+                     "tiny",
+                     "--preset",
+                     "mt-sac",
+                     "--env-steps",
+                     "3000",
+                     "--warmup-vec-steps",
+                     "20",
+                     "--ckpt-every",
+                     "100",
+                     "--eval-every",
+                     "0",
+                     "--threads",
+                     "1",
+                     "--set",
+                     "sac.critic_lr=1e8",
+                     "--set",
+                     "sac.actor_lr=1e8",
+                     "--run-dir",
+                     run},
                     base, false, "");
   CHECK(rc == 2);
   std::string err = slurp(base + "/err.txt");
@@ -346,10 +366,23 @@ TEST_CASE("mt10 train: loss-maskout / w-reset events in events.jsonl, cut back o
   const std::string& base = scratch.path;
   // PaCo with eps = 5: the tiny nets' task losses cross it now and then, so some updates mask
   // and reset a few tasks
-  const std::vector<std::string> common = {
-      "train", "--profile", "tiny", "--env-steps", "1200", "--warmup-vec-steps", "20",
-      "--ckpt-every", "300", "--eval-every", "0", "--log-every", "100", "--threads", "2",
-      "--set", "sac.loss_threshold=5"};
+  const std::vector<std::string> common = {"train",
+                                           "--profile",
+                                           "tiny",
+                                           "--env-steps",
+                                           "1200",
+                                           "--warmup-vec-steps",
+                                           "20",
+                                           "--ckpt-every",
+                                           "300",
+                                           "--eval-every",
+                                           "0",
+                                           "--log-every",
+                                           "100",
+                                           "--threads",
+                                           "2",
+                                           "--set",
+                                           "sac.loss_threshold=5"};
   auto with = [&](std::vector<std::string> more) {
     std::vector<std::string> a = common;
     a.insert(a.end(), more.begin(), more.end());
@@ -391,9 +424,9 @@ TEST_CASE("mt10 train: loss-maskout / w-reset events in events.jsonl, cut back o
   CHECK(slurp(base + "/a/events.jsonl") == slurp(base + "/b/events.jsonl"));
   // stopped at 900, then resumed from the checkpoint at 300: the lines written after 300 are cut
   // and written again, once
-  REQUIRE(run_wait(with({"--run-dir", base + "/c", "--stop-after", "900", "--keep-checkpoints",
-                         "5"}),
-                   base, false, "") == 0);
+  REQUIRE(
+      run_wait(with({"--run-dir", base + "/c", "--stop-after", "900", "--keep-checkpoints", "5"}),
+               base, false, "") == 0);
   REQUIRE(run_wait({"train", "--resume", base + "/c", "--from-ckpt",
                     base + "/c/ckpt/ckpt-000000000300.bin"},
                    base, false, "") == 0);

@@ -322,7 +322,8 @@ TEST_CASE("fused weight grad + mixing: each of K = 20 sets equals a K = 1 run on
   }
 }
 
-TEST_CASE("compose_rows: the register path (aligned, multiples of 16) gives the plain loops' bits") {
+TEST_CASE(
+    "compose_rows: the register path (aligned, multiples of 16) gives the plain loops' bits") {
   // both sum Σ_k w_τk Φ_k in the order k = 0 .. K-1 (the first set multiplied, the others fused);
   // a destination one float off its 64-byte alignment takes the plain loops
   using namespace nn;

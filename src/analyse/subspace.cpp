@@ -126,7 +126,8 @@ std::string subspace_svg(const SubspaceSweep& s, const std::string& title) {
                        s.learned_return[t]),
              10, "middle", "#333");
     // the return along the circle (0 to 360 degrees), the tasks' learned angles dashed
-    const double x0 = t * col + 40, x1 = (t + 1) * col - 20, y0 = strip_top, y1 = strip_top + strip_h;
+    const double x0 = t * col + 40, x1 = (t + 1) * col - 20, y0 = strip_top,
+                 y1 = strip_top + strip_h;
     svg.rect(x0, y0, x1 - x0, y1 - y0, "none", "#bbbbbb");
     std::vector<double> xy;
     for (int i = 0; i < S; ++i) {
@@ -135,7 +136,8 @@ std::string subspace_svg(const SubspaceSweep& s, const std::string& title) {
     }
     if (S > 0) svg.polyline(xy.data(), S, "#2c6d2c", 1.5);
     for (int u = 0; u < T; ++u) {
-      const double x = x0 + (x1 - x0) * angle_deg_of(s.learned_w[2 * u], s.learned_w[2 * u + 1]) / 360.0;
+      const double x =
+          x0 + (x1 - x0) * angle_deg_of(s.learned_w[2 * u], s.learned_w[2 * u + 1]) / 360.0;
       svg.line(x, y0, x, y1, category_colour(u), 1, "3,3");
     }
     svg.text(x0, y1 + 14, "0", 9, "middle", "#666");

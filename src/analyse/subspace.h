@@ -12,13 +12,13 @@
 namespace analyse {
 
 struct SubspaceSweep {
-  std::vector<std::string> tasks;  // (T)
-  int episodes = 0;                // evaluation episodes per task and point
-  std::vector<double> learned_w;   // (T, 2) the tasks' w as the nets read them
+  std::vector<std::string> tasks;                       // (T)
+  int episodes = 0;                                     // evaluation episodes per task and point
+  std::vector<double> learned_w;                        // (T, 2) the tasks' w as the nets read them
   std::vector<double> learned_success, learned_return;  // (T) each task with its own w
-  std::vector<double> angle;       // (S) radians in [0, 2 pi)
-  std::vector<double> success;     // (S, T) success rate of task t with w at angle s
-  std::vector<double> ret;         // (S, T) mean episode return of task t there
+  std::vector<double> angle;                            // (S) radians in [0, 2 pi)
+  std::vector<double> success;  // (S, T) success rate of task t with w at angle s
+  std::vector<double> ret;      // (S, T) mean episode return of task t there
 };
 
 // n evenly spaced angles from 0: 2 pi i / n

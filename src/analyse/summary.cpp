@@ -93,10 +93,9 @@ bool read_csv(const fs::path& p, CsvTable* t, std::vector<std::string>* warnings
     for (size_t c = 0; ok && c < cells.size(); ++c) ok = parse_number(cells[c], &row[c]);
     if (!ok) {
       const bool last = i + 1 == lines.size();
-      warnings->push_back(util::fmt("%s: line %zu is not %zu numbers: %s", p.string().c_str(),
-                                    i + 2, t->columns.size(),
-                                    last ? "ignored (a torn last line?)"
-                                         : "it and the lines after it ignored"));
+      warnings->push_back(util::fmt(
+          "%s: line %zu is not %zu numbers: %s", p.string().c_str(), i + 2, t->columns.size(),
+          last ? "ignored (a torn last line?)" : "it and the lines after it ignored"));
       break;
     }
     t->rows.push_back(std::move(row));
@@ -211,8 +210,9 @@ RunInfo read_run(const std::string& dir, int64_t until, std::vector<std::string>
         for (int c : task_cols) e.task.push_back(row[c]);
         r.evals.push_back(std::move(e));
       }
-      std::stable_sort(r.evals.begin(), r.evals.end(),
-                       [](const EvalPoint& a, const EvalPoint& b) { return a.env_steps < b.env_steps; });
+      std::stable_sort(r.evals.begin(), r.evals.end(), [](const EvalPoint& a, const EvalPoint& b) {
+        return a.env_steps < b.env_steps;
+      });
     }
   }
 
@@ -250,8 +250,8 @@ RunInfo read_run(const std::string& dir, int64_t until, std::vector<std::string>
         r.first_explosion_steps = steps;
     }
     if (bad > 0)
-      warnings->push_back(util::fmt("%s/events.jsonl: %d line(s) not an event: ignored",
-                                    dir.c_str(), bad));
+      warnings->push_back(
+          util::fmt("%s/events.jsonl: %d line(s) not an event: ignored", dir.c_str(), bad));
   }
 
   // train.csv's last row up to --until: the trainer's totals of masked task-updates and w-resets
@@ -389,10 +389,10 @@ void summarize_method(const std::vector<RunInfo>& runs, MethodSummary* m,
   }
   if (!ends.empty()) m->final_steps = *ends.rbegin();
   if (ends.size() > 1)
-    warnings->push_back(util::fmt("method %s: its finished runs end at %zu different env steps "
-                                  "(%lld to %lld): the final is each one's last evaluation",
-                                  m->name.c_str(), ends.size(), (long long)*ends.begin(),
-                                  (long long)*ends.rbegin()));
+    warnings->push_back(util::fmt(
+        "method %s: its finished runs end at %zu different env steps "
+        "(%lld to %lld): the final is each one's last evaluation",
+        m->name.c_str(), ends.size(), (long long)*ends.begin(), (long long)*ends.rbegin()));
   m->final = util::mean_std(m->final_values);
   for (auto& tv : task_final) m->final_task.push_back(util::mean_std(tv));
 }
@@ -515,7 +515,8 @@ void curve_panel(Svg& svg, const Summary& s, double x0, double y0, double w, dou
     if (line.empty()) continue;
     // the band: the upper edge forward, the lower edge back
     std::vector<double> poly = band_hi;
-    for (size_t k = band_lo.size(); k >= 2; k -= 2) poly.insert(poly.end(), {band_lo[k - 2], band_lo[k - 1]});
+    for (size_t k = band_lo.size(); k >= 2; k -= 2)
+      poly.insert(poly.end(), {band_lo[k - 2], band_lo[k - 1]});
     svg.polygon(poly.data(), (int)poly.size() / 2, colour, 0.15);
     svg.polyline(line.data(), (int)line.size() / 2, colour, 2);
   }
@@ -602,7 +603,9 @@ nlohmann::json summary_json(const Summary& s) {
     if (m.name == s.reference)
       e["welch"] = "reference";
     else
-      e["welch"] = {{"t", num(m.welch.t)}, {"dof", num(m.welch.dof)}, {"p", num(m.welch.p)},
+      e["welch"] = {{"t", num(m.welch.t)},
+                    {"dof", num(m.welch.dof)},
+                    {"p", num(m.welch.p)},
                     {"valid", m.welch.valid}};
     nlohmann::json curve = nlohmann::json::array();
     for (const auto& p : m.curve)
@@ -620,25 +623,26 @@ nlohmann::json summary_json(const Summary& s) {
   nlohmann::json runs = nlohmann::json::array();
   for (const auto& r : s.runs) {
     auto opt = [](int64_t v) { return v < 0 ? nlohmann::json() : nlohmann::json(v); };
-    runs.push_back({{"dir", r.dir},
-                    {"name", r.name},
-                    {"method", r.method},
-                    {"seed", opt(r.seed)},
-                    {"state", r.state},
-                    {"reason", r.reason},
-                    {"finished", r.finished},
-                    {"relaunches", r.relaunches},
-                    {"target_env_steps", opt(r.target_steps)},
-                    {"reached_env_steps", r.reached_steps},
-                    {"evaluations", r.evals.size()},
-                    {"last_success", r.evals.empty() ? nlohmann::json() : num(r.evals.back().success)},
-                    {"explosions", r.has_events ? nlohmann::json(r.explosions) : nlohmann::json()},
-                    {"explosions_masked", r.event_masked},
-                    {"explosions_reset", r.event_reset},
-                    {"first_explosion_env_steps", opt(r.first_explosion_steps)},
-                    {"masked_task_updates", opt(r.total_masked)},
-                    {"w_resets", opt(r.total_resets)},
-                    {"env_faults", opt(r.env_faults)}});
+    runs.push_back(
+        {{"dir", r.dir},
+         {"name", r.name},
+         {"method", r.method},
+         {"seed", opt(r.seed)},
+         {"state", r.state},
+         {"reason", r.reason},
+         {"finished", r.finished},
+         {"relaunches", r.relaunches},
+         {"target_env_steps", opt(r.target_steps)},
+         {"reached_env_steps", r.reached_steps},
+         {"evaluations", r.evals.size()},
+         {"last_success", r.evals.empty() ? nlohmann::json() : num(r.evals.back().success)},
+         {"explosions", r.has_events ? nlohmann::json(r.explosions) : nlohmann::json()},
+         {"explosions_masked", r.event_masked},
+         {"explosions_reset", r.event_reset},
+         {"first_explosion_env_steps", opt(r.first_explosion_steps)},
+         {"masked_task_updates", opt(r.total_masked)},
+         {"w_resets", opt(r.total_resets)},
+         {"env_faults", opt(r.env_faults)}});
   }
   j["runs"] = runs;
   j["warnings"] = s.warnings;
@@ -655,7 +659,9 @@ std::string summary_markdown(const Summary& s) {
   add("Success: the mean over tasks of the evaluation success (deterministic actions, success at "
       "any step), as eval.csv has it. mean ± sample std (divisor n − 1) over the seeds that "
       "reached an evaluation; the end is every finished run's last evaluation. Welch's t-test: "
-      "each method's final success against `" + s.reference + "` (two-sided p, "
+      "each method's final success against `" +
+      s.reference +
+      "` (two-sided p, "
       "Welch–Satterthwaite dof; — with fewer than two finished seeds on a side).\n");
 
   // the methods
@@ -665,11 +671,14 @@ std::string summary_markdown(const Summary& s) {
   add("|---|---|---|---|---|---|---|---|---|---|---|---|---|");
   for (const auto& m : s.methods) {
     const bool ref = m.name == s.reference;
-    auto w = [&](double v, const char* f) { return m.welch.valid ? util::fmt(f, v) : std::string("—"); };
+    auto w = [&](double v, const char* f) {
+      return m.welch.valid ? util::fmt(f, v) : std::string("—");
+    };
     add(util::fmt("| %s%s | %zu | %d | %d | %d | %s | %s | %s | %s | %s | %lld | %lld | %lld |",
                   md_cell(m.name).c_str(), ref ? " (reference)" : "", m.runs.size(), m.finished,
-                  m.failed, m.relaunches, count_or_dash(m.final_steps).c_str(), pct(m.final).c_str(),
-                  ref ? "" : w(m.welch.t, "%.3f").c_str(), ref ? "" : w(m.welch.dof, "%.2f").c_str(),
+                  m.failed, m.relaunches, count_or_dash(m.final_steps).c_str(),
+                  pct(m.final).c_str(), ref ? "" : w(m.welch.t, "%.3f").c_str(),
+                  ref ? "" : w(m.welch.dof, "%.2f").c_str(),
                   ref ? "" : w(m.welch.p, "%.4f").c_str(), (long long)m.explosions,
                   (long long)m.masked, (long long)m.resets));
   }
@@ -683,17 +692,16 @@ std::string summary_markdown(const Summary& s) {
       "first J > ε at | masked task-updates | w-resets | env faults | relaunches | reason |");
   add("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
   for (const auto& r : s.runs)
-    add(util::fmt("| %s | %s | %s | %s | %lld | %s | %s | %s | %s | %s | %s | %s | %d | %s |",
-                  md_cell(r.name).c_str(), md_cell(r.method).c_str(),
-                  count_or_dash(r.seed).c_str(), r.state.empty() ? "—" : r.state.c_str(),
-                  (long long)r.reached_steps,
-                  r.evals.empty() ? "—" : util::fmt("%.1f %%", 100 * r.evals.back().success).c_str(),
-                  r.has_events ? std::to_string(r.explosions).c_str() : "—",
-                  r.has_events ? std::to_string(r.event_masked).c_str() : "—",
-                  count_or_dash(r.first_explosion_steps).c_str(),
-                  count_or_dash(r.total_masked).c_str(), count_or_dash(r.total_resets).c_str(),
-                  count_or_dash(r.env_faults).c_str(), r.relaunches,
-                  md_cell(r.reason).c_str()));
+    add(util::fmt(
+        "| %s | %s | %s | %s | %lld | %s | %s | %s | %s | %s | %s | %s | %d | %s |",
+        md_cell(r.name).c_str(), md_cell(r.method).c_str(), count_or_dash(r.seed).c_str(),
+        r.state.empty() ? "—" : r.state.c_str(), (long long)r.reached_steps,
+        r.evals.empty() ? "—" : util::fmt("%.1f %%", 100 * r.evals.back().success).c_str(),
+        r.has_events ? std::to_string(r.explosions).c_str() : "—",
+        r.has_events ? std::to_string(r.event_masked).c_str() : "—",
+        count_or_dash(r.first_explosion_steps).c_str(), count_or_dash(r.total_masked).c_str(),
+        count_or_dash(r.total_resets).c_str(), count_or_dash(r.env_faults).c_str(), r.relaunches,
+        md_cell(r.reason).c_str()));
 
   // each method's curve
   for (const auto& m : s.methods) {
@@ -747,9 +755,11 @@ std::string write_summary(const Summary& s, const std::string& out_dir) {
   const std::string js = summary_json(s).dump(2) + "\n";
   const std::string curves = curves_svg(s);
   const std::string tasks = task_curves_svg(s, common_tasks(s));
-  for (const auto& [name, text] : std::vector<std::pair<std::string, const std::string*>>{
-           {"summary.md", &md}, {"summary.json", &js}, {"curves.svg", &curves},
-           {"curves_tasks.svg", &tasks}})
+  for (const auto& [name, text] :
+       std::vector<std::pair<std::string, const std::string*>>{{"summary.md", &md},
+                                                               {"summary.json", &js},
+                                                               {"curves.svg", &curves},
+                                                               {"curves_tasks.svg", &tasks}})
     util::write_file_atomic(out_dir + "/" + name, text->data(), text->size());
   return md;
 }

@@ -25,26 +25,26 @@ namespace analyse {
 // one evaluation row of eval.csv
 struct EvalPoint {
   int64_t env_steps = 0;
-  double success = 0;             // success_mean
-  std::vector<double> task;       // success_<task>, in the run's task order
+  double success = 0;        // success_mean
+  std::vector<double> task;  // success_<task>, in the run's task order
 };
 
 // what a run folder holds, as far as it could be read
 struct RunInfo {
-  std::string dir, name;          // the folder and its last path part
-  std::string method;             // filled by group_runs
-  std::string preset;             // config.json's preset ("" without one)
-  int64_t seed = -1;              // -1: unknown
-  std::string state;              // finished | running | failed | relaunched | pending | stopped
-  std::string reason;             // point.json's reason (failed / relaunched)
+  std::string dir, name;  // the folder and its last path part
+  std::string method;     // filled by group_runs
+  std::string preset;     // config.json's preset ("" without one)
+  int64_t seed = -1;      // -1: unknown
+  std::string state;      // finished | running | failed | relaunched | pending | stopped
+  std::string reason;     // point.json's reason (failed / relaunched)
   int relaunches = 0;
   bool has_point = false, has_config = false;
-  nlohmann::json config;          // config.json (empty without one)
-  int64_t target_steps = -1;      // the env steps it was to run (-1: unknown)
-  int64_t reached_steps = 0;      // the last evaluation's env steps (before --until cuts)
+  nlohmann::json config;      // config.json (empty without one)
+  int64_t target_steps = -1;  // the env steps it was to run (-1: unknown)
+  int64_t reached_steps = 0;  // the last evaluation's env steps (before --until cuts)
   bool finished = false;
   std::vector<std::string> tasks;
-  std::vector<EvalPoint> evals;   // in env-step order, cut at --until
+  std::vector<EvalPoint> evals;  // in env-step order, cut at --until
   // stability: task-updates with J > epsilon (events.jsonl), of them masked and reset; the
   // trainer's totals (train.csv's last row) and env faults; the first event's env step
   int64_t explosions = 0, event_masked = 0, event_reset = 0;
@@ -56,12 +56,12 @@ struct RunInfo {
 // a method: its runs and the statistics over their seeds
 struct CurvePoint {
   int64_t env_steps = 0;
-  util::MeanStd success;             // over the runs that reached this evaluation
-  std::vector<util::MeanStd> task;   // per task
+  util::MeanStd success;            // over the runs that reached this evaluation
+  std::vector<util::MeanStd> task;  // per task
 };
 struct MethodSummary {
   std::string name;
-  std::vector<int> runs;             // indices into the run list
+  std::vector<int> runs;  // indices into the run list
   int finished = 0, failed = 0, relaunches = 0;
   std::vector<CurvePoint> curve;     // every evaluation step any of its runs reached
   int64_t final_steps = -1;          // the finished runs' last evaluation (the largest if mixed)
@@ -69,7 +69,7 @@ struct MethodSummary {
   util::MeanStd final;
   std::vector<util::MeanStd> final_task;
   std::vector<std::string> tasks;
-  util::WelchTest welch;             // final success against the reference (invalid for itself)
+  util::WelchTest welch;  // final success against the reference (invalid for itself)
   int64_t explosions = 0, masked = 0, resets = 0;
 };
 

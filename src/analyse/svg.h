@@ -12,8 +12,8 @@ class Svg {
             const std::string& stroke = "none");
   void circle(double cx, double cy, double r, const std::string& fill,
               const std::string& stroke = "none");
-  void line(double x1, double y1, double x2, double y2, const std::string& stroke,
-            double width = 1, const std::string& dash = "");
+  void line(double x1, double y1, double x2, double y2, const std::string& stroke, double width = 1,
+            const std::string& dash = "");
   // a polyline through n points xy (2n values)
   void polyline(const double* xy, int n, const std::string& stroke, double width = 1.5);
   // a closed polygon through n points xy (2n values), filled with `fill` at `opacity`

@@ -24,11 +24,12 @@ bool add_snapshot(const nlohmann::json& record, const std::string& origin, WSpac
     } else {
       for (auto it = w.begin(); it != w.end(); ++it) tasks.push_back(it.key());
       if (rank)
-        std::stable_sort(tasks.begin(), tasks.end(), [&](const std::string& a, const std::string& b) {
-          return rank(a) < rank(b);
-        });
+        std::stable_sort(
+            tasks.begin(), tasks.end(),
+            [&](const std::string& a, const std::string& b) { return rank(a) < rank(b); });
     }
-    if (K <= 0 || tasks.empty()) util::fail("%s: task_vectors has no tasks or K = %d", origin.c_str(), K);
+    if (K <= 0 || tasks.empty())
+      util::fail("%s: task_vectors has no tasks or K = %d", origin.c_str(), K);
     if (ws->history.empty()) {
       ws->tasks = tasks;
       ws->K = K;
@@ -40,8 +41,9 @@ bool add_snapshot(const nlohmann::json& record, const std::string& origin, WSpac
     s.env_steps = record.value("env_steps", (int64_t)-1);
     for (const std::string& t : tasks) {
       const nlohmann::json& row = w.at(t);
-      if ((int)row.size() != K) util::fail("%s: w of '%s' has %zu values, K = %d", origin.c_str(),
-                                           t.c_str(), row.size(), K);
+      if ((int)row.size() != K)
+        util::fail("%s: w of '%s' has %zu values, K = %d", origin.c_str(), t.c_str(), row.size(),
+                   K);
       for (auto& v : row) s.w.push_back(v.get<double>());
     }
     ws->history.push_back(std::move(s));
@@ -55,8 +57,8 @@ namespace {
 
 // the plot area of a scatter: data range -> pixels, with a margin and equal scales on both axes
 struct Frame {
-  double x0, y0, size;      // pixel origin (top-left) and side of the square area
-  double lo[2], span;       // data minimum per axis and the common span
+  double x0, y0, size;  // pixel origin (top-left) and side of the square area
+  double lo[2], span;   // data minimum per axis and the common span
   double px(double x) const { return x0 + (x - lo[0]) / span * size; }
   double py(double y) const { return y0 + size - (y - lo[1]) / span * size; }
 };
@@ -165,8 +167,8 @@ std::string pca_history_svg(const WSpace& ws, const Pca& final_pca, const std::s
   const int T = (int)ws.tasks.size(), S = (int)ws.history.size();
   const double left = 80, top = 50, size = 480;
   Svg svg(left + size + 200, top + size + 60);
-  svg.text(left, 30, util::fmt("%s: w over %d evaluations (final w's components)", title.c_str(), S),
-           15);
+  svg.text(left, 30,
+           util::fmt("%s: w over %d evaluations (final w's components)", title.c_str(), S), 15);
   // every snapshot in the final basis: xy[t][s]
   std::vector<std::vector<double>> xy(T);
   std::vector<double> all;
@@ -198,11 +200,11 @@ std::string pca_history_svg(const WSpace& ws, const Pca& final_pca, const std::s
     svg.text(px[2 * S - 2] + 9, px[2 * S - 1] + 4, ws.tasks[t], 12);
   }
   if (S > 0)
-    svg.text(left, top + size + 50,
-             util::fmt("hollow: env step %lld; filled: env step %lld",
-                       (long long)ws.history.front().env_steps,
-                       (long long)ws.history.back().env_steps),
-             11, "start", "#666");
+    svg.text(
+        left, top + size + 50,
+        util::fmt("hollow: env step %lld; filled: env step %lld",
+                  (long long)ws.history.front().env_steps, (long long)ws.history.back().env_steps),
+        11, "start", "#666");
   return svg.str();
 }
 

@@ -46,8 +46,8 @@ double time_vec_env(env::VecEnv& venv, int steps, util::Rng& rng) {
 
 // the physics only: the control write of the same random actions and 5 mj_steps per env step
 // (no observation, reward, success or auto-reset) on the same instances; returns env-steps/s.
-// One thread: the instances in order, each one's CPU time added to seconds (N,). More: handed out one
-// at a time in `order` (costliest first), as the VecEnv's balanced schedule does.
+// One thread: the instances in order, each one's CPU time added to seconds (N,). More: handed out
+// one at a time in `order` (costliest first), as the VecEnv's balanced schedule does.
 double time_raw(env::VecEnv& venv, int steps, int threads, const std::vector<int>& order,
                 std::vector<double>* seconds, util::Rng& rng) {
   int n = venv.size();
@@ -103,8 +103,7 @@ int bench_env(int argc, char** argv) {
       cxxopts::value<std::string>()->default_value("mt10"))(
       "copies", "instances per task", cxxopts::value<int>()->default_value("1"))(
       "steps", "vector steps per measurement", cxxopts::value<int>()->default_value("1000"))(
-      "rounds", "interleaved rounds (medians reported)",
-      cxxopts::value<int>()->default_value("5"))(
+      "rounds", "interleaved rounds (medians reported)", cxxopts::value<int>()->default_value("5"))(
       "assets", "genuine Meta-World assets dir (default: our scenes)",
       cxxopts::value<std::string>()->default_value(""))(
       "peer",
@@ -178,7 +177,7 @@ int bench_env(int argc, char** argv) {
   // split too, back to back on the same instances. Per instance, the 1-thread seconds of the
   // VecEnv's steps and of the raw physics (the cost table)
   const int kThreads[2] = {1, 2};
-  std::vector<double> env_sps[2], raw_sps[2], rr_sps;  // [thread setting] -> (rounds,)
+  std::vector<double> env_sps[2], raw_sps[2], rr_sps;    // [thread setting] -> (rounds,)
   std::vector<double> env_sec(n, 0.0), raw_sec(n, 0.0);  // (N,) summed 1-thread seconds
   util::Rng rng = util::Rng::stream(1, "bench_env");
   for (int r = 0; r < rounds; ++r) {
@@ -207,9 +206,10 @@ int bench_env(int argc, char** argv) {
     env_med[ti] = util::median(env_sps[ti]);
     double raw_med = util::median(raw_sps[ti]), frac_med = util::median(frac);
     auto [env_lo, env_hi] = std::minmax_element(env_sps[ti].begin(), env_sps[ti].end());
-    std::printf("  threads %d: %.0f env-steps/s (rounds %.0f-%.0f), raw mj_step bound %.0f, "
-                "VecEnv/raw %.2f\n",
-                kThreads[ti], env_med[ti], *env_lo, *env_hi, raw_med, frac_med);
+    std::printf(
+        "  threads %d: %.0f env-steps/s (rounds %.0f-%.0f), raw mj_step bound %.0f, "
+        "VecEnv/raw %.2f\n",
+        kThreads[ti], env_med[ti], *env_lo, *env_hi, raw_med, frac_med);
     out["results"].push_back({{"threads", kThreads[ti]},
                               {"env_steps_per_s", env_med[ti]},
                               {"raw_bound_env_steps_per_s", raw_med},
@@ -229,9 +229,10 @@ int bench_env(int argc, char** argv) {
     row["round_robin_fraction_of_raw"] = util::median(frac);
     row["balanced_vs_round_robin"] = util::median(gain);
     row["round_robin_env_steps_per_s_rounds"] = rr_sps;
-    std::printf("  threads 2, round-robin split: %.0f env-steps/s, VecEnv/raw %.2f; balanced / "
-                "round-robin %.3f\n",
-                util::median(rr_sps), util::median(frac), util::median(gain));
+    std::printf(
+        "  threads 2, round-robin split: %.0f env-steps/s, VecEnv/raw %.2f; balanced / "
+        "round-robin %.3f\n",
+        util::median(rr_sps), util::median(frac), util::median(gain));
   }
 
   // the per-task cost table: mean CPU seconds of one env step on one thread (a busy machine's
@@ -255,9 +256,10 @@ int bench_env(int argc, char** argv) {
     }
     std::stable_sort(rows.begin(), rows.end(),
                      [&](int x, int y) { return task_env[x] > task_env[y]; });
-    std::printf("  per-task CPU cost of one env step, 1 thread (us; x mean = relative to the mean "
-                "instance):\n    %-28s %9s %9s %8s %7s\n",
-                "task", "env_us", "raw_us", "env/raw", "x mean");
+    std::printf(
+        "  per-task CPU cost of one env step, 1 thread (us; x mean = relative to the mean "
+        "instance):\n    %-28s %9s %9s %8s %7s\n",
+        "task", "env_us", "raw_us", "env/raw", "x mean");
     out["task_costs"] = nlohmann::json::array();
     for (int t : rows) {
       std::printf("    %-28s %9.1f %9.1f %8.2f %7.2f\n", bench.tasks()[t].c_str(), task_env[t],
@@ -272,9 +274,10 @@ int bench_env(int argc, char** argv) {
     }
     const auto [rr_balance, greedy_balance] = split_balance(env_us, 2);
     const double slowest = *std::max_element(env_us.begin(), env_us.end());
-    std::printf("  mean instance %.1f us (raw %.1f), slowest %.1f us; a fixed round-robin split "
-                "over 2 threads reaches %.3f of a perfect balance, costliest-first greedy %.3f\n",
-                mean_env, mean_raw, slowest, rr_balance, greedy_balance);
+    std::printf(
+        "  mean instance %.1f us (raw %.1f), slowest %.1f us; a fixed round-robin split "
+        "over 2 threads reaches %.3f of a perfect balance, costliest-first greedy %.3f\n",
+        mean_env, mean_raw, slowest, rr_balance, greedy_balance);
     out["cost_summary"] = {{"mean_env_step_us", mean_env},
                            {"mean_raw_step_us", mean_raw},
                            {"slowest_env_step_us", slowest},
@@ -309,8 +312,9 @@ int bench_env(int argc, char** argv) {
   std::vector<double> speedup(rounds);
   for (int r = 0; r < rounds; ++r) speedup[r] = env_sps[1][r] / env_sps[0][r];
   out["speedup_2_threads"] = util::median(speedup);
-  std::printf("  2 threads / 1 thread: %.2fx (median of the rounds' ratios; ratio of medians %.2fx)\n",
-              util::median(speedup), env_med[1] / env_med[0]);
+  std::printf(
+      "  2 threads / 1 thread: %.2fx (median of the rounds' ratios; ratio of medians %.2fx)\n",
+      util::median(speedup), env_med[1] / env_med[0]);
   if (a.count("json")) {
     const std::string path = a["json"].as<std::string>(), text = out.dump(2) + "\n";
     util::write_file_atomic(path, text.data(), text.size());

@@ -27,22 +27,22 @@ namespace app {
 
 int bench_train(int argc, char** argv) {
   cxxopts::Options opts("paco_mt10 bench train", "End-to-end training throughput.");
-  opts.add_options()
-      ("json", "write the result here", cxxopts::value<std::string>())
-      ("env-steps", "measured env steps (after the warm-up)",
-       cxxopts::value<int64_t>()->default_value("15000"))
-      ("warmup-vec-steps", "vector steps collected before measuring (fills the replay)",
-       cxxopts::value<int64_t>()->default_value("200"))
-      ("benchmark", "mt10, mt50, mt1:<task> or a comma list of task names",
-       cxxopts::value<std::string>()->default_value("mt10"))
-      ("preset", "preset", cxxopts::value<std::string>()->default_value("paco"))
-      ("profile", "paper | small | reference | tiny", cxxopts::value<std::string>()->default_value("paper"))
-      ("threads", "OpenMP threads", cxxopts::value<int>()->default_value("2"))
-      ("eval-every", "env steps one evaluation is amortised over",
-       cxxopts::value<int64_t>()->default_value("200000"))
-      ("no-full-replay", "do not fill the replay to capacity before reading peak memory")
-      ("set", "learner/trainer key=value", cxxopts::value<std::vector<std::string>>())
-      ("h,help", "show the flags");
+  opts.add_options()("json", "write the result here", cxxopts::value<std::string>())(
+      "env-steps", "measured env steps (after the warm-up)",
+      cxxopts::value<int64_t>()->default_value("15000"))(
+      "warmup-vec-steps", "vector steps collected before measuring (fills the replay)",
+      cxxopts::value<int64_t>()->default_value("200"))(
+      "benchmark", "mt10, mt50, mt1:<task> or a comma list of task names",
+      cxxopts::value<std::string>()->default_value("mt10"))(
+      "preset", "preset", cxxopts::value<std::string>()->default_value("paco"))(
+      "profile", "paper | small | reference | tiny",
+      cxxopts::value<std::string>()->default_value("paper"))(
+      "threads", "OpenMP threads", cxxopts::value<int>()->default_value("2"))(
+      "eval-every", "env steps one evaluation is amortised over",
+      cxxopts::value<int64_t>()->default_value("200000"))(
+      "no-full-replay", "do not fill the replay to capacity before reading peak memory")(
+      "set", "learner/trainer key=value", cxxopts::value<std::vector<std::string>>())(
+      "h,help", "show the flags");
   cxxopts::ParseResult a;
   try {
     a = opts.parse(argc, argv);
@@ -125,8 +125,8 @@ int bench_train(int argc, char** argv) {
   if (full) {
     size_t last = 0;
     for (int guard = 0; guard < 100000000; ++guard) {
-      learner->store(obs.data(), act.data(), envs->reward(), envs->next_obs(),
-                     envs->terminated(), envs->task(), n);
+      learner->store(obs.data(), act.data(), envs->reward(), envs->next_obs(), envs->terminated(),
+                     envs->task(), n);
       size_t now = learner->replay_size();
       if (now == last) break;  // every ring is full
       last = now;

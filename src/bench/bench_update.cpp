@@ -56,7 +56,7 @@ struct Result {
   int threads = 1;
   int K = 0, batch_rows = 0;  // the learner's parameter sets and its update batch
   double updates_per_s = 0, ms_per_update = 0, gemm_gflop = 0, achieved = 0, probe = 0, rss = 0;
-  double fma_peak = 0;   // GFLOP/s, the FMA-peak probe on the same threads
+  double fma_peak = 0;  // GFLOP/s, the FMA-peak probe on the same threads
   // CPU time: ms of the process's CPU (all threads) per update, and one core's FMA peak per CPU
   // second (the load-robust pair: a preempted thread's wait counts in neither)
   double cpu_ms_per_update = 0, fma_peak_cpu = 0;
@@ -192,8 +192,10 @@ std::vector<UpdatePeer> parse_update_peers(const std::string& list) {
   for (const std::string& item : split_commas(list)) {
     if (item == "torch2" || item == "torch2-eager" || item == "torch2-compile") {
       peers_python();  // no venv: one line now, before any timing
-      if (item != "torch2-compile") peers.push_back({"torch2-eager", peers_script("torch2_update.py")});
-      if (item != "torch2-eager") peers.push_back({"torch2-compile", peers_script("torch2_update.py")});
+      if (item != "torch2-compile")
+        peers.push_back({"torch2-eager", peers_script("torch2_update.py")});
+      if (item != "torch2-eager")
+        peers.push_back({"torch2-compile", peers_script("torch2_update.py")});
       with_debian = true;  // the Debian PyTorch 1.13 peer stays beside it
     } else if (item == "torch1.13") {
       with_debian = true;
@@ -201,8 +203,10 @@ std::vector<UpdatePeer> parse_update_peers(const std::string& list) {
       with_debian = true;  // a path to the PyTorch 1.13 script
       debian_script = item;
     } else {
-      util::fail("bench update: --peer '%s' is not torch2, torch2-eager, torch2-compile, torch1.13 "
-                 "or a path to torch_paco_update.py", item.c_str());
+      util::fail(
+          "bench update: --peer '%s' is not torch2, torch2-eager, torch2-compile, torch1.13 "
+          "or a path to torch_paco_update.py",
+          item.c_str());
     }
   }
   if (with_debian) {
@@ -317,12 +321,13 @@ int bench_update(int argc, char** argv) {
       util::fail("bench update: --precision '%s' is not fp32 or bf16", p.c_str());
 
   {
-    const paco::Config shape = learner_config(presets.empty() ? "paco" : presets[0], num_tasks, sets);
+    const paco::Config shape =
+        learner_config(presets.empty() ? "paco" : presets[0], num_tasks, sets);
     std::printf(
         "# bench update: %s, %d timed updates (+%d warm-up) per configuration; batch %d x %d, "
         "%d x %d hidden; numbers are noisy on a shared machine\n",
-        bench.text().c_str(), updates, warmup, num_tasks, shape.batch_per_task,
-        shape.hidden_layers, shape.hidden);
+        bench.text().c_str(), updates, warmup, num_tasks, shape.batch_per_task, shape.hidden_layers,
+        shape.hidden);
   }
   std::printf("%-16s %4s %3s %9s %8s %8s %9s %9s %7s %8s | %7s %7s %7s %6s %6s %6s %6s\n", "preset",
               "prec", "thr", "upd/s", "ms/upd", "GFLOP/u", "GFLOP/s", "probe", "FMApeak", "rss_MB",
@@ -351,11 +356,11 @@ int bench_update(int argc, char** argv) {
             r.preset.c_str(), r.precision.c_str(), r.threads, r.updates_per_s, r.ms_per_update,
             r.gemm_gflop, r.achieved, r.probe, r.fma_peak, r.rss, r.phases.compose, r.phases.critic,
             r.phases.actor, r.phases.alpha, r.phases.target, r.phases.reset, r.sample_ms);
-        std::printf("%-16s %4s %3d   CPU time: %.1f ms/upd, fraction of the FMA peak %.3f (wall: "
-                    "%.3f)\n",
-                    r.preset.c_str(), r.precision.c_str(), r.threads, r.cpu_ms_per_update,
-                    r.gemm_gflop / (r.cpu_ms_per_update / 1e3) / r.fma_peak_cpu,
-                    r.achieved / r.fma_peak);
+        std::printf(
+            "%-16s %4s %3d   CPU time: %.1f ms/upd, fraction of the FMA peak %.3f (wall: "
+            "%.3f)\n",
+            r.preset.c_str(), r.precision.c_str(), r.threads, r.cpu_ms_per_update,
+            r.gemm_gflop / (r.cpu_ms_per_update / 1e3) / r.fma_peak_cpu, r.achieved / r.fma_peak);
         std::fflush(stdout);
         nlohmann::json j;
         j["preset"] = r.preset;
@@ -412,10 +417,11 @@ int bench_update(int argc, char** argv) {
                                   {"threads", pr.threads},
                                   {"updates_per_s", pr.value},
                                   {"ratio_ours_vs_peer", r.updates_per_s / pr.value}});
-            std::printf("%-16s peer %-14s (%d thread%s on %d core%s) %8.2f upd/s -> ours / peer = "
-                        "%.2f\n",
-                        p.c_str(), peers[k].name.c_str(), pr.threads, pr.threads == 1 ? "" : "s",
-                        t, t == 1 ? "" : "s", pr.value, r.updates_per_s / pr.value);
+            std::printf(
+                "%-16s peer %-14s (%d thread%s on %d core%s) %8.2f upd/s -> ours / peer = "
+                "%.2f\n",
+                p.c_str(), peers[k].name.c_str(), pr.threads, pr.threads == 1 ? "" : "s", t,
+                t == 1 ? "" : "s", pr.value, r.updates_per_s / pr.value);
             // the keys of the single-peer runs before (the PyTorch 1.13 peer)
             if (peers[k].name == "torch1.13") {
               j["peer_setting"] = t == 1 ? "1 thread" : "1 thread + BLAS 2";

@@ -15,8 +15,8 @@ std::string peers_script(const std::string& name);
 // what a peer's RESULT line said
 struct PeerResult {
   bool ok = false;
-  double value = 0;  // the rate named by the key
-  int threads = 0;   // its threads= field (0 when absent)
+  double value = 0;       // the rate named by the key
+  int threads = 0;        // its threads= field (0 when absent)
   std::string last_line;  // the last output line (why it failed)
 };
 // run a shell command, read its output and parse the last line that starts with "RESULT" for

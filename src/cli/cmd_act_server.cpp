@@ -25,7 +25,7 @@ int cmd_act_server(int argc, char** argv) {
   cxxopts::Options opts("paco_mt10 act-server",
                         "a checkpoint's deterministic actor over stdin/stdout (internal)");
   opts.add_options()("ckpt", "checkpoint file", cxxopts::value<std::string>())("h,help",
-                                                                                "this help");
+                                                                               "this help");
   cxxopts::ParseResult a;
   try {
     a = opts.parse(argc, argv);

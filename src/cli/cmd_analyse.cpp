@@ -68,19 +68,20 @@ int cmd_analyse(int argc, char** argv) {
   cxxopts::Options opts("paco_mt10 analyse",
                         "The w-space figures of a PaCo run: w.csv, w_history.csv, cosine.svg, "
                         "pca.svg, pca_history.svg.");
-  opts.add_options()
-      ("run", "run folder: w at every evaluation (eval.jsonl), else its latest checkpoint",
-       cxxopts::value<std::string>())
-      ("ckpt", "a checkpoint: its learner's w", cxxopts::value<std::string>())
-      ("eval-json", "an eval JSON with task_vectors (e.g. eval_final.json)",
-       cxxopts::value<std::string>())
-      ("out", "output folder (default: RUN/analysis, or beside the file: FILE.analysis)",
-       cxxopts::value<std::string>())
-      ("title", "title of the figures (default: the run's or file's name)",
-       cxxopts::value<std::string>())
-      ("benchmark", "the benchmark the run or checkpoint must have been trained on (another "
-                    "is refused)", cxxopts::value<std::string>())
-      ("h,help", "show the flags");
+  opts.add_options()("run",
+                     "run folder: w at every evaluation (eval.jsonl), else its latest checkpoint",
+                     cxxopts::value<std::string>())("ckpt", "a checkpoint: its learner's w",
+                                                    cxxopts::value<std::string>())(
+      "eval-json", "an eval JSON with task_vectors (e.g. eval_final.json)",
+      cxxopts::value<std::string>())(
+      "out", "output folder (default: RUN/analysis, or beside the file: FILE.analysis)",
+      cxxopts::value<std::string>())("title",
+                                     "title of the figures (default: the run's or file's name)",
+                                     cxxopts::value<std::string>())(
+      "benchmark",
+      "the benchmark the run or checkpoint must have been trained on (another "
+      "is refused)",
+      cxxopts::value<std::string>())("h,help", "show the flags");
   cxxopts::ParseResult a;
   try {
     a = opts.parse(argc, argv);
@@ -106,8 +107,8 @@ int cmd_analyse(int argc, char** argv) {
     // the run's benchmark (config.json) against the one asked for
     if (!asked.empty()) {
       const std::string path = source + "/config.json";
-      if (!util::file_exists(path)) util::fail("%s: missing (is %s a run folder?)", path.c_str(),
-                                               source.c_str());
+      if (!util::file_exists(path))
+        util::fail("%s: missing (is %s a run folder?)", path.c_str(), source.c_str());
       std::ifstream in(path);
       nlohmann::json cj;
       try {

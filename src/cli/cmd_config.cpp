@@ -15,9 +15,9 @@ namespace app {
 
 int cmd_config(int argc, char** argv) {
   cxxopts::Options opts("paco_mt10 config", "Print the configuration tables.");
-  opts.add_options()
-      ("markdown", "every config key with its default, the presets and the profiles, as Markdown")
-      ("h,help", "show the flags");
+  opts.add_options()(
+      "markdown", "every config key with its default, the presets and the profiles, as Markdown")(
+      "h,help", "show the flags");
   cxxopts::ParseResult a;
   try {
     a = opts.parse(argc, argv);

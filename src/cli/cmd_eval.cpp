@@ -18,22 +18,25 @@ namespace app {
 
 int cmd_eval(int argc, char** argv) {
   cxxopts::Options opts("paco_mt10 eval", "Evaluate a checkpoint (deterministic actions).");
-  opts.add_options()
-      ("run", "run folder: evaluate its latest checkpoint", cxxopts::value<std::string>())
-      ("ckpt", "checkpoint file to evaluate", cxxopts::value<std::string>())
-      ("episodes", "episodes per task (default: the run's eval_episodes)",
-       cxxopts::value<int>())
-      ("threads", "OpenMP threads", cxxopts::value<int>())
-      ("benchmark", "the benchmark the checkpoint must have been trained on (default: its own; "
-       "another is refused)", cxxopts::value<std::string>())
-      ("index", "evaluation stream index (different index: different goals/starts)",
-       cxxopts::value<uint64_t>()->default_value("1000000"))
-      ("json", "output JSON (default: RUN/eval_final.json, or beside the checkpoint; with "
-       "--assets, eval_final_genuine.json / eval_final_ours.json)",
-       cxxopts::value<std::string>())
-      ("assets", "evaluate on other scenes than the run's: a Meta-World V2 assets dir (the "
-       "genuine scenes), or 'ours' for our scenes", cxxopts::value<std::string>())
-      ("h,help", "show the flags");
+  opts.add_options()("run", "run folder: evaluate its latest checkpoint",
+                     cxxopts::value<std::string>())("ckpt", "checkpoint file to evaluate",
+                                                    cxxopts::value<std::string>())(
+      "episodes", "episodes per task (default: the run's eval_episodes)", cxxopts::value<int>())(
+      "threads", "OpenMP threads", cxxopts::value<int>())(
+      "benchmark",
+      "the benchmark the checkpoint must have been trained on (default: its own; "
+      "another is refused)",
+      cxxopts::value<std::string>())(
+      "index", "evaluation stream index (different index: different goals/starts)",
+      cxxopts::value<uint64_t>()->default_value("1000000"))(
+      "json",
+      "output JSON (default: RUN/eval_final.json, or beside the checkpoint; with "
+      "--assets, eval_final_genuine.json / eval_final_ours.json)",
+      cxxopts::value<std::string>())(
+      "assets",
+      "evaluate on other scenes than the run's: a Meta-World V2 assets dir (the "
+      "genuine scenes), or 'ours' for our scenes",
+      cxxopts::value<std::string>())("h,help", "show the flags");
   cxxopts::ParseResult a;
   try {
     a = opts.parse(argc, argv);
@@ -44,14 +47,17 @@ int cmd_eval(int argc, char** argv) {
     std::printf("%s\n", opts.help().c_str());
     return 0;
   }
-  if (!a.unmatched().empty()) util::fail("eval: unexpected argument '%s'", a.unmatched()[0].c_str());
-  if (a.count("run") == a.count("ckpt")) util::fail("eval: give exactly one of --run DIR or --ckpt FILE");
+  if (!a.unmatched().empty())
+    util::fail("eval: unexpected argument '%s'", a.unmatched()[0].c_str());
+  if (a.count("run") == a.count("ckpt"))
+    util::fail("eval: give exactly one of --run DIR or --ckpt FILE");
 
   std::string ckpt, out;
   if (a.count("run")) {
     std::string dir = a["run"].as<std::string>();
     ckpt = read_latest(dir + "/ckpt");
-    if (ckpt.empty()) util::fail("%s/ckpt/latest: missing (no checkpoint in this run yet)", dir.c_str());
+    if (ckpt.empty())
+      util::fail("%s/ckpt/latest: missing (no checkpoint in this run yet)", dir.c_str());
     out = dir + "/eval_final.json";
   } else {
     ckpt = a["ckpt"].as<std::string>();
@@ -75,8 +81,10 @@ int cmd_eval(int argc, char** argv) {
   // the checkpoint carries its run's resolved config and its benchmark
   CheckpointReader r(ckpt);
   auto s = checkpoint_setup(r, a.count("benchmark") ? a["benchmark"].as<std::string>() : "");
-  if (a.count("episodes")) s->table.set_text("eval_episodes", std::to_string(a["episodes"].as<int>()), "--episodes");
-  if (a.count("threads")) s->table.set_text("threads", std::to_string(a["threads"].as<int>()), "--threads");
+  if (a.count("episodes"))
+    s->table.set_text("eval_episodes", std::to_string(a["episodes"].as<int>()), "--episodes");
+  if (a.count("threads"))
+    s->table.set_text("threads", std::to_string(a["threads"].as<int>()), "--threads");
   const std::string trained_on = s->train.assets;
   if (other_scenes) s->table.set_text("assets", assets_override, "--assets");
   omp_set_num_threads(s->train.threads);

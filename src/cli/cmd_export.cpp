@@ -25,9 +25,12 @@ namespace {
 
 const char* kind_name(nn::LayerKind k) {
   switch (k) {
-    case nn::LayerKind::shared: return "shared";
-    case nn::LayerKind::compositional: return "compositional";
-    case nn::LayerKind::per_task: return "per_task";
+    case nn::LayerKind::shared:
+      return "shared";
+    case nn::LayerKind::compositional:
+      return "compositional";
+    case nn::LayerKind::per_task:
+      return "per_task";
   }
   return "?";
 }
@@ -56,9 +59,12 @@ std::vector<Tensor> actor_tensors(const paco::Agent& agent, nlohmann::json* laye
       // the weights of task t: the one shared set, set t, or sum_k w_tk phi_k
       for (int k = 0; k < s.K; ++k) {
         float coef = 0.f;
-        if (kind == nn::LayerKind::shared) coef = 1.f;
-        else if (kind == nn::LayerKind::per_task) coef = k == t ? 1.f : 0.f;
-        else coef = w[(size_t)t * Kw + k];
+        if (kind == nn::LayerKind::shared)
+          coef = 1.f;
+        else if (kind == nn::LayerKind::per_task)
+          coef = k == t ? 1.f : 0.f;
+        else
+          coef = w[(size_t)t * Kw + k];
         if (coef == 0.f) continue;
         for (size_t i = 0; i < wsz; ++i) Wt[i] += coef * phi[(size_t)k * wsz + i];
         for (int o = 0; o < s.out; ++o) bt[o] += coef * phib[(size_t)k * s.out + o];
@@ -66,9 +72,11 @@ std::vector<Tensor> actor_tensors(const paco::Agent& agent, nlohmann::json* laye
     }
     out.push_back(std::move(W));
     out.push_back(std::move(b));
-    out.push_back({util::fmt("actor.layer%d.phi", l), {s.K, s.in, s.out},
+    out.push_back({util::fmt("actor.layer%d.phi", l),
+                   {s.K, s.in, s.out},
                    std::vector<float>(phi, phi + (size_t)s.K * wsz)});
-    out.push_back({util::fmt("actor.layer%d.phib", l), {s.K, s.out},
+    out.push_back({util::fmt("actor.layer%d.phib", l),
+                   {s.K, s.out},
                    std::vector<float>(phib, phib + (size_t)s.K * s.out)});
     (*layers).push_back({{"index", l},
                          {"kind", kind_name(kind)},
@@ -111,18 +119,18 @@ int cmd_export(int argc, char** argv) {
   cxxopts::Options opts("paco_mt10 export",
                         "Write a checkpoint's actor as safetensors (composed weights per task, "
                         "parameter sets and w, with a JSON description in the metadata).");
-  opts.add_options()
-      ("ckpt", "checkpoint file", cxxopts::value<std::string>())
-      ("run", "run folder: its latest checkpoint", cxxopts::value<std::string>())
-      ("out", "output file (.safetensors)", cxxopts::value<std::string>())
-      ("record", "also write observations and this program's deterministic actions (CSV)",
-       cxxopts::value<std::string>())
-      ("record-steps", "vector steps to record (each one row per task)",
-       cxxopts::value<int>()->default_value("20"))
-      ("threads", "OpenMP threads", cxxopts::value<int>()->default_value("1"))
-      ("benchmark", "the benchmark the checkpoint must have been trained on (another is "
-                    "refused)", cxxopts::value<std::string>())
-      ("h,help", "show the flags");
+  opts.add_options()("ckpt", "checkpoint file", cxxopts::value<std::string>())(
+      "run", "run folder: its latest checkpoint", cxxopts::value<std::string>())(
+      "out", "output file (.safetensors)", cxxopts::value<std::string>())(
+      "record", "also write observations and this program's deterministic actions (CSV)",
+      cxxopts::value<std::string>())("record-steps",
+                                     "vector steps to record (each one row per task)",
+                                     cxxopts::value<int>()->default_value("20"))(
+      "threads", "OpenMP threads", cxxopts::value<int>()->default_value("1"))(
+      "benchmark",
+      "the benchmark the checkpoint must have been trained on (another is "
+      "refused)",
+      cxxopts::value<std::string>())("h,help", "show the flags");
   cxxopts::ParseResult a;
   try {
     a = opts.parse(argc, argv);
@@ -135,21 +143,24 @@ int cmd_export(int argc, char** argv) {
   }
   if (!a.unmatched().empty())
     util::fail("export: unexpected argument '%s'", a.unmatched()[0].c_str());
-  if (a.count("run") == a.count("ckpt")) util::fail("export: give exactly one of --run DIR or --ckpt FILE");
+  if (a.count("run") == a.count("ckpt"))
+    util::fail("export: give exactly one of --run DIR or --ckpt FILE");
   if (!a.count("out")) util::fail("export: --out FILE.safetensors is required");
   const std::string out = a["out"].as<std::string>();
   util::check_output_path(out, "export");
   if (a.count("record")) util::check_output_path(a["record"].as<std::string>(), "export --record");
   const int steps = a["record-steps"].as<int>();
-  if (steps < 1 || steps > 100000) util::fail("export: --record-steps %d is not in [1, 100000]", steps);
-  const std::string ckpt =
-      a.count("run") ? latest_checkpoint_of_run(a["run"].as<std::string>()) : a["ckpt"].as<std::string>();
+  if (steps < 1 || steps > 100000)
+    util::fail("export: --record-steps %d is not in [1, 100000]", steps);
+  const std::string ckpt = a.count("run") ? latest_checkpoint_of_run(a["run"].as<std::string>())
+                                          : a["ckpt"].as<std::string>();
   omp_set_num_threads(a["threads"].as<int>());
   RestoredLearner r =
       restore_learner(ckpt, a.count("benchmark") ? a["benchmark"].as<std::string>() : "");
   const paco::Agent* agent = r.learner->paco_agent();
-  if (!agent) util::fail("export: %s holds no PaCo-SAC actor (backend %s)", ckpt.c_str(),
-                         r.setup->train.backend.c_str());
+  if (!agent)
+    util::fail("export: %s holds no PaCo-SAC actor (backend %s)", ckpt.c_str(),
+               r.setup->train.backend.c_str());
   const paco::Config& c = agent->config();
   // the description a loader needs, as one JSON string in the metadata
   nlohmann::json d;
@@ -171,8 +182,9 @@ int cmd_export(int argc, char** argv) {
                       {"14:18", "second object quaternion"},
                       {"18:36", "slots 0:18 of the previous step"},
                       {"36:39", "goal position"}};
-  d["forward"] = "x_{l+1} = act_l(x_l @ weight[task] + bias[task]), relu between layers, none on "
-                 "the last; weight[task] = sum_k w[task, k] phi[k] for compositional layers";
+  d["forward"] =
+      "x_{l+1} = act_l(x_l @ weight[task] + bias[task]), relu between layers, none on "
+      "the last; weight[task] = sum_k w[task, k] phi[k] for compositional layers";
   d["head"] = {{"output", "2 * act_dim: mean in [0, act_dim), log_std in [act_dim, 2 act_dim)"},
                {"deterministic_action", "tanh(mean)"},
                {"log_std_clip", {c.log_std_min, c.log_std_max}}};

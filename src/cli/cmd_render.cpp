@@ -79,39 +79,43 @@ std::vector<int> pick_tasks(const std::string& task, const std::vector<std::stri
 int cmd_render(int argc, char** argv) {
   cxxopts::Options opts("paco_mt10 render",
                         "Render deterministic episodes (headless) to an MP4, a GIF or PNG frames.");
-  opts.add_options()
-      ("ckpt", "checkpoint whose policy acts (deterministic actions)",
-       cxxopts::value<std::string>())
-      ("run", "run folder: its latest checkpoint", cxxopts::value<std::string>())
-      ("scripted", "the scripted experts act instead of a policy")
-      ("benchmark", "mt10, mt50, mt1:<task> or a comma list of task names: the tasks --task "
-                    "picks from (default: mt10 for --scripted, else the checkpoint's; a "
-                    "checkpoint of another benchmark is refused)", cxxopts::value<std::string>())
-      ("task", "a task of the benchmark, or all (its tasks tiled into a grid)",
-       cxxopts::value<std::string>()->default_value("all"))
-      ("episodes", "episodes per task, one after another",
-       cxxopts::value<int>()->default_value("1"))
-      ("task-vector", "--w a,b,...: a task vector w for the policy (comma-separated, K values; "
-                      "every rendered task acts with it)", cxxopts::value<std::string>())
-      ("out", "output: F.mp4 (H.264), F.gif, or DIR/ (PNG frames)", cxxopts::value<std::string>())
-      ("size", "one task's frame, WxH", cxxopts::value<std::string>()->default_value("480x480"))
-      ("camera", "camera name: corner, topview, behindGripper (our scenes), free; with --assets "
-                 "the genuine scenes' cameras",
-       cxxopts::value<std::string>()->default_value("corner"))
-      ("assets", "a Meta-World V2 assets folder: render on the genuine scenes ('ours': our "
-                 "scenes; default: the scenes the checkpoint was trained on)",
-       cxxopts::value<std::string>())
-      ("seed", "seed of the episodes' task vectors (default: 0 for --scripted, else the run's)",
-       cxxopts::value<uint64_t>())
-      ("max-steps", "steps per episode (default: 150 for --scripted, else the run's "
-                    "episode_length)", cxxopts::value<int>())
-      ("stride", "a frame every N steps", cxxopts::value<int>()->default_value("1"))
-      ("fps", "frames per second of the video (a step is 12.5 ms: 80 is real time)",
-       cxxopts::value<int>()->default_value("40"))
-      ("no-caption", "frames without the caption box")
-      ("threads", "OpenMP threads (simulation and policy)",
-       cxxopts::value<int>()->default_value("1"))
-      ("h,help", "show the flags");
+  opts.add_options()("ckpt", "checkpoint whose policy acts (deterministic actions)",
+                     cxxopts::value<std::string>())("run", "run folder: its latest checkpoint",
+                                                    cxxopts::value<std::string>())(
+      "scripted", "the scripted experts act instead of a policy")(
+      "benchmark",
+      "mt10, mt50, mt1:<task> or a comma list of task names: the tasks --task "
+      "picks from (default: mt10 for --scripted, else the checkpoint's; a "
+      "checkpoint of another benchmark is refused)",
+      cxxopts::value<std::string>())(
+      "task", "a task of the benchmark, or all (its tasks tiled into a grid)",
+      cxxopts::value<std::string>()->default_value("all"))(
+      "episodes", "episodes per task, one after another",
+      cxxopts::value<int>()->default_value("1"))(
+      "task-vector",
+      "--w a,b,...: a task vector w for the policy (comma-separated, K values; "
+      "every rendered task acts with it)",
+      cxxopts::value<std::string>())("out", "output: F.mp4 (H.264), F.gif, or DIR/ (PNG frames)",
+                                     cxxopts::value<std::string>())(
+      "size", "one task's frame, WxH", cxxopts::value<std::string>()->default_value("480x480"))(
+      "camera",
+      "camera name: corner, topview, behindGripper (our scenes), free; with --assets "
+      "the genuine scenes' cameras",
+      cxxopts::value<std::string>()->default_value("corner"))(
+      "assets",
+      "a Meta-World V2 assets folder: render on the genuine scenes ('ours': our "
+      "scenes; default: the scenes the checkpoint was trained on)",
+      cxxopts::value<std::string>())(
+      "seed", "seed of the episodes' task vectors (default: 0 for --scripted, else the run's)",
+      cxxopts::value<uint64_t>())("max-steps",
+                                  "steps per episode (default: 150 for --scripted, else the run's "
+                                  "episode_length)",
+                                  cxxopts::value<int>())("stride", "a frame every N steps",
+                                                         cxxopts::value<int>()->default_value("1"))(
+      "fps", "frames per second of the video (a step is 12.5 ms: 80 is real time)",
+      cxxopts::value<int>()->default_value("40"))("no-caption", "frames without the caption box")(
+      "threads", "OpenMP threads (simulation and policy)",
+      cxxopts::value<int>()->default_value("1"))("h,help", "show the flags");
   // cxxopts takes no one-letter long flags: --w is --task-vector
   std::vector<std::string> spelled(argv, argv + argc);
   std::vector<char*> args;
@@ -158,8 +162,10 @@ int cmd_render(int argc, char** argv) {
   // what cannot work is said before anything is loaded
   if (!render::available()) util::fail("render: %s", render::missing_reason().c_str());
   if (format != render::VideoFormat::png_dir && render::find_ffmpeg().empty())
-    util::fail("render: %s output needs the ffmpeg program (Debian package ffmpeg); or write PNG "
-               "frames with --out DIR/", format == render::VideoFormat::mp4 ? "MP4" : "GIF");
+    util::fail(
+        "render: %s output needs the ffmpeg program (Debian package ffmpeg); or write PNG "
+        "frames with --out DIR/",
+        format == render::VideoFormat::mp4 ? "MP4" : "GIF");
   omp_set_num_threads(threads);
 
   // the envs and who acts in them
@@ -185,7 +191,8 @@ int cmd_render(int argc, char** argv) {
     vc.seed = a.count("seed") ? a["seed"].as<uint64_t>() : 0;
     vc.max_steps = a.count("max-steps") ? a["max-steps"].as<int>() : 150;
     vc.assets = a.count("assets") && a["assets"].as<std::string>() != "ours"
-                    ? a["assets"].as<std::string>() : "";
+                    ? a["assets"].as<std::string>()
+                    : "";
     vc.variation = env::Variation::mt10_rand;
     vc.threads = threads;
     genuine = !vc.assets.empty();
@@ -219,8 +226,9 @@ int cmd_render(int argc, char** argv) {
       int K = 0;
       policy.learner->task_vectors(&K);
       const std::vector<float> w = parse_floats(a["task-vector"].as<std::string>(), "--w");
-      if (K == 0) util::fail("render: --w: the checkpoint's method (%s) has no task vector w",
-                             c.preset.c_str());
+      if (K == 0)
+        util::fail("render: --w: the checkpoint's method (%s) has no task vector w",
+                   c.preset.c_str());
       if ((int)w.size() != K)
         util::fail("render: --w has %zu values; the checkpoint's w has K = %d", w.size(), K);
       for (int t : picked) policy.learner->set_task_vector(t, w.data(), K);
@@ -230,8 +238,8 @@ int cmd_render(int argc, char** argv) {
       labels.push_back(names[t] + (a.count("task-vector") ? " (given w)" : ""));
     }
     const uint64_t seed = a.count("seed") ? a["seed"].as<uint64_t>() : (uint64_t)c.seed;
-    const int max_steps = a.count("max-steps") ? a["max-steps"].as<int>()
-                                               : std::min(c.episode_length, 500);
+    const int max_steps =
+        a.count("max-steps") ? a["max-steps"].as<int>() : std::min(c.episode_length, 500);
     venv = policy_envs(c, picked, names, seed, max_steps, threads);
     genuine = !c.assets.empty();
     act = policy_actions(*policy.learner, task_ids);
@@ -258,13 +266,14 @@ int cmd_render(int argc, char** argv) {
               source.c_str(), tiles, tiles == 1 ? "" : "s", episodes, episodes == 1 ? "" : "s",
               venv->max_steps(), r.frames, r.frame_width, r.frame_height, out.c_str());
   const int drawn = std::max(1, r.frames * tiles);
-  std::printf("render: %s on %s: %.1f ms per %dx%d tile drawn and read back (%.1f ms CPU), "
-              "%.1f s in all\n",
-              render::backend_name(), r.gl_renderer.c_str(), 1000.0 * r.render_seconds / drawn,
-              width, height, 1000.0 * r.render_cpu_seconds / drawn, r.total_seconds);
+  std::printf(
+      "render: %s on %s: %.1f ms per %dx%d tile drawn and read back (%.1f ms CPU), "
+      "%.1f s in all\n",
+      render::backend_name(), r.gl_renderer.c_str(), 1000.0 * r.render_seconds / drawn, width,
+      height, 1000.0 * r.render_cpu_seconds / drawn, r.total_seconds);
   for (int i = 0; i < tiles; ++i)
-    std::printf("  %-22s success %d of %d, mean return %.1f\n", labels[i].c_str(),
-                r.successes[i], episodes, r.returns[i]);
+    std::printf("  %-22s success %d of %d, mean return %.1f\n", labels[i].c_str(), r.successes[i],
+                episodes, r.returns[i]);
   return 0;
 }
 

@@ -123,8 +123,8 @@ int check_layouts() {
     for (const StateField& f : it->second) n += f.n;
     const int want = env::make_task(name)->episode_state().n;
     if (n != want)
-      util::fail("replay-states: the episode layout of %s covers %d of %d numbers", name.c_str(),
-                 n, want);
+      util::fail("replay-states: the episode layout of %s covers %d of %d numbers", name.c_str(), n,
+                 want);
   }
   if ((int)episode_layouts().size() != env::kMT50Count)
     util::fail("replay-states: %zu episode layouts for %d tasks", episode_layouts().size(),
@@ -140,7 +140,7 @@ struct TaskReport {
   int worst_obs_slot = -1, worst_obs_step = -1, worst_reward_step = -1;
   std::string worst_reset_field;  // which stored quantity differs most
   int success_mismatches = 0;
-  double max_reset_state_diff = 0;  // our reset's stored quantities vs Meta-World's
+  double max_reset_state_diff = 0;            // our reset's stored quantities vs Meta-World's
   std::map<std::string, double> reset_diffs;  // the same per stored quantity (and moved body)
   // documented exceptions: steps and largest difference per cause
   int clip_steps = 0, openness_steps = 0, reward_obs_steps = 0, button_threshold_steps = 0;
@@ -190,8 +190,9 @@ bool v3_reward(const std::string& task, const env::Sim& sim, const env::EpisodeS
   if (task == "stick-pull") {
     // the base caging with obj_init_pos (the thermos frame) where V2's stick-pull has its own,
     // with stick_init_pos (MT50 spec P4.0.2, P4.5); the rest of the reward is the same
-    *cause = "v3's stick-pull cages with the base reward's obj_init_pos where V2's cages with "
-             "stick_init_pos (MT50 spec P4.0.2, P4.5)";
+    *cause =
+        "v3's stick-pull cages with the base reward's obj_init_pos where V2's cages with "
+        "stick_init_pos (MT50 spec P4.0.2, P4.5)";
     const double* s0 = es.data;      // stick_init_pos
     const double* o0 = es.data + 3;  // obj_init_pos
     const bool grasped = env::dist3(p, tcp) < 0.02 && obs[3] > 0 && p[2] - 0.01 > s0[2];
@@ -207,16 +208,17 @@ bool v3_reward(const std::string& task, const env::Sim& sim, const env::EpisodeS
 
 // v3's success where its test differs from V2's, from our task's (info) and the simulation;
 // false for a task whose test v3 kept
-bool v3_success(const std::string& task, const env::Sim& sim, const env::StepInfo& info,
-                bool* s3, const char** cause) {
+bool v3_success(const std::string& task, const env::Sim& sim, const env::StepInfo& info, bool* s3,
+                const char** cause) {
   if (task == "stick-push") {
     // V2's grasp test names touching_object without calling it (always true, MT50 spec
     // P4.0.3); v3 calls touching_main_object on the stick geom its scene names objGeom
     const int stick = mj_name2id(sim.m, mjOBJ_GEOM, "objGeom");
     if (stick < 0) return false;
-    *cause = "v3's grasp test (part of stick-push's success) really checks that both pads touch "
-             "the stick, on the geom its scene names objGeom; V2's names touching_object without "
-             "calling it, so that part is always true (MT50 spec P4.0.3)";
+    *cause =
+        "v3's grasp test (part of stick-push's success) really checks that both pads touch "
+        "the stick, on the geom its scene names objGeom; V2's names touching_object without "
+        "calling it, so that part is always true (MT50 spec P4.0.3)";
     *s3 = info.success && env::touching_both_pads(sim, stick);
     return true;
   }
@@ -312,8 +314,8 @@ const char* reset_cause(const std::string& mw_name, const std::string& field) {
 }
 
 // replay one recorded episode on `env`, adding to `rep`
-void replay_episode(const json& rec, env::SawyerEnv& env, const std::string& where,
-                    double obs_tol, double reward_tol, TaskReport* rep) {
+void replay_episode(const json& rec, env::SawyerEnv& env, const std::string& where, double obs_tol,
+                    double reward_tol, TaskReport* rep) {
   env::Sim& sim = env.sim();
   env::Task& task = env.task();
   const env::TaskSpec& spec = task.spec();
@@ -352,14 +354,16 @@ void replay_episode(const json& rec, env::SawyerEnv& env, const std::string& whe
   // bodies the reset moved in the model
   for (auto it = rec.at("body_pos").begin(); it != rec.at("body_pos").end(); ++it) {
     int b = mj_name2id(m, mjOBJ_BODY, it.key().c_str());
-    if (b < 0) util::fail("replay-states: %s: no body '%s' in %s", where.c_str(), it.key().c_str(),
-                          sim.scene.c_str());
+    if (b < 0)
+      util::fail("replay-states: %s: no body '%s' in %s", where.c_str(), it.key().c_str(),
+                 sim.scene.c_str());
     std::vector<double> p = it.value().get<std::vector<double>>();
     if (p.size() != 3)
       util::fail("replay-states: %s: body_pos of '%s'", where.c_str(), it.key().c_str());
     const double d = max_abs_diff(sim.m->body_pos + 3 * b, p.data(), 3);
     const std::string field = "body_pos " + it.key();
-    if (d > rep->max_reset_state_diff) rep->max_reset_state_diff = d, rep->worst_reset_field = field;
+    if (d > rep->max_reset_state_diff)
+      rep->max_reset_state_diff = d, rep->worst_reset_field = field;
     rep->reset_diffs[field] = std::max(rep->reset_diffs[field], d);
     std::copy(p.begin(), p.end(), sim.m->body_pos + 3 * b);
   }
@@ -494,8 +498,8 @@ void replay_episode(const json& rec, env::SawyerEnv& env, const std::string& whe
       const double o2t = s.at("obj_to_target").get<double>();
       bool explained = false;
       for (const ThresholdChange& c : kThresholdChanges)
-        explained = explained || (std::string(spec.name) == c.task &&
-                                  mw_success == (o2t <= c.v3) && info.success == (o2t <= c.v2));
+        explained = explained || (std::string(spec.name) == c.task && mw_success == (o2t <= c.v3) &&
+                                  info.success == (o2t <= c.v2));
       bool s3 = false;
       const char* why = nullptr;
       if (explained) {
@@ -598,8 +602,8 @@ int cmd_replay_states(int argc, char** argv) {
   out["assets"] = assets;
   out["targets"] = {{"reward", reward_tol}, {"obs", obs_tol}, {"success", "identical"}};
   bool all_ok = true;
-  std::printf("%-24s %6s %10s %5s %8s %10s %5s %5s %10s\n", "task", "steps", "reward_diff",
-              "@step", "succ_mis", "obs_diff", "slot", "@step", "reset_diff");
+  std::printf("%-24s %6s %10s %5s %8s %10s %5s %5s %10s\n", "task", "steps", "reward_diff", "@step",
+              "succ_mis", "obs_diff", "slot", "@step", "reset_diff");
   for (const std::string& name : order) {
     const TaskReport& r = reports[name];
     json ex = json::array();
@@ -607,7 +611,8 @@ int cmd_replay_states(int argc, char** argv) {
     if (r.clip_steps) {
       std::snprintf(buf, sizeof buf,
                     "obs: %d steps differ by up to %.3g because v3 clips the observation to its "
-                    "bounds (spec 6.1)", r.clip_steps, r.clip_max);
+                    "bounds (spec 6.1)",
+                    r.clip_steps, r.clip_max);
       ex.push_back(buf);
     }
     if (r.openness_steps) {
@@ -637,7 +642,8 @@ int cmd_replay_states(int argc, char** argv) {
       if (diff <= obs_tol) continue;
       std::snprintf(buf, sizeof buf,
                     "reset: our reset's %s differs from v3's by up to %.3g (%s); the replay uses "
-                    "v3's stored values", field.c_str(), diff, reset_cause(name, field));
+                    "v3's stored values",
+                    field.c_str(), diff, reset_cause(name, field));
       ex.push_back(buf);
     }
     for (const ThresholdChange& c : kThresholdChanges)
@@ -651,14 +657,16 @@ int cmd_replay_states(int argc, char** argv) {
     if (r.v3_success_steps) {
       std::snprintf(buf, sizeof buf,
                     "success: %d steps differ: %s; with v3's test our success agrees on every "
-                    "step", r.v3_success_steps, r.v3_success_cause.c_str());
+                    "step",
+                    r.v3_success_steps, r.v3_success_cause.c_str());
       ex.push_back(buf);
     }
     if (r.v3_formula_steps) {
       std::snprintf(buf, sizeof buf,
                     "reward: %d steps differ by up to %.3g: %s; with v3's formula on our terms "
-                    "the largest difference left is %.3g", r.v3_formula_steps, r.v3_formula_max,
-                    r.v3_formula_cause.c_str(), r.v3_formula_resid);
+                    "the largest difference left is %.3g",
+                    r.v3_formula_steps, r.v3_formula_max, r.v3_formula_cause.c_str(),
+                    r.v3_formula_resid);
       ex.push_back(buf);
     }
     if (r.mesh_frame_steps) {
@@ -667,12 +675,13 @@ int cmd_replay_states(int argc, char** argv) {
                     "geom frame, which MuJoCo 2.2.2 (ours) and 3.3.0 (the recorder's) compile "
                     "differently (MT50 spec P1.11: the mesh's principal-axis frame); ours turned "
                     "by the constant %.1f deg its first frame shows is within %.3g of v3's on "
-                    "every step (up to the quaternion's sign)", r.mesh_frame_steps,
-                    r.mesh_frame_max, r.mesh_frame_angle_deg, r.mesh_frame_resid);
+                    "every step (up to the quaternion's sign)",
+                    r.mesh_frame_steps, r.mesh_frame_max, r.mesh_frame_angle_deg,
+                    r.mesh_frame_resid);
       ex.push_back(buf);
     }
-    const bool ok = r.max_reward_diff <= reward_tol && r.success_mismatches == 0 &&
-                    r.max_obs_diff <= obs_tol;
+    const bool ok =
+        r.max_reward_diff <= reward_tol && r.success_mismatches == 0 && r.max_obs_diff <= obs_tol;
     all_ok = all_ok && ok;
     out["tasks"][name] = {{"steps", r.steps},
                           {"episodes", r.episodes},

@@ -1,6 +1,6 @@
 // ./paco_mt10 scripted: run each task's scripted expert on a benchmark (--benchmark, default MT10)
-// with random goals and report success per task; with --align, also replay our scene's expert actions on the genuine scene and report
-// how far the hand (obs[0:3]) drifts apart.
+// with random goals and report success per task; with --align, also replay our scene's expert
+// actions on the genuine scene and report how far the hand (obs[0:3]) drifts apart.
 #include <cxxopts.hpp>
 #include <nlohmann/json.hpp>
 
@@ -116,8 +116,7 @@ AlignResult align_task(AlignPair& pair, const std::vector<double>& vecs, int epi
   long count = 0;
   char row[256];
   for (int ep = 0; ep < episodes; ++ep) {
-    const double* v =
-        &vecs[((size_t)pair.task * env::kGoalsPerTask + ep % env::kGoalsPerTask) * 6];
+    const double* v = &vecs[((size_t)pair.task * env::kGoalsPerTask + ep % env::kGoalsPerTask) * 6];
     double oa[39], og[39], a[4];
     env::StepInfo ia, ig;
     ours.reset(v, oa);
@@ -134,8 +133,8 @@ AlignResult align_task(AlignPair& pair, const std::vector<double>& vecs, int epi
         const double* mp = ours.sim().d->mocap_pos + 3 * ours.sim().ids.mocap;
         int n = std::snprintf(row, sizeof(row),
                               "%s,%d,%d,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f\n",
-                              pair.name.c_str(), ep, s, oa[0], oa[1], oa[2], og[0], og[1],
-                              og[2], mp[0], mp[1], mp[2]);
+                              pair.name.c_str(), ep, s, oa[0], oa[1], oa[2], og[0], og[1], og[2],
+                              mp[0], mp[1], mp[2]);
         trace->append(row, (size_t)std::max(0, std::min(n, (int)sizeof(row) - 1)));
       }
       ++count;
@@ -151,17 +150,19 @@ AlignResult align_task(AlignPair& pair, const std::vector<double>& vecs, int epi
 int cmd_scripted(int argc, char** argv) {
   cxxopts::Options opts("paco_mt10 scripted", "scripted experts on a benchmark, random goals");
   opts.add_options()("benchmark", "mt10, mt50, mt1:<task> or a comma list of task names",
-                     cxxopts::value<std::string>()->default_value("mt10"))("episodes", "episodes per task", cxxopts::value<int>()->default_value("50"))(
+                     cxxopts::value<std::string>()->default_value("mt10"))(
+      "episodes", "episodes per task", cxxopts::value<int>()->default_value("50"))(
       "json", "write the results to this JSON file", cxxopts::value<std::string>())(
       "assets", "Meta-World V2 assets dir (genuine scenes); default: our scenes",
       cxxopts::value<std::string>()->default_value(""))(
       "seed", "root seed", cxxopts::value<uint64_t>()->default_value("0"))(
       "max-steps", "episode length", cxxopts::value<int>()->default_value("150"))(
       "threads", "OpenMP threads", cxxopts::value<int>()->default_value("1"))(
-      "align", "replay our experts' actions on the genuine scenes (needs --assets) and report "
-               "the hand deviation")(
-      "trace", "with --align: write every step's hands and mocap to this CSV file",
-      cxxopts::value<std::string>())("h,help", "this help");
+      "align",
+      "replay our experts' actions on the genuine scenes (needs --assets) and report "
+      "the hand deviation")("trace",
+                            "with --align: write every step's hands and mocap to this CSV file",
+                            cxxopts::value<std::string>())("h,help", "this help");
   cxxopts::ParseResult a;
   try {
     a = opts.parse(argc, argv);
@@ -212,8 +213,9 @@ int cmd_scripted(int argc, char** argv) {
       const std::string tp = a["trace"].as<std::string>();
       trace = std::fopen(tp.c_str(), "w");
       if (!trace) util::fail("scripted: cannot write --trace file %s", tp.c_str());
-      std::fprintf(trace, "task,episode,step,ours_x,ours_y,ours_z,genuine_x,genuine_y,genuine_z,"
-                          "mocap_x,mocap_y,mocap_z\n");
+      std::fprintf(trace,
+                   "task,episode,step,ours_x,ours_y,ours_z,genuine_x,genuine_y,genuine_z,"
+                   "mocap_x,mocap_y,mocap_z\n");
     }
     std::printf("align: our expert's actions replayed on %s, %d episodes x %d steps\n",
                 assets.c_str(), episodes, max_steps);
@@ -251,13 +253,13 @@ int cmd_scripted(int argc, char** argv) {
         util::fail("scripted: writing the --trace file failed");
     }
     if (trace && std::fclose(trace) != 0) util::fail("scripted: writing the --trace file failed");
-    std::printf("  largest deviation %.4f m (target < %.2f); episodes within 1 cm %ld/%d\n",
-                worst, kAlignGoalM, all_within, n * episodes);
+    std::printf("  largest deviation %.4f m (target < %.2f); episodes within 1 cm %ld/%d\n", worst,
+                kAlignGoalM, all_within, n * episodes);
     out["align_max_hand_dev_m"] = worst;
     out["align_episodes_within_1cm"] = all_within;
   } else {
-    std::vector<ScriptedResult> res = run_experts(bench, assets, a["seed"].as<uint64_t>(),
-                                                  episodes, max_steps, threads);
+    std::vector<ScriptedResult> res =
+        run_experts(bench, assets, a["seed"].as<uint64_t>(), episodes, max_steps, threads);
     std::printf("scripted experts, %s (goals of %s), %d episodes x %d steps, scenes: %s\n",
                 bench.text().c_str(), bench.goals_text().c_str(), episodes, max_steps,
                 assets.empty() ? "ours" : assets.c_str());

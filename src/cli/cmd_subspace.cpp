@@ -23,21 +23,18 @@ namespace app {
 int cmd_subspace(int argc, char** argv) {
   cxxopts::Options opts("paco_mt10 subspace",
                         "Policies on the unit circle of a K = 2 PaCo model, on each of its tasks.");
-  opts.add_options()
-      ("ckpt", "checkpoint file", cxxopts::value<std::string>())
-      ("run", "run folder: its latest checkpoint", cxxopts::value<std::string>())
-      ("samples", "angles on the circle (evenly spaced from 0)",
-       cxxopts::value<int>()->default_value("36"))
-      ("episodes", "evaluation episodes per task and angle (default: the run's eval_episodes)",
-       cxxopts::value<int>())
-      ("index", "evaluation stream index (the same episodes at every angle)",
-       cxxopts::value<uint64_t>()->default_value("1000000"))
-      ("out", "output folder (default: RUN/subspace, or FILE.subspace)",
-       cxxopts::value<std::string>())
-      ("title", "title of the figure (default: the run's or file's name)",
-       cxxopts::value<std::string>())
-      ("threads", "OpenMP threads", cxxopts::value<int>())
-      ("h,help", "show the flags");
+  opts.add_options()("ckpt", "checkpoint file", cxxopts::value<std::string>())(
+      "run", "run folder: its latest checkpoint", cxxopts::value<std::string>())(
+      "samples", "angles on the circle (evenly spaced from 0)",
+      cxxopts::value<int>()->default_value("36"))(
+      "episodes", "evaluation episodes per task and angle (default: the run's eval_episodes)",
+      cxxopts::value<int>())("index", "evaluation stream index (the same episodes at every angle)",
+                             cxxopts::value<uint64_t>()->default_value("1000000"))(
+      "out", "output folder (default: RUN/subspace, or FILE.subspace)",
+      cxxopts::value<std::string>())("title",
+                                     "title of the figure (default: the run's or file's name)",
+                                     cxxopts::value<std::string>())(
+      "threads", "OpenMP threads", cxxopts::value<int>())("h,help", "show the flags");
   cxxopts::ParseResult a;
   try {
     a = opts.parse(argc, argv);

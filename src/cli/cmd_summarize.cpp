@@ -21,15 +21,16 @@ int cmd_summarize(int argc, char** argv) {
       "Summaries of many runs: SOURCE is a sweep folder (SWEEP/runs/<point>/), a folder of run "
       "folders or a run folder (several may be given). Writes summary.md, summary.json, "
       "curves.svg and curves_tasks.svg.");
-  opts.add_options()
-      ("sources", "sweep or run folders", cxxopts::value<std::vector<std::string>>())
-      ("reference", "the method the others are t-tested against (default: paco if present, "
-       "else the first)", cxxopts::value<std::string>())
-      ("out", "output folder (default: FIRST_SOURCE/summary)", cxxopts::value<std::string>())
-      ("until", "ignore evaluations and events after this env step (compare runs of different "
-       "lengths at a common step); a run that reached it counts as finished",
-       cxxopts::value<int64_t>())
-      ("h,help", "show the flags");
+  opts.add_options()("sources", "sweep or run folders", cxxopts::value<std::vector<std::string>>())(
+      "reference",
+      "the method the others are t-tested against (default: paco if present, "
+      "else the first)",
+      cxxopts::value<std::string>())("out", "output folder (default: FIRST_SOURCE/summary)",
+                                     cxxopts::value<std::string>())(
+      "until",
+      "ignore evaluations and events after this env step (compare runs of different "
+      "lengths at a common step); a run that reached it counts as finished",
+      cxxopts::value<int64_t>())("h,help", "show the flags");
   opts.parse_positional({"sources"});
   opts.positional_help("SOURCE...");
   cxxopts::ParseResult a;
@@ -67,8 +68,8 @@ int cmd_summarize(int argc, char** argv) {
   std::printf("summarize: %zu runs, %zu methods (named by %s), reference %s\n", s.runs.size(),
               s.methods.size(), s.naming.c_str(), s.reference.c_str());
   for (const auto& m : s.methods) {
-    std::string line = util::fmt("  %-28s %zu runs, %d finished", m.name.c_str(), m.runs.size(),
-                                 m.finished);
+    std::string line =
+        util::fmt("  %-28s %zu runs, %d finished", m.name.c_str(), m.runs.size(), m.finished);
     if (m.final.n > 0)
       line += util::fmt(", final %.1f", 100 * m.final.mean) +
               (m.final.n > 1 ? util::fmt(" ± %.1f %%", 100 * m.final.std) : std::string(" %")) +

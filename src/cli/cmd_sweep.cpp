@@ -16,36 +16,35 @@
 namespace app {
 
 int cmd_sweep(int argc, char** argv) {
-  cxxopts::Options opts("paco_mt10 sweep",
-                        "Run a sweep plan's grid of training runs (docs/sweeps.md).\n"
-                        "  sweep --plan PLAN.json [--launcher local|slurm]   run or submit it\n"
-                        "  sweep --status --dir SWEEP_DIR                     each point's state\n"
-                        "  sweep --check --plan PLAN.json                     check it, list the points");
-  opts.add_options()
-      ("plan", "the sweep plan (JSON)", cxxopts::value<std::string>())
-      ("dir", "a sweep folder (its plan.json is the plan)", cxxopts::value<std::string>())
-      ("launcher", "local | slurm", cxxopts::value<std::string>()->default_value("local"))
-      ("parallel", "local: points at a time", cxxopts::value<int>()->default_value("1"))
-      ("threads", "local: threads in all, split between the points (default: the machine's "
-                  "cores); with --point: the point's",
-       cxxopts::value<int>()->default_value("0"))
-      ("retry-failed", "run (or submit) the points that failed before too")
-      ("status", "print each point's state and exit")
-      ("check", "check the plan, list its points and exit (nothing is written)")
-      ("point", "run only the point with this index (what a Slurm array element runs)",
-       cxxopts::value<int>())
-      ("h,help", "show the flags");
-  opts.add_options("slurm")
-      ("partition", "sbatch --partition", cxxopts::value<std::string>())
-      ("account", "sbatch --account", cxxopts::value<std::string>())
-      ("time", "sbatch --time (the time limit of one element, e.g. 04:00:00)",
-       cxxopts::value<std::string>())
-      ("cpus-per-task", "CPUs (and trainer threads) of one element", cxxopts::value<int>())
-      ("mem", "memory of one element, e.g. 4G (default: from the learners' memory plans)",
-       cxxopts::value<std::string>())
-      ("signal-s", "SIGTERM this many seconds before the time limit", cxxopts::value<int>())
-      ("max-running", "at most this many elements at a time (0: no limit)", cxxopts::value<int>())
-      ("no-submit", "write the sbatch script only");
+  cxxopts::Options opts(
+      "paco_mt10 sweep",
+      "Run a sweep plan's grid of training runs (docs/sweeps.md).\n"
+      "  sweep --plan PLAN.json [--launcher local|slurm]   run or submit it\n"
+      "  sweep --status --dir SWEEP_DIR                     each point's state\n"
+      "  sweep --check --plan PLAN.json                     check it, list the points");
+  opts.add_options()("plan", "the sweep plan (JSON)", cxxopts::value<std::string>())(
+      "dir", "a sweep folder (its plan.json is the plan)", cxxopts::value<std::string>())(
+      "launcher", "local | slurm", cxxopts::value<std::string>()->default_value("local"))(
+      "parallel", "local: points at a time", cxxopts::value<int>()->default_value("1"))(
+      "threads",
+      "local: threads in all, split between the points (default: the machine's "
+      "cores); with --point: the point's",
+      cxxopts::value<int>()->default_value("0"))(
+      "retry-failed", "run (or submit) the points that failed before too")(
+      "status", "print each point's state and exit")(
+      "check", "check the plan, list its points and exit (nothing is written)")(
+      "point", "run only the point with this index (what a Slurm array element runs)",
+      cxxopts::value<int>())("h,help", "show the flags");
+  opts.add_options("slurm")("partition", "sbatch --partition", cxxopts::value<std::string>())(
+      "account", "sbatch --account", cxxopts::value<std::string>())(
+      "time", "sbatch --time (the time limit of one element, e.g. 04:00:00)",
+      cxxopts::value<std::string>())("cpus-per-task", "CPUs (and trainer threads) of one element",
+                                     cxxopts::value<int>())(
+      "mem", "memory of one element, e.g. 4G (default: from the learners' memory plans)",
+      cxxopts::value<std::string>())("signal-s", "SIGTERM this many seconds before the time limit",
+                                     cxxopts::value<int>())(
+      "max-running", "at most this many elements at a time (0: no limit)", cxxopts::value<int>())(
+      "no-submit", "write the sbatch script only");
   cxxopts::ParseResult a;
   try {
     a = opts.parse(argc, argv);
@@ -56,9 +55,11 @@ int cmd_sweep(int argc, char** argv) {
     std::printf("%s", opts.help({"", "slurm"}).c_str());
     return 0;
   }
-  if (!a.unmatched().empty()) util::fail("sweep: unexpected argument '%s'", a.unmatched()[0].c_str());
+  if (!a.unmatched().empty())
+    util::fail("sweep: unexpected argument '%s'", a.unmatched()[0].c_str());
   if (a.count("plan") == a.count("dir"))
-    util::fail("sweep: give the plan (--plan PLAN.json) or a sweep folder (--dir SWEEP_DIR), one of them");
+    util::fail(
+        "sweep: give the plan (--plan PLAN.json) or a sweep folder (--dir SWEEP_DIR), one of them");
   const std::string dir = a.count("dir") ? a["dir"].as<std::string>() : "";
   if (!dir.empty() && !util::file_exists(dir + "/plan.json"))
     util::fail("sweep: %s/plan.json: missing (is %s a sweep folder?)", dir.c_str(), dir.c_str());
@@ -71,7 +72,8 @@ int cmd_sweep(int argc, char** argv) {
                 plan.stop_relaunch.enabled
                     ? util::fmt("; stop-relaunch: at most %d relaunches, seeds s + r x %lld",
                                 plan.stop_relaunch.max_relaunches,
-                                (long long)plan.stop_relaunch.seed_offset).c_str()
+                                (long long)plan.stop_relaunch.seed_offset)
+                          .c_str()
                     : "");
     std::printf("  %-5s %-36s %-8s %-12s %s\n", "index", "point", "seed", "env_steps",
                 "learner memory (MiB)");
@@ -89,7 +91,8 @@ int cmd_sweep(int argc, char** argv) {
   ro.parallel = a["parallel"].as<int>();
   ro.threads = a["threads"].as<int>();
   ro.retry_failed = a.count("retry-failed") > 0;
-  if (ro.threads < 0) util::fail("--threads %d: expected at least 1 (or 0: the machine's cores)", ro.threads);
+  if (ro.threads < 0)
+    util::fail("--threads %d: expected at least 1 (or 0: the machine's cores)", ro.threads);
   if (a.count("point")) {
     // one point, in the foreground: what each Slurm array element runs
     ro.only = {a["point"].as<int>()};

@@ -41,8 +41,9 @@ int cmd_tasks(int argc, char** argv) {
               bench.goals_text().c_str());
   for (int t = 0; t < bench.size(); ++t) {
     const std::string& name = bench.tasks()[t];
-    std::printf("  %2d  %-26s vector %d  %s\n", t, name.c_str(), env::sampling_spec(name)->vec_dim,
-                env::mt50_task_available(env::mt50_index(name)) ? "implemented" : "not implemented");
+    std::printf(
+        "  %2d  %-26s vector %d  %s\n", t, name.c_str(), env::sampling_spec(name)->vec_dim,
+        env::mt50_task_available(env::mt50_index(name)) ? "implemented" : "not implemented");
   }
   if (a.count("vectors")) {
     const std::string path = a["vectors"].as<std::string>(), text = env::task_vectors_csv(bench);

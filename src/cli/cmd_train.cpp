@@ -56,8 +56,7 @@ std::string requested_benchmark(const cxxopts::ParseResult& a) {
     // an unreadable or invalid file fails below, in apply_file, with its own line
     try {
       if (in) in >> j;
-    } catch (const std::exception&) {
-    }
+    } catch (const std::exception&) {}
     if (j.is_object()) b = benchmark_in_config(j);
   }
   if (a.count("benchmark")) b = a["benchmark"].as<std::string>();
@@ -73,19 +72,18 @@ int cmd_train(int argc, char** argv) {
   cxxopts::Options opts("paco_mt10 train",
                         "Train on MT10 (default: PaCo, MT10-rand, the paper's settings), or on "
                         "another benchmark (--benchmark mt50 | mt1:<task> | a,b,c).");
-  opts.add_options()
-      ("preset", "experiment preset (listed below)",
-       cxxopts::value<std::string>()->default_value("paco"))
-      ("profile", "run sizes (listed below)", cxxopts::value<std::string>()->default_value("paper"))
-      ("config", "JSON file of config keys", cxxopts::value<std::string>())
-      ("set", "override one key: --set key=value (repeatable)",
-       cxxopts::value<std::vector<std::string>>())
-      ("resume", "continue the run in DIR from its latest checkpoint", cxxopts::value<std::string>())
-      ("from-ckpt", "with --resume: continue from this checkpoint file instead of the latest",
-       cxxopts::value<std::string>())
-      ("no-tensorboard", "do not write the TensorBoard event file")
-      ("print-config", "print the resolved config and exit")
-      ("h,help", "show the flags and every config key");
+  opts.add_options()("preset", "experiment preset (listed below)",
+                     cxxopts::value<std::string>()->default_value("paco"))(
+      "profile", "run sizes (listed below)", cxxopts::value<std::string>()->default_value("paper"))(
+      "config", "JSON file of config keys", cxxopts::value<std::string>())(
+      "set", "override one key: --set key=value (repeatable)",
+      cxxopts::value<std::vector<std::string>>())(
+      "resume", "continue the run in DIR from its latest checkpoint",
+      cxxopts::value<std::string>())(
+      "from-ckpt", "with --resume: continue from this checkpoint file instead of the latest",
+      cxxopts::value<std::string>())("no-tensorboard", "do not write the TensorBoard event file")(
+      "print-config", "print the resolved config and exit")("h,help",
+                                                            "show the flags and every config key");
   for (auto& kf : kKeyFlags)
     opts.add_options()(kf.first, std::string("config key ") + kf.second,
                        cxxopts::value<std::string>());
@@ -108,7 +106,8 @@ int cmd_train(int argc, char** argv) {
   if (resume) {
     std::string dir = a["resume"].as<std::string>();
     if (a.count("preset") || a.count("profile") || a.count("config") || a.count("backend"))
-      util::fail("--resume: --preset/--profile/--config/--backend come from %s/config.json", dir.c_str());
+      util::fail("--resume: --preset/--profile/--config/--backend come from %s/config.json",
+                 dir.c_str());
     s = load_run_setup(dir);
     resumed_benchmark = s->train.benchmark;
     s->table.set_text("run_dir", dir, "--resume");
@@ -124,12 +123,12 @@ int cmd_train(int argc, char** argv) {
   if (a.count("help")) {
     // the flags, the presets and profiles with their meanings, then every key with its value
     std::printf("%s\npresets (--preset NAME):\n", opts.help({""}).c_str());
-    for (auto& p : paco::presets())
-      std::printf("  %-18s %s\n", p.name.c_str(), p.meaning.c_str());
+    for (auto& p : paco::presets()) std::printf("  %-18s %s\n", p.name.c_str(), p.meaning.c_str());
     std::printf("\nprofiles (--profile NAME):\n");
     for (auto& p : profiles()) std::printf("  %-18s %s\n", p.name.c_str(), p.meaning.c_str());
-    std::printf("\nconfig keys (--set key=value; `paco_mt10 config --markdown` prints them with "
-                "types and ranges):\n");
+    std::printf(
+        "\nconfig keys (--set key=value; `paco_mt10 config --markdown` prints them with "
+        "types and ranges):\n");
     for (auto& f : s->table.fields())
       if (!f.hidden)
         std::printf("  %-28s %-14s %s\n", f.key.c_str(), s->table.value_text(f.key).c_str(),
@@ -146,8 +145,8 @@ int cmd_train(int argc, char** argv) {
   // its own, in a line of its own
   s->table.set_text("benchmark", benchmark_of(s->train).text(), "benchmark");
   if (resume)
-    require_same_benchmark(s->train.run_dir + " (--resume)",
-                           benchmark_of_text(resumed_benchmark), s->train.benchmark);
+    require_same_benchmark(s->train.run_dir + " (--resume)", benchmark_of_text(resumed_benchmark),
+                           s->train.benchmark);
   // on resume only run-control keys may change (the rest must match the checkpoint)
   if (resume && s->table.learning_hash() != learning_hash) {
     auto before = load_run_setup(s->train.run_dir);
@@ -163,9 +162,8 @@ int cmd_train(int argc, char** argv) {
   if (a.count("from-ckpt") && !resume) util::fail("--from-ckpt needs --resume DIR");
   // a new run records its scene folder as an absolute path: a resume from any folder finds it
   if (!resume && !s->train.assets.empty() && std::filesystem::path(s->train.assets).is_relative())
-    s->table.set_text("assets",
-                      std::filesystem::absolute(s->train.assets).lexically_normal().string(),
-                      "assets");
+    s->table.set_text(
+        "assets", std::filesystem::absolute(s->train.assets).lexically_normal().string(), "assets");
 
   TrainConfig& c = s->train;
   if (c.run_dir.empty()) c.run_dir = default_run_dir(c.preset, c.seed);
@@ -182,8 +180,8 @@ int cmd_train(int argc, char** argv) {
                c.run_dir.c_str());
   // the resolved config goes to the run folder before anything else happens
   std::string text = resolved.dump(2) + "\n";
-  util::write_file_atomic(c.run_dir + (resume ? "/config.resume.json" : "/config.json"), text.data(),
-                    text.size());
+  util::write_file_atomic(c.run_dir + (resume ? "/config.resume.json" : "/config.json"),
+                          text.data(), text.size());
   std::printf("%s %s on %s (%s profile%s) into %s\n%s", resume ? "resuming" : "training",
               c.preset.c_str(), benchmark_label(benchmark_of(c)).c_str(), c.profile.c_str(),
               c.profile == "paper" ? ": the paper's settings" : ": NOT the paper's setting",

@@ -1,6 +1,7 @@
 // transfer --from CKPT --task T [--grow K'] [train flags] | transfer --resume DIR: learn a new
-// task's w (and alpha) on the frozen parameter sets of a trained PaCo checkpoint (train/transfer.h),
-// in a run folder like train's; at the end RUN/merged.ckpt holds the old tasks and the new one.
+// task's w (and alpha) on the frozen parameter sets of a trained PaCo checkpoint
+// (train/transfer.h), in a run folder like train's; at the end RUN/merged.ckpt holds the old tasks
+// and the new one.
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -36,18 +37,15 @@ static const std::vector<std::pair<const char*, const char*>> kTransferKeyFlags 
 int cmd_transfer(int argc, char** argv) {
   cxxopts::Options opts("paco_mt10 transfer",
                         "Learn a new task's w on the frozen parameter sets of a PaCo checkpoint.");
-  opts.add_options()
-      ("from", "the source checkpoint (a PaCo run's)", cxxopts::value<std::string>())
-      ("task", "the new task (one name, e.g. drawer-close)", cxxopts::value<std::string>())
-      ("grow", "K': append K' - K new trainable sets (the source's stay frozen)",
-       cxxopts::value<int>())
-      ("resume", "continue the transfer run in DIR from its latest checkpoint",
-       cxxopts::value<std::string>())
-      ("set", "override one key: --set key=value (repeatable)",
-       cxxopts::value<std::vector<std::string>>())
-      ("no-tensorboard", "do not write the TensorBoard event file")
-      ("print-config", "print the resolved config and exit")
-      ("h,help", "show the flags");
+  opts.add_options()("from", "the source checkpoint (a PaCo run's)", cxxopts::value<std::string>())(
+      "task", "the new task (one name, e.g. drawer-close)", cxxopts::value<std::string>())(
+      "grow", "K': append K' - K new trainable sets (the source's stay frozen)",
+      cxxopts::value<int>())(
+      "resume", "continue the transfer run in DIR from its latest checkpoint",
+      cxxopts::value<std::string>())("set", "override one key: --set key=value (repeatable)",
+                                     cxxopts::value<std::vector<std::string>>())(
+      "no-tensorboard", "do not write the TensorBoard event file")(
+      "print-config", "print the resolved config and exit")("h,help", "show the flags");
   for (auto& kf : kTransferKeyFlags)
     opts.add_options()(kf.first, std::string("config key ") + kf.second,
                        cxxopts::value<std::string>());
@@ -127,7 +125,8 @@ int cmd_transfer(int argc, char** argv) {
     const std::string merged = c.run_dir + "/merged.ckpt";
     if (write_merged_checkpoint(latest, merged, &why))
       std::printf("wrote %s (the source's tasks and %s on K = %d sets)\n", merged.c_str(),
-                  s->table.value_text("benchmark").c_str(), std::stoi(s->table.value_text("sac.K")));
+                  s->table.value_text("benchmark").c_str(),
+                  std::stoi(s->table.value_text("sac.K")));
     else
       std::printf("no merged checkpoint: %s\n", why.c_str());
   }

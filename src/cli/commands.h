@@ -15,12 +15,12 @@ int cmd_tasks(int argc, char** argv);     // tasks --benchmark B [--vectors F.cs
 int cmd_replay_states(int argc, char** argv);
 // internal: a checkpoint's deterministic actor over stdin/stdout (run/peers/interop_metaworld.py)
 int cmd_act_server(int argc, char** argv);
-int cmd_config(int argc, char** argv);    // config --markdown: the key, preset, profile tables
-int cmd_render(int argc, char** argv);    // render episodes to a video (cmd_render.cpp)
-int cmd_summarize(int argc, char** argv); // summarize SWEEP_DIR|RUN_DIR...: tables, tests, curves
-int cmd_sweep(int argc, char** argv);     // sweep --plan PLAN.json: a grid of runs (cmd_sweep.cpp)
-int cmd_subspace(int argc, char** argv);  // subspace --ckpt FILE: policies on the w circle
-int cmd_transfer(int argc, char** argv);  // transfer --from CKPT --task T: a new w on frozen Phi
+int cmd_config(int argc, char** argv);     // config --markdown: the key, preset, profile tables
+int cmd_render(int argc, char** argv);     // render episodes to a video (cmd_render.cpp)
+int cmd_summarize(int argc, char** argv);  // summarize SWEEP_DIR|RUN_DIR...: tables, tests, curves
+int cmd_sweep(int argc, char** argv);      // sweep --plan PLAN.json: a grid of runs (cmd_sweep.cpp)
+int cmd_subspace(int argc, char** argv);   // subspace --ckpt FILE: policies on the w circle
+int cmd_transfer(int argc, char** argv);   // transfer --from CKPT --task T: a new w on frozen Phi
 
 // bench subcommands (src/bench/bench_<what>.cpp); argv[0] is "env" / "update" / "train"
 int bench_env(int argc, char** argv);

@@ -1,4 +1,5 @@
-// ./paco_mt10 [SUBCOMMAND] [FLAGS]: with no subcommand it trains PaCo on MT10-rand (paper settings).
+// ./paco_mt10 [SUBCOMMAND] [FLAGS]: with no subcommand it trains PaCo on MT10-rand (paper
+// settings).
 #include <unistd.h>
 
 #include <cstdio>
@@ -48,7 +49,7 @@ int main(int argc, char** argv) {
   try {
     // no subcommand, or a flag first: train
     if (argc < 2 || argv[1][0] == '-') {
-      if (argc >= 2 && (!std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "--help")) ) {
+      if (argc >= 2 && (!std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "--help"))) {
         usage();
         return 0;
       }

@@ -149,10 +149,10 @@ void add_train_fields(ConfigTable& t, TrainConfig& c) {
   t.add_bool("stop_relaunch_exit", &c.stop_relaunch_exit,
              "end the run with exit code 3 (no checkpoint) when a task loss passes epsilon with "
              "sac.stop_relaunch on, so a sweep relaunches it (false: only reported)");
-  for (const char* k : {"env_steps", "eval_every", "eval_episodes", "ckpt_every",
-                        "keep_checkpoints", "run_dir", "log_every", "video_every", "tensorboard",
-                        "stop_after", "dump_params", "note", "threads", "events_per_window",
-                        "stop_relaunch_exit"})
+  for (const char* k :
+       {"env_steps", "eval_every", "eval_episodes", "ckpt_every", "keep_checkpoints", "run_dir",
+        "log_every", "video_every", "tensorboard", "stop_after", "dump_params", "note", "threads",
+        "events_per_window", "stop_relaunch_exit"})
     t.mark_run_control(k);
   // the toy backend is a test fixture: the key works, --help and the docs leave it out
   t.mark_hidden("backend");
@@ -196,9 +196,12 @@ std::string values_cell(const ConfigField& f) {
   const std::string r = ConfigTable::range_text(f);
   if (!r.empty()) return cell(r);
   switch (f.type) {
-    case ConfigField::Type::Bool: return "true, false";
-    case ConfigField::Type::String: return "text";
-    default: return "any";
+    case ConfigField::Type::Bool:
+      return "true, false";
+    case ConfigField::Type::String:
+      return "text";
+    default:
+      return "any";
   }
 }
 
@@ -223,15 +226,17 @@ std::string config_markdown(const ConfigTable& t) {
           " | " + values_cell(f) + " | " + (f.run_control ? "may change" : "fixed") + " | " +
           cell(f.help) + " |\n";
   }
-  md += "\nPresets (`--preset NAME`: the paper's learner defaults for the benchmark, then what "
-        "the preset sets; T = the number of tasks; the defaults: K = 5, or K = 20 at T = 50 "
-        "(MT50, the paper's appendix), and a replay of 1e5 transitions per task, "
-        "`sac.replay_capacity` = 1e5 x T):\n\n";
+  md +=
+      "\nPresets (`--preset NAME`: the paper's learner defaults for the benchmark, then what "
+      "the preset sets; T = the number of tasks; the defaults: K = 5, or K = 20 at T = 50 "
+      "(MT50, the paper's appendix), and a replay of 1e5 transitions per task, "
+      "`sac.replay_capacity` = 1e5 x T):\n\n";
   md += "| preset | meaning | sets |\n|---|---|---|\n";
   for (auto& p : paco::presets())
     md += "| `" + p.name + "` | " + cell(p.meaning) + " | " + sets_text(p.sets, "sac.") + " |\n";
-  md += "\nProfiles (`--profile NAME`: run sizes, applied after the preset; `nT` = n per task, "
-        "n x T):\n\n";
+  md +=
+      "\nProfiles (`--profile NAME`: run sizes, applied after the preset; `nT` = n per task, "
+      "n x T):\n\n";
   md += "| profile | meaning | sets |\n|---|---|---|\n";
   for (auto& p : profiles())
     md += "| `" + p.name + "` | " + cell(p.meaning) + " | " + sets_text(p.sets, "") + " |\n";

@@ -112,9 +112,12 @@ int Benchmark::index(const std::string& name) const {
 
 std::string Benchmark::goals_text() const {
   switch (goals_) {
-    case Goals::mt10: return "MT10(seed=0)";
-    case Goals::mt50: return "MT50(seed=0)";
-    case Goals::mt1: return "MT1(" + tasks_[0] + ", seed=0)";
+    case Goals::mt10:
+      return "MT10(seed=0)";
+    case Goals::mt50:
+      return "MT50(seed=0)";
+    case Goals::mt1:
+      return "MT1(" + tasks_[0] + ", seed=0)";
   }
   return "";
 }

@@ -76,8 +76,8 @@ double gripper_caging(const Sim& sim, const double act[4], const double obj_pos[
   if (p.high_density) out = (out + caging) / 2;
   if (p.medium_density) {
     double margin = std::fabs(dist3(obj_init, sim.init_tcp) - p.obj_reach_radius);
-    double reach = tolerance(dist3(obj_pos, tcp), 0, p.obj_reach_radius, margin,
-                             Sigmoid::long_tail);
+    double reach =
+        tolerance(dist3(obj_pos, tcp), 0, p.obj_reach_radius, margin, Sigmoid::long_tail);
     out = (out + reach) / 2;
   }
   return out;

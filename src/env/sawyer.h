@@ -1,6 +1,6 @@
 // The shared Sawyer XYZ base env (spec §1, §3): one MuJoCo instance of a task scene, the gripper's
-// ids looked up by Meta-World's names, the mocap/gripper control, the reset hold, tcp_center and the
-// 39-d observation. Task code (task_*.cpp) reads and edits the instance through `Sim`.
+// ids looked up by Meta-World's names, the mocap/gripper control, the reset hold, tcp_center and
+// the 39-d observation. Task code (task_*.cpp) reads and edits the instance through `Sim`.
 #pragma once
 #include <mujoco/mujoco.h>
 
@@ -17,10 +17,11 @@ struct StepInfo;
 // our scene folder (<repo>/models); genuine scenes live under <assets>/sawyer_xyz/
 std::string models_dir();
 // path of a task's scene: ours (assets_dir empty) or genuine Meta-World (assets_dir given: V2's
-// metaworld/envs/assets_v2 or Meta-World 3's metaworld/assets, whose reach/push/pick-place files end
-// in _v3.xml instead of _v2.xml)
+// metaworld/envs/assets_v2 or Meta-World 3's metaworld/assets, whose reach/push/pick-place files
+// end in _v3.xml instead of _v2.xml)
 std::string scene_path(const Task& task, const std::string& assets_dir);
-// load an MJCF file; a missing/malformed file throws util::Error (one line: file + MuJoCo's message)
+// load an MJCF file; a missing/malformed file throws util::Error (one line: file + MuJoCo's
+// message)
 mjModel* load_model(const std::string& path);
 
 //---- the instance that task code reads ----
@@ -41,11 +42,12 @@ struct GripperIds {
   int weld = -1;           // the mocap-hand weld equality
 };
 
-// one simulated scene: the model is this instance's own copy (tasks edit body_pos), data is its state
+// one simulated scene: the model is this instance's own copy (tasks edit body_pos), data is its
+// state
 struct Sim {
   mjModel* m = nullptr;
   mjData* d = nullptr;
-  std::string scene;       // the scene file (for error messages)
+  std::string scene;  // the scene file (for error messages)
   GripperIds ids;
   double hand_init[3] = {0, 0.6, 0.2};  // the task's hand_init_pos
   double init_tcp[3] = {0, 0, 0};       // tcp_center recorded after the reset hold
@@ -141,7 +143,7 @@ class SawyerEnv {
   int path_length_ = 0;
   uint64_t model_hash_ = 0;
   bool cache_hold_ = true;
-  mjData* hold_ = nullptr;       // the state right after the hand hold (when cached)
+  mjData* hold_ = nullptr;          // the state right after the hand hold (when cached)
   double hold_tcp_[3] = {0, 0, 0};  // init_tcp of that state
 };
 

@@ -21,8 +21,8 @@ struct TaskSpec {
   int vec_dim;               // task-vector size: 3 or 6
   float vec_low[6];          // _random_reset_space bounds (float32, as gym stores them)
   float vec_high[6];
-  double reject_min_xy;      // redraw while |v[0:2] - v[3:5]| < this (0 = no rejection)
-  double goal_low[3];        // goal_space (observation bounds of obs[36:39])
+  double reject_min_xy;  // redraw while |v[0:2] - v[3:5]| < this (0 = no rejection)
+  double goal_low[3];    // goal_space (observation bounds of obs[36:39])
   double goal_high[3];
   // mocap (= hand) bounds, spec §1.4; some MT50 tasks lower z to -0.15 (MT50 spec P2.0.1)
   double mocap_low[3] = {-0.5, 0.40, 0.05};
@@ -31,8 +31,8 @@ struct TaskSpec {
 
 // what a step reports besides the observation (Meta-World's info keys, spec §1.7)
 struct StepInfo {
-  double reward = 0;           // in [0, 10]; also Meta-World's unscaled_reward
-  bool success = false;        // per-step success
+  double reward = 0;     // in [0, 10]; also Meta-World's unscaled_reward
+  bool success = false;  // per-step success
   double near_object = 0;
   double grasp_success = 0;
   double grasp_reward = 0;

@@ -11,10 +11,12 @@ namespace env {
 
 namespace {
 
+// clang-format off
 const TaskSpec kAssemblySpec = {
     "assembly", "assembly_peg.xml", "sawyer_assembly_peg.xml", {0, 0.6f, 0.2f}, 6,
     {0, 0.6f, 0.02f, -0.1f, 0.75f, 0.1f}, {0, 0.6f, 0.02f, 0.1f, 0.85f, 0.1f},
     0.1, {-0.1, 0.75, 0.1}, {0.1, 0.85, 0.1}};
+// clang-format on
 
 // the wrench's resting quaternion (w, x, y, z) the reward compares against, unnormalised as V2
 constexpr double kUpright[4] = {0.707, 0, 0, 0.707};

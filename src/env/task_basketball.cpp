@@ -6,9 +6,9 @@
 // reward margins use o0 = (v0, v1, 0.03), and the hand starts displaced: the arm pose the write
 // leaves, from which the weld pulls the hand back to (0, 0.6, 0.2) within about 40 steps.
 // On the genuine scene we do the same write (on Meta-World 3's packaged scene, which declares the
-// ball after the arm, that same write moves the ball). Our gripper is a free hand, not an arm, so there we
-// move the hand to the place the genuine arm's hand lands (a fit measured on the genuine scene,
-// below) and leave the mocap where it is.
+// ball after the arm, that same write moves the ball). Our gripper is a free hand, not an arm, so
+// there we move the hand to the place the genuine arm's hand lands (a fit measured on the genuine
+// scene, below) and leave the mocap where it is.
 #include <algorithm>
 #include <cmath>
 
@@ -20,10 +20,12 @@ namespace env {
 
 namespace {
 
+// clang-format off
 const TaskSpec kBasketballSpec = {
     "basketball", "basketball.xml", "sawyer_basketball.xml", {0, 0.6f, 0.2f}, 6,
     {-0.1f, 0.6f, 0.0299f, -0.1f, 0.85f, 0}, {0.1f, 0.7f, 0.0301f, 0.1f, 0.9f + 1e-7f, 0},
     0.15, {-0.1, 0.767, 0.2499}, {0.1, 0.8170001, 0.2501}};
+// clang-format on
 
 // the ball's rest height z0: V2 takes obj_init_pos.z from the previous obj_init_pos, which is
 // always init_config's float32 0.03
@@ -121,8 +123,8 @@ class BasketballTask : public Task {
     // policy instead re-checks |hand.z - b.z| <= 0.025 during the carry; our held ball hangs
     // 3.5-3.6 cm below the hand (genuine 3.3), right at that edge, and the hand went back down
     // for it in 10 of 50 episodes
-    bool held = xy <= 0.04 && obs[3] < 0.8 && ball[2] > 0.045 &&
-                std::fabs(hand[2] - ball[2]) < 0.06;
+    bool held =
+        xy <= 0.04 && obs[3] < 0.8 && ball[2] > 0.045 && std::fabs(hand[2] - ball[2]) < 0.06;
     bool at_ball = xy <= 0.04 && std::fabs(hand[2] - b[2]) <= 0.025;
     double to[3];
     if (xy > 0.04) {

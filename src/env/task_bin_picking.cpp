@@ -12,10 +12,16 @@ namespace env {
 namespace {
 
 TaskSpec make_spec() {
-  TaskSpec s = {"bin-picking", "bin_picking.xml", "sawyer_bin_picking.xml", {0, 0.6, 0.2}, 6,
+  TaskSpec s = {"bin-picking",
+                "bin_picking.xml",
+                "sawyer_bin_picking.xml",
+                {0, 0.6, 0.2},
+                6,
                 {-0.21f, 0.65f, 0.02f, 0.1199f, 0.699f, -0.001f},
                 {-0.03f, 0.75f, 0.02f, 0.1201f, 0.701f, 0.001f},
-                0, {0.1199, 0.699, -0.001}, {0.1201, 0.701, 0.001}};
+                0,
+                {0.1199, 0.699, -0.001},
+                {0.1201, 0.701, 0.001}};
   s.mocap_low[2] = 0.07;
   return s;
 }
@@ -64,8 +70,7 @@ class BinPickingTask : public Task {
     const double* o0 = ep_.obj_init;
     double obj_to_target = dist3(p, target_);
     if (ep_.in_place_margin < 0) ep_.in_place_margin = obj_to_target;
-    double in_place =
-        tolerance(obj_to_target, 0, 0.05, ep_.in_place_margin, Sigmoid::long_tail);
+    double in_place = tolerance(obj_to_target, 0, 0.05, ep_.in_place_margin, Sigmoid::long_tail);
 
     // the hand should stay above two funnels, around the start and around the goal
     double floor = std::min(funnel(dist_xy(hand, o0)), funnel(dist_xy(hand, target_)));

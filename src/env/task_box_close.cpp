@@ -13,10 +13,12 @@ namespace env {
 
 namespace {
 
+// clang-format off
 const TaskSpec kBoxCloseSpec = {
     "box-close", "box_close.xml", "sawyer_box.xml", {0, 0.6f, 0.2f}, 6,
     {-0.05f, 0.5f, 0.02f, -0.1f, 0.7f, 0.133f}, {0.05f, 0.55f, 0.02f, 0.1f, 0.8f, 0.133f},
     0.25, {-0.1, 0.7, 0.133}, {0.1, 0.8, 0.133}};
+// clang-format on
 
 // the lid's flat quaternion (w, x, y, z) the reward compares against, unnormalised as V2
 constexpr double kFlat[4] = {0.707, 0, 0, 0.707};
@@ -67,9 +69,8 @@ class BoxCloseTask : public Task {
     // the hand above a funnel around the lid, then near it
     double rho = dist_xy(hand, lid);
     double floor = rho <= 0.02 ? 0.0 : 0.04 * std::log(rho - 0.02) + 0.4;
-    double above = hand[2] >= floor
-                       ? 1.0
-                       : tolerance(floor - hand[2], 0, 0.01, floor / 2, Sigmoid::long_tail);
+    double above =
+        hand[2] >= floor ? 1.0 : tolerance(floor - hand[2], 0, 0.01, floor / 2, Sigmoid::long_tail);
     double near = tolerance(dist3(hand, lid), 0, 0.02, 0.5, Sigmoid::long_tail);
     double ready = hamacher(above, near);
     // placed: lifted a little, and near the goal with height counting 3x

@@ -19,24 +19,32 @@ constexpr double kCapOffset = 0.193;
 // button-press-wall's expert: the smallest hand y at which the closed fingers clear the wall
 constexpr double kBeyondWallY = 0.632;
 
+// clang-format off
 const TaskSpec kTopdownSpec = {
     "button-press-topdown", "button_press_topdown.xml", "sawyer_button_press_topdown.xml",
     {0, 0.4, 0.2}, 3, {-0.1f, 0.8f, 0.115f, 0, 0, 0}, {0.1f, 0.9f, 0.115f, 0, 0, 0},
     0, {-0.5, 0.40, 0.05}, {0.5, 1.0, 0.5}};
+// clang-format on
 // hand_init_pos of the three MT50 tasks is float32 (0, 0.4, 0.2) in V2 (spec P1.0.1)
+// clang-format off
 const TaskSpec kTopdownWallSpec = {
     "button-press-topdown-wall", "button_press_topdown_wall.xml",
     "sawyer_button_press_topdown_wall.xml", {0, 0.4f, 0.2f}, 3,
     {-0.1f, 0.8f, 0.115f, 0, 0, 0}, {0.1f, 0.9f, 0.115f, 0, 0, 0},
     0, {-0.5, 0.40, 0.05}, {0.5, 1.0, 0.5}};
+// clang-format on
+// clang-format off
 const TaskSpec kPressSpec = {
     "button-press", "button_press.xml", "sawyer_button_press.xml", {0, 0.4f, 0.2f}, 3,
     {-0.1f, 0.85f, 0.115f, 0, 0, 0}, {0.1f, 0.9f, 0.115f, 0, 0, 0},
     0, {-0.5, 0.40, 0.05}, {0.5, 1.0, 0.5}};
+// clang-format on
+// clang-format off
 const TaskSpec kPressWallSpec = {
     "button-press-wall", "button_press_wall.xml", "sawyer_button_press_wall.xml",
     {0, 0.4f, 0.2f}, 3, {-0.05f, 0.85f, 0.1149f, 0, 0, 0}, {0.05f, 0.9f, 0.1151f, 0, 0, 0},
     0, {-0.5, 0.40, 0.05}, {0.5, 1.0, 0.5}};
+// clang-format on
 
 // what the four share: the box and button names, the observed point, the episode state
 class ButtonBoxTask : public Task {

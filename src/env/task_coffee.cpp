@@ -12,18 +12,24 @@ namespace env {
 
 namespace {
 
+// clang-format off
 const TaskSpec kCoffeeButtonSpec = {
     "coffee-button", "coffee.xml", "sawyer_coffee.xml", {0, 0.4, 0.2}, 3,
     {-0.1f, 0.8f, -0.001f, 0, 0, 0}, {0.1f, 0.9f, 0.001f, 0, 0, 0},
     0, {-0.101, 0.61, 0.298}, {0.101, 0.71, 0.302}};
+// clang-format on
+// clang-format off
 const TaskSpec kCoffeePullSpec = {
     "coffee-pull", "coffee.xml", "sawyer_coffee.xml", {0, 0.4, 0.2}, 6,
     {-0.05f, 0.7f, -0.001f, -0.1f, 0.55f, -0.001f}, {0.05f, 0.75f, 0.001f, 0.1f, 0.65f, 0.001f},
     0.15, {-0.1, 0.55, -0.001}, {0.1, 0.65, 0.001}};
+// clang-format on
+// clang-format off
 const TaskSpec kCoffeePushSpec = {
     "coffee-push", "coffee.xml", "sawyer_coffee.xml", {0, 0.4, 0.2}, 6,
     {-0.1f, 0.55f, -0.001f, -0.05f, 0.7f, -0.001f}, {0.1f, 0.65f, 0.001f, 0.05f, 0.75f, 0.001f},
     0.15, {-0.05, 0.7, -0.001}, {0.05, 0.75, 0.001}};
+// clang-format on
 
 // the mug spot under the spout, in the machine frame (site coffee_goal)
 constexpr double kSpoutY = -0.22;
@@ -133,8 +139,7 @@ class CoffeeMugTask : public CoffeeTask {
       return std::sqrt(dx * dx + dy * dy + dz * dz);
     };
     double d = scaled(p, target_);
-    double in_place =
-        tolerance(d, 0, 0.05, scaled(ep_.obj_init, target_), Sigmoid::long_tail);
+    double in_place = tolerance(d, 0, 0.05, scaled(ep_.obj_init, target_), Sigmoid::long_tail);
     CagingParams cp{0.02, 0.05, 0.04, 0.05, false, true, 0.7};
     double og = gripper_caging(sim, act, p, ep_.obj_init, cp);
     double tcp_to_obj = dist3(p, tcp);
@@ -194,8 +199,8 @@ class CoffeePullTask : public CoffeeMugTask {
     }
     for (int k = 0; k < 3; ++k) act[k] = 10 * (to[k] - hand[k]);
     double g[3] = {obs[4] + 0.01, obs[5], obs[6] + 0.05};
-    bool away = std::hypot(hand[0] - g[0], hand[1] - g[1]) > 0.06 ||
-                std::fabs(hand[2] - g[2]) > 0.1;
+    bool away =
+        std::hypot(hand[0] - g[0], hand[1] - g[1]) > 0.06 || std::fabs(hand[2] - g[2]) > 0.1;
     act[3] = away ? -1 : 0.7;
   }
 };

@@ -11,10 +11,12 @@ namespace env {
 
 namespace {
 
+// clang-format off
 const TaskSpec kDialTurnSpec = {
     "dial-turn", "dial.xml", "sawyer_dial.xml", {0, 0.6, 0.2},
     3, {-0.1f, 0.7f, 0.0f}, {0.1f, 0.8f, 0.0f},
     0.0, {-0.1, 0.73, 0.0299}, {0.1, 0.83, 0.0301}};
+// clang-format on
 
 constexpr double kTargetRadius = 0.07;
 constexpr double kRimRadius = 0.05;

@@ -12,10 +12,12 @@ namespace {
 
 // V2's x bounds are reversed (low 0.1 > high 0.0): the draw low + (high - low) u then gives
 // x in (0, 0.1], reproduced as written. The second half only feeds the rejection test
+// clang-format off
 const TaskSpec kDisassembleSpec = {
     "disassemble", "assembly_peg.xml", "sawyer_assembly_peg.xml", {0, 0.4, 0.2},
     6, {0.1f, 0.6f, 0.025f, -0.1f, 0.6f, 0.1699f}, {0.0f, 0.75f, 0.02501f, 0.1f, 0.75f, 0.1701f},
     0.1, {-0.1, 0.6, 0.1749}, {0.1, 0.75, 0.1751}};
+// clang-format on
 
 constexpr double kHalfHandle = 0.01;  // half of WRENCH_HANDLE_LENGTH (0.02)
 // the wrench at rest: turned +90 deg about z, (w, x, y, z) as V2 compares it (no sign handling)

@@ -9,10 +9,12 @@ namespace env {
 
 namespace {
 
+// clang-format off
 const TaskSpec kDoorCloseSpec = {
     "door-close", "door_open.xml", "sawyer_door_pull.xml", {-0.5, 0.6, 0.2},
     3, {0.0f, 0.85f, 0.15f}, {0.1f, 0.95f, 0.15f},
     0.0, {0.2, 0.65, 0.1499}, {0.3, 0.75, 0.1501}};
+// clang-format on
 
 // the target: the door position plus this offset (the closed door's handle point, give or take)
 constexpr double kTargetOffset[3] = {0.2, -0.2, 0.0};
@@ -58,8 +60,8 @@ class DoorCloseTask : public Task {
     sim.tcp_center(tcp);
     double obj_to_target = dist3(p, target_);
     // door near the target (margin: the door body's distance to it, 0.2828)
-    double in_place = tolerance(obj_to_target, 0, kSaturate, dist3(ep_.door_pos, target_),
-                                Sigmoid::gaussian);
+    double in_place =
+        tolerance(obj_to_target, 0, kSaturate, dist3(ep_.door_pos, target_), Sigmoid::gaussian);
     // tcp near the target; the margin uses hand_init_pos (the mocap target, not init_tcp) and
     // the current handle point, as V2 does
     double hand_margin = dist3(kDoorCloseSpec.hand_init, p) + 0.1;

@@ -15,9 +15,16 @@ namespace {
 
 // the hand may go 15 cm below the table top in both (P2.0.1)
 TaskSpec door_lock_spec(const char* name, const double goal_low[3], const double goal_high[3]) {
-  TaskSpec s = {name, "door_lock.xml", "sawyer_door_lock.xml", {0, 0.6, 0.2},
-                3, {-0.1f, 0.8f, 0.15f}, {0.1f, 0.85f, 0.15f},
-                0.0, {0, 0, 0}, {0, 0, 0}};
+  TaskSpec s = {name,
+                "door_lock.xml",
+                "sawyer_door_lock.xml",
+                {0, 0.6, 0.2},
+                3,
+                {-0.1f, 0.8f, 0.15f},
+                {0.1f, 0.85f, 0.15f},
+                0.0,
+                {0, 0, 0},
+                {0, 0, 0}};
   for (int k = 0; k < 3; ++k) s.goal_low[k] = goal_low[k], s.goal_high[k] = goal_high[k];
   s.mocap_low[2] = -0.15;
   return s;

@@ -9,10 +9,12 @@ namespace env {
 
 namespace {
 
+// clang-format off
 const TaskSpec kDoorOpenSpec = {
     "door-open", "door_open.xml", "sawyer_door_pull.xml", {0, 0.6, 0.2},
     3, {0.0f, 0.85f, 0.15f}, {0.1f, 0.95f, 0.15f},
     0.0, {-0.3, 0.4, 0.1499}, {-0.2, 0.5, 0.1501}};
+// clang-format on
 
 // the target sits at the door position plus this offset (the open door's handle x)
 constexpr double kTargetOffset[3] = {-0.3, -0.45, 0.0};
@@ -98,9 +100,8 @@ class DoorOpenTask : public Task {
     // a floor that rises with the xy distance from the handle: stay high while far away
     double radius = std::hypot(h[0] - q[0], h[1] - q[1]);
     double floor = radius <= 0.12 ? 0.0 : 0.04 * std::log(radius - 0.12) + 0.4;
-    double above = h[2] >= floor
-                       ? 1.0
-                       : tolerance(floor - h[2], 0.0, 0.01, floor / 2.0, Sigmoid::long_tail);
+    double above =
+        h[2] >= floor ? 1.0 : tolerance(floor - h[2], 0.0, 0.01, floor / 2.0, Sigmoid::long_tail);
     double off[3] = {h[0] - q[0] - 0.05, h[1] - q[1] - 0.03, h[2] - q[2] + 0.01};
     double near = tolerance(norm3(off), 0.0, 0.06, 0.5, Sigmoid::long_tail);
     *ready = hamacher(above, near);

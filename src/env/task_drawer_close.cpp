@@ -9,10 +9,12 @@ namespace env {
 
 namespace {
 
+// clang-format off
 const TaskSpec kDrawerCloseSpec = {
     "drawer-close", "drawer.xml", "sawyer_drawer.xml", {0, 0.6, 0.2},
     3, {-0.1f, 0.9f, 0.0f}, {0.1f, 0.9f, 0.0f},
     0.0, {-0.5, 0.40, 0.05}, {0.5, 1.0, 0.5}};
+// clang-format on
 
 // the base TARGET_RADIUS; success adds 0.015 to it (the task's own 0.04 is unused, spec §6.2)
 constexpr double kTargetRadius = 0.05;

@@ -9,10 +9,12 @@ namespace env {
 
 namespace {
 
+// clang-format off
 const TaskSpec kDrawerOpenSpec = {
     "drawer-open", "drawer.xml", "sawyer_drawer.xml", {0, 0.6, 0.2},
     3, {-0.1f, 0.9f, 0.0f}, {0.1f, 0.9f, 0.0f},
     0.0, {-0.5, 0.40, 0.05}, {0.5, 1.0, 0.5}};
+// clang-format on
 
 // how far the handle point must travel (maxDist) and the success radius around the target
 constexpr double kMaxDist = 0.2;

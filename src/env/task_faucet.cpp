@@ -13,9 +13,16 @@ namespace {
 
 // the hand may go 15 cm below the table top in both (P2.0.1)
 TaskSpec faucet_spec(const char* name, float x_range) {
-  TaskSpec s = {name, "faucet.xml", "sawyer_faucet.xml", {0, 0.4, 0.2},
-                3, {-x_range, 0.8f, 0.0f}, {x_range, 0.85f, 0.0f},
-                0.0, {-0.5, 0.40, -0.15}, {0.5, 1.0, 0.5}};
+  TaskSpec s = {name,
+                "faucet.xml",
+                "sawyer_faucet.xml",
+                {0, 0.4, 0.2},
+                3,
+                {-x_range, 0.8f, 0.0f},
+                {x_range, 0.85f, 0.0f},
+                0.0,
+                {-0.5, 0.40, -0.15},
+                {0.5, 1.0, 0.5}};
   s.mocap_low[2] = -0.15;
   return s;
 }

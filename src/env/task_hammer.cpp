@@ -10,10 +10,12 @@ namespace env {
 
 namespace {
 
+// clang-format off
 const TaskSpec kHammerSpec = {
     "hammer", "hammer.xml", "sawyer_hammer.xml", {0, 0.4, 0.2},
     3, {-0.1f, 0.4f, 0.0f}, {0.1f, 0.5f, 0.0f},
     0.0, {0.2399, 0.7399, 0.109}, {0.2401, 0.7401, 0.111}};
+// clang-format on
 
 // the nail block's fixed place (its XML position, so V2's missing mj_forward changes nothing)
 constexpr double kBoxPos[3] = {0.24, 0.85, 0.0};

@@ -10,10 +10,16 @@ namespace env {
 namespace {
 
 TaskSpec hand_insert_spec() {
-  TaskSpec s = {"hand-insert", "hand_insert.xml", "sawyer_table_with_hole.xml", {0, 0.6, 0.2},
-                6, {-0.1f, 0.6f, 0.05f, -0.04f, 0.8f, -0.0201f},
+  TaskSpec s = {"hand-insert",
+                "hand_insert.xml",
+                "sawyer_table_with_hole.xml",
+                {0, 0.6, 0.2},
+                6,
+                {-0.1f, 0.6f, 0.05f, -0.04f, 0.8f, -0.0201f},
                 {0.1f, 0.7f, 0.05f, 0.04f, 0.88f, -0.0199f},
-                0.15, {-0.04, 0.8, -0.0201}, {0.04, 0.88, -0.0199}};
+                0.15,
+                {-0.04, 0.8, -0.0201},
+                {0.04, 0.88, -0.0199}};
   s.mocap_low[2] = -0.15;  // the hand may go down into the hole
   return s;
 }
@@ -92,7 +98,7 @@ class HandInsertTask : public Task {
       to[0] = block[0], to[1] = block[1], to[2] = block[2] + 0.03;  // down around it
     } else if (std::hypot(hand[0] - goal[0], hand[1] - goal[1]) > 0.04) {
       to[2] = hand[2];  // carry it level to over the hole
-    }  // else down into the hole, to the goal itself
+    }                   // else down into the hole, to the goal itself
     for (int k = 0; k < 3; ++k) act[k] = 10.0 * (to[k] - hand[k]);
     act[3] = (xy_block > 0.02 || dz > 0.1) ? 0.0 : 0.65;
   }

@@ -10,21 +10,27 @@ namespace env {
 
 namespace {
 
+// clang-format off
 const TaskSpec kHandlePressSpec = {
     "handle-press", "handle_press.xml", "sawyer_handle_press.xml",
     {0, 0.6, 0.2}, 3, {-0.1f, 0.8f, -0.001f}, {0.1f, 0.9f, 0.001f},
     0.0, {-0.1, 0.55, 0.04}, {0.1, 0.70, 0.08}};
+// clang-format on
 
+// clang-format off
 const TaskSpec kHandlePullSpec = {
     "handle-pull", "handle_press.xml", "sawyer_handle_press.xml",
     {0, 0.6, 0.2}, 3, {-0.1f, 0.8f, -0.001f}, {0.1f, 0.9f, 0.001f},
     0.0, {-0.1, 0.55, 0.04}, {0.1, 0.70, 0.18}};
+// clang-format on
 
 // goal_space is the hand bounds here
+// clang-format off
 const TaskSpec kHandlePullSideSpec = {
     "handle-pull-side", "handle_press_side.xml", "sawyer_handle_press_sideways.xml",
     {0, 0.6, 0.2}, 3, {-0.35f, 0.65f, 0.0f}, {-0.25f, 0.75f, 0.0f},
     0.0, {-0.5, 0.40, 0.05}, {0.5, 1.0, 0.5}};
+// clang-format on
 
 // the handle slide is unnamed in the genuine scene: the handle body's joint
 int handle_slide(const Sim& sim) { return sim.m->body_jntadr[sim.body("handle_link")]; }
@@ -168,8 +174,8 @@ class HandlePullTask : public HandleTask {
     // the height to the goal counts
     const double* p = obs + 4;
     CagingParams cp{0.022, 0.05, 0.01, 0.01, true, false};
-    return pull_info(sim, act, obs, std::fabs(target_[2] - p[2]),
-                     std::fabs(target_[2] - init_[2]), cp, 0.05);
+    return pull_info(sim, act, obs, std::fabs(target_[2] - p[2]), std::fabs(target_[2] - init_[2]),
+                     cp, 0.05);
   }
 
   void expert(const double obs[39], double act[4]) const override {

@@ -9,10 +9,12 @@ namespace env {
 
 namespace {
 
+// clang-format off
 const TaskSpec kHandlePressSideSpec = {
     "handle-press-side", "handle_press_side.xml", "sawyer_handle_press_sideways.xml",
     {0, 0.6, 0.2}, 3, {-0.35f, 0.65f, -0.001f}, {-0.25f, 0.75f, 0.001f},
     0.0, {-0.5, 0.40, 0.05}, {0.5, 1.0, 0.5}};
+// clang-format on
 
 constexpr double kTargetRadius = 0.02;
 

@@ -9,10 +9,12 @@ namespace env {
 namespace {
 
 // hand_init_pos (0, 0.4, 0.2) as float32; the mocap may go 15 cm below the table top
+// clang-format off
 const TaskSpec kLeverPullSpec = {
     "lever-pull", "lever_pull.xml", "sawyer_lever_pull.xml", {0, 0.4000000060, 0.2000000030},
     3, {-0.1f, 0.7f, 0.0f}, {0.1f, 0.8f, 0.0f},
     0.0, {-0.5, 0.40, -0.15}, {0.5, 1.0, 0.5}, {-0.5, 0.40, -0.15}, {0.5, 1.0, 0.5}};
+// clang-format on
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kLeverRadius = 0.2;
@@ -60,10 +62,9 @@ class LeverPullTask : public Task {
     double ready = tolerance(norm3(s), 0, 0.02, norm3(s0), Sigmoid::long_tail);
     // the task's lever angle is -q; up is pi/2
     double lever_error = std::fabs(-sim.joint_qpos(axis_) - kPi / 2);
-    double engagement =
-        tolerance(lever_error, 0, kPi / 48, kPi / 2 - kPi / 12, Sigmoid::long_tail);
-    double in_place = tolerance(dist3(p, target_), 0, 0.04, dist3(ep_.lever_init, target_),
-                                Sigmoid::long_tail);
+    double engagement = tolerance(lever_error, 0, kPi / 48, kPi / 2 - kPi / 12, Sigmoid::long_tail);
+    double in_place =
+        tolerance(dist3(p, target_), 0, 0.04, dist3(ep_.lever_init, target_), Sigmoid::long_tail);
 
     StepInfo info;
     // no success override (V2): 10 only with the hand at the raised knob

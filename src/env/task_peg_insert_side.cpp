@@ -12,10 +12,12 @@ namespace env {
 
 namespace {
 
+// clang-format off
 const TaskSpec kPegSpec = {
     "peg-insert-side", "peg_insert_side.xml", "sawyer_peg_insertion_side.xml", {0, 0.6, 0.2},
     6, {0.0f, 0.5f, 0.02f, -0.35f, 0.4f, -0.001f}, {0.2f, 0.7f, 0.02f, -0.25f, 0.7f, 0.001f},
     0.1, {-0.32, 0.4, 0.129}, {-0.22, 0.7, 0.131}};
+// clang-format on
 
 constexpr double kTargetRadius = 0.07;
 // the target lies this far from the block position Q (6.6 cm inside the entrance)
@@ -161,8 +163,6 @@ class PegInsertSideTask : public Task {
 
 }  // namespace
 
-std::unique_ptr<Task> make_peg_insert_side_task() {
-  return std::make_unique<PegInsertSideTask>();
-}
+std::unique_ptr<Task> make_peg_insert_side_task() { return std::make_unique<PegInsertSideTask>(); }
 
 }  // namespace env

@@ -11,10 +11,12 @@ namespace env {
 
 namespace {
 
+// clang-format off
 const TaskSpec kPegUnplugSideSpec = {
     "peg-unplug-side", "peg_unplug_side.xml", "sawyer_peg_unplug_side.xml", {0, 0.6, 0.2},
     3, {-0.25f, 0.6f, -0.001f}, {-0.15f, 0.8f, 0.001f},
     0, {-0.056, 0.6, 0.130}, {0.044, 0.8, 0.132}};
+// clang-format on
 
 // the gripper effort the caging reward asks for (C_e, MT50 spec P4.0.2)
 constexpr double kDesiredEffort = 0.8;
@@ -67,8 +69,7 @@ class PegUnplugSideTask : public Task {
                              std::min(std::max(0.0, act[3]), kDesiredEffort) / kDesiredEffort};
     CagingParams cp{0.025, 0.05, 0.01, 0.005, true, false};
     double og = gripper_caging(sim, act_e, p, o0, cp);
-    double in_place =
-        tolerance(obj_to_target, 0, 0.05, dist3(o0, target_), Sigmoid::long_tail);
+    double in_place = tolerance(obj_to_target, 0, 0.05, dist3(o0, target_), Sigmoid::long_tail);
     // held: the gripper still at least half open and the plug moved 1.5 cm out
     bool grasped = obs[3] > 0.5 && p[0] - o0[0] > 0.015;
     double r = 2 * og;
@@ -114,8 +115,6 @@ class PegUnplugSideTask : public Task {
 
 }  // namespace
 
-std::unique_ptr<Task> make_peg_unplug_side_task() {
-  return std::make_unique<PegUnplugSideTask>();
-}
+std::unique_ptr<Task> make_peg_unplug_side_task() { return std::make_unique<PegUnplugSideTask>(); }
 
 }  // namespace env

@@ -11,10 +11,12 @@ namespace env {
 namespace {
 
 // the mocap may go 5 cm below the table top (the hole's floor stops the fingers)
+// clang-format off
 const TaskSpec kPickOutOfHoleSpec = {
     "pick-out-of-hole", "pick_out_of_hole.xml", "sawyer_pick_out_of_hole.xml", {0, 0.6, 0.2},
     6, {0.0f, 0.75f, 0.02f, -0.1f, 0.5f, 0.15f}, {0.0f, 0.75f, 0.02f, 0.1f, 0.6f, 0.3f},
     0.15, {-0.1, 0.5, 0.15}, {0.1, 0.6, 0.3}, {-0.5, 0.40, -0.05}, {0.5, 1.0, 0.5}};
+// clang-format on
 
 class PickOutOfHoleTask : public Task {
  public:
@@ -49,10 +51,9 @@ class PickOutOfHoleTask : public Task {
     // a funnel around the hole: away from it the tcp should stay above a log-shaped floor
     double rho = dist_xy(tcp, o0);
     double floor = rho <= 0.03 ? 0.0 : 0.015 * std::log(rho - 0.03) + 0.15;
-    double above_floor =
-        tcp[2] >= floor ? 1.0
-                        : tolerance(std::max(floor - tcp[2], 0.0), 0, 0.01, 0.02,
-                                    Sigmoid::long_tail);
+    double above_floor = tcp[2] >= floor ? 1.0
+                                         : tolerance(std::max(floor - tcp[2], 0.0), 0, 0.01, 0.02,
+                                                     Sigmoid::long_tail);
     CagingParams cp{0.015, 0.02, 0.01, 0.03, true, false, 0.1};
     double og = gripper_caging(sim, act, p, o0, cp);
     double tcp_to_obj = dist3(p, tcp);
@@ -117,8 +118,6 @@ class PickOutOfHoleTask : public Task {
 
 }  // namespace
 
-std::unique_ptr<Task> make_pick_out_of_hole_task() {
-  return std::make_unique<PickOutOfHoleTask>();
-}
+std::unique_ptr<Task> make_pick_out_of_hole_task() { return std::make_unique<PickOutOfHoleTask>(); }
 
 }  // namespace env

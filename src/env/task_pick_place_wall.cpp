@@ -9,10 +9,12 @@ namespace env {
 
 namespace {
 
+// clang-format off
 const TaskSpec kPickPlaceWallSpec = {
     "pick-place-wall", "pick_place_wall.xml", "sawyer_pick_place_wall_v2.xml", {0, 0.6, 0.2},
     6, {-0.05f, 0.6f, 0.015f, -0.05f, 0.85f, 0.05f}, {0.05f, 0.65f, 0.015f, 0.05f, 0.9f, 0.3f},
     0.15, {-0.05, 0.85, 0.05}, {0.05, 0.9, 0.3}};
+// clang-format on
 
 class PickPlaceWallTask : public Task {
  public:
@@ -66,8 +68,7 @@ class PickPlaceWallTask : public Task {
     info.success = obj_to_target <= 0.07;
     info.near_object = tcp_to_obj <= 0.03;
     // cheap conditions first: the contact scan runs only when they hold
-    info.grasp_success =
-        obs[3] > 0 && p[2] - 0.02 > o0[2] && touching_both_pads(sim, obj_geom_);
+    info.grasp_success = obs[3] > 0 && p[2] - 0.02 > o0[2] && touching_both_pads(sim, obj_geom_);
     info.grasp_reward = og;
     info.in_place_reward = ip2;
     info.obj_to_target = obj_to_target;
@@ -119,8 +120,6 @@ class PickPlaceWallTask : public Task {
 
 }  // namespace
 
-std::unique_ptr<Task> make_pick_place_wall_task() {
-  return std::make_unique<PickPlaceWallTask>();
-}
+std::unique_ptr<Task> make_pick_place_wall_task() { return std::make_unique<PickPlaceWallTask>(); }
 
 }  // namespace env

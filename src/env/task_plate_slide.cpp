@@ -12,22 +12,28 @@ namespace env {
 namespace {
 
 // hand_init_pos is stored as float32 in V2 (0.6000000238, 0.2000000030)
+// clang-format off
 const TaskSpec kPlateSlideSpec = {
     "plate-slide", "plate_slide.xml", "sawyer_plate_slide.xml", {0, 0.6000000238, 0.2000000030},
     6, {0.0f, 0.6f, 0.0f, -0.1f, 0.85f, 0.0f}, {0.0f, 0.6f, 0.0f, 0.1f, 0.9f, 0.0f},
     0.0, {-0.1, 0.85, 0.0}, {0.1, 0.9, 0.0}};
+// clang-format on
 
+// clang-format off
 const TaskSpec kPlateSlideSideSpec = {
     "plate-slide-side", "plate_slide_side.xml", "sawyer_plate_slide_sideway.xml",
     {0, 0.6000000238, 0.2000000030},
     6, {0.0f, 0.6f, 0.0f, -0.3f, 0.54f, 0.0f}, {0.0f, 0.6f, 0.0f, -0.25f, 0.66f, 0.0f},
     0.0, {-0.3, 0.54, 0.0}, {-0.25, 0.66, 0.0}};
+// clang-format on
 
+// clang-format off
 const TaskSpec kPlateSlideBackSpec = {
     "plate-slide-back", "plate_slide.xml", "sawyer_plate_slide.xml",
     {0, 0.6000000238, 0.2000000030},
     6, {0.0f, 0.85f, 0.0f, -0.1f, 0.6f, 0.015f}, {0.0f, 0.85f, 0.0f, 0.1f, 0.6f, 0.015f},
     0.0, {-0.1, 0.6, 0.015}, {0.1, 0.6, 0.015}};
+// clang-format on
 
 enum class Variant { slide, side, back };
 
@@ -77,10 +83,9 @@ class PlateSlideTask : public Task {
     double r, reach, in_place;
     if (variant_ == Variant::slide) {
       // R = 8 H(reach, in_place)
-      in_place = tolerance(obj_to_target, 0, 0.05, dist3(ep_.obj_init, target_),
-                           Sigmoid::long_tail);
-      reach = tolerance(tcp_to_obj, 0, 0.05, dist3(sim.init_tcp, ep_.obj_init),
-                        Sigmoid::long_tail);
+      in_place =
+          tolerance(obj_to_target, 0, 0.05, dist3(ep_.obj_init, target_), Sigmoid::long_tail);
+      reach = tolerance(tcp_to_obj, 0, 0.05, dist3(sim.init_tcp, ep_.obj_init), Sigmoid::long_tail);
       r = 8.0 * hamacher(reach, in_place);
     } else {
       // margins 5 cm shorter; reaching alone pays 1.5 x, the hand low at the plate 2 + 7 x

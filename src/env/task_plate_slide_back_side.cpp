@@ -10,10 +10,12 @@ namespace env {
 
 namespace {
 
+// clang-format off
 const TaskSpec kPlateSlideBackSideSpec = {
     "plate-slide-back-side", "plate_slide_side.xml", "sawyer_plate_slide_sideway.xml",
     {0, 0.6, 0.2}, 6, {-0.25f, 0.6f, 0.0f, -0.05f, 0.6f, 0.015f},
     {-0.25f, 0.6f, 0.0f, 0.15f, 0.6f, 0.015f}, 0, {-0.05, 0.6, 0.015}, {0.15, 0.6, 0.015}};
+// clang-format on
 
 class PlateSlideBackSideTask : public Task {
  public:
@@ -53,8 +55,8 @@ class PlateSlideBackSideTask : public Task {
     sim.tcp_center(tcp);
     double obj_to_target = dist3(p, target_);
     double tcp_to_obj = dist3(tcp, p);
-    double in_place = tolerance(obj_to_target, 0, 0.05, dist3(ep_.obj_init, target_) - 0.05,
-                                Sigmoid::long_tail);
+    double in_place =
+        tolerance(obj_to_target, 0, 0.05, dist3(ep_.obj_init, target_) - 0.05, Sigmoid::long_tail);
     double reach = tolerance(tcp_to_obj, 0, 0.05, dist3(sim.init_tcp, ep_.obj_init) - 0.05,
                              Sigmoid::long_tail);
     // reaching; with the fingertips down at the plate: pushing; 10 within 0.05 of the goal

@@ -9,10 +9,12 @@ namespace env {
 
 namespace {
 
+// clang-format off
 const TaskSpec kPushSpec = {
     "push", "push.xml", "sawyer_push_v2.xml", {0, 0.6, 0.2},
     6, {-0.1f, 0.6f, 0.02f, -0.1f, 0.8f, 0.01f}, {0.1f, 0.7f, 0.02f, 0.1f, 0.9f, 0.02f},
     0.15, {-0.1, 0.8, 0.01}, {0.1, 0.9, 0.02}};
+// clang-format on
 
 class PushTask : public Task {
  public:
@@ -45,8 +47,8 @@ class PushTask : public Task {
     sim.tcp_center(tcp);
     double obj_to_target = dist3(p, target_);
     double tcp_to_obj = dist3(p, tcp);
-    double in_place = tolerance(obj_to_target, 0, 0.05, dist3(ep_.obj_init, target_),
-                                Sigmoid::long_tail);
+    double in_place =
+        tolerance(obj_to_target, 0, 0.05, dist3(ep_.obj_init, target_), Sigmoid::long_tail);
     CagingParams cp{0.015, 0.05, 0.01, 0.005, true, false};
     double og = gripper_caging(sim, act, p, ep_.obj_init, cp);
 
@@ -60,8 +62,8 @@ class PushTask : public Task {
     info.success = obj_to_target <= 0.05;
     info.near_object = tcp_to_obj <= 0.03;
     // cheap conditions first: the contact scan runs only when they hold
-    info.grasp_success = obs[3] > 0 && p[2] - 0.02 > ep_.obj_init[2] &&
-                         touching_both_pads(sim, obj_geom_);
+    info.grasp_success =
+        obs[3] > 0 && p[2] - 0.02 > ep_.obj_init[2] && touching_both_pads(sim, obj_geom_);
     info.grasp_reward = og;
     info.in_place_reward = in_place;
     info.obj_to_target = obj_to_target;

@@ -9,10 +9,12 @@ namespace env {
 namespace {
 
 // hand_init_pos is stored as float32 in V2 (0.6000000238, 0.2000000030)
+// clang-format off
 const TaskSpec kPushBackSpec = {
     "push-back", "push_back.xml", "sawyer_push_back_v2.xml", {0, 0.6000000238, 0.2000000030},
     6, {-0.1f, 0.8f, 0.02f, -0.1f, 0.6f, 0.0199f}, {0.1f, 0.85f, 0.02f, 0.1f, 0.7f, 0.0201f},
     0.15, {-0.1, 0.6, 0.0199}, {0.1, 0.7, 0.0201}};
+// clang-format on
 
 constexpr double kObjRadius = 0.007;
 
@@ -72,8 +74,7 @@ class PushBackTask : public Task {
 
     // combined reward, a bonus while held lightly and moving toward the goal, 10 at the goal
     double r = hamacher(og, in_place);
-    if (tcp_to_obj < 0.01 && obs[3] > 0 && obs[3] < 0.55 &&
-        init_to_target - obj_to_target > 0.01)
+    if (tcp_to_obj < 0.01 && obs[3] > 0 && obs[3] < 0.55 && init_to_target - obj_to_target > 0.01)
       r += 1 + 5 * in_place;
     if (obj_to_target < 0.05) r = 10;
 

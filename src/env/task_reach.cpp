@@ -8,10 +8,12 @@ namespace env {
 
 namespace {
 
+// clang-format off
 const TaskSpec kReachSpec = {
     "reach", "reach.xml", "sawyer_reach_v2.xml", {0, 0.6, 0.2},
     6, {-0.1f, 0.6f, 0.02f, -0.1f, 0.8f, 0.05f}, {0.1f, 0.7f, 0.02f, 0.1f, 0.9f, 0.3f},
     0.15, {-0.1, 0.8, 0.05}, {0.1, 0.9, 0.3}};
+// clang-format on
 
 class ReachTask : public Task {
  public:

@@ -10,10 +10,12 @@ namespace env {
 
 namespace {
 
+// clang-format off
 const TaskSpec kShelfPlaceSpec = {
     "shelf-place", "shelf_place.xml", "sawyer_shelf_placing.xml", {0, 0.6, 0.2},
     6, {-0.1f, 0.5f, 0.019f, -0.1f, 0.8f, 0.299f}, {0.1f, 0.6f, 0.021f, 0.1f, 0.9f, 0.301f},
     0.1, {-0.1, 0.8, 0.299}, {0.1, 0.9, 0.301}};
+// clang-format on
 
 class ShelfPlaceTask : public Task {
  public:
@@ -56,8 +58,7 @@ class ShelfPlaceTask : public Task {
     sim.tcp_center(tcp);
     double obj_to_target = dist3(p, g);
     double tcp_to_obj = dist3(tcp, p);
-    double in_place =
-        tolerance(obj_to_target, 0, 0.05, dist3(o0, g), Sigmoid::long_tail);
+    double in_place = tolerance(obj_to_target, 0, 0.05, dist3(o0, g), Sigmoid::long_tail);
     CagingParams cp{0.02, 0.05, 0.01, 0.01, false, false};
     double og = gripper_caging(sim, act, p, o0, cp);
     double r = hamacher(og, in_place);

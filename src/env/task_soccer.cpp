@@ -12,10 +12,12 @@ namespace env {
 
 namespace {
 
+// clang-format off
 const TaskSpec kSoccerSpec = {
     "soccer", "soccer.xml", "sawyer_soccer.xml", {0, 0.6, 0.2},
     6, {-0.1f, 0.6f, 0.03f, -0.1f, 0.8f, 0.0f}, {0.1f, 0.7f, 0.03f, 0.1f, 0.9f, 0.0f},
     0.15, {-0.1, 0.8, 0.0}, {0.1, 0.9, 0.0}};
+// clang-format on
 
 // the class constant V2's caging reward uses: half the ball's real radius (0.026)
 constexpr double kObjRadius = 0.013;

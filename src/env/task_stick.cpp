@@ -12,17 +12,25 @@ namespace env {
 
 namespace {
 
+// clang-format off
 const TaskSpec kStickPushSpec = {
     "stick-push", "stick_obj.xml", "sawyer_stick_obj.xml", {0, 0.6, 0.2},
     6, {-0.08f, 0.58f, 0.0f, 0.399f, 0.55f, 0.1319f},
     {-0.03f, 0.62f, 0.001f, 0.401f, 0.6f, 0.1321f},
     0.1, {0.399, 0.55, 0.1319}, {0.401, 0.6, 0.1321}};
+// clang-format on
 
 TaskSpec stick_pull_spec() {
-  TaskSpec s = {"stick-pull", "stick_obj.xml", "sawyer_stick_obj.xml", {0, 0.6, 0.2},
-                6, {-0.1f, 0.55f, 0.0f, 0.35f, 0.45f, 0.0199f},
+  TaskSpec s = {"stick-pull",
+                "stick_obj.xml",
+                "sawyer_stick_obj.xml",
+                {0, 0.6, 0.2},
+                6,
+                {-0.1f, 0.55f, 0.0f, 0.35f, 0.45f, 0.0199f},
                 {0.0f, 0.65f, 0.001f, 0.45f, 0.55f, 0.0201f},
-                0.1, {0.35, 0.45, 0.0199}, {0.45, 0.55, 0.0201}};
+                0.1,
+                {0.35, 0.45, 0.0199},
+                {0.45, 0.55, 0.0201}};
   s.mocap_low[1] = 0.35;  // the hand may come 5 cm closer to the robot
   return s;
 }
@@ -85,8 +93,8 @@ class StickTaskBase : public Task {
   // line up with the loop point th in y and z and go to it; once within 4 cm of it in x, to
   // the final point. While lining up we hold the hand's own x (V2 aims at the stick's x, and a
   // stick that hangs off-centre in the fingers then walks the hand away in -x)
-  static void approach(const double hand[3], double openness, const double s[3],
-                       const double th[3], const double final_to[3], double to[3]) {
+  static void approach(const double hand[3], double openness, const double s[3], const double th[3],
+                       const double final_to[3], double to[3]) {
     double xy = std::hypot(hand[0] - s[0], hand[1] - s[1]);
     if (std::fabs(s[0] - th[0]) <= 0.04) {
       to[0] = final_to[0], to[1] = final_to[1], to[2] = final_to[2];
@@ -137,10 +145,10 @@ class StickPushTask : public StickTaskBase {
     sim.tcp_center(tcp);
     double stick_to_target = dist3(s, g);
     double container_to_target = dist3(c, g);
-    double stick_in_place = tolerance(stick_to_target, 0, 0.12,
-                                      dist3(ep_.stick_init, g) - 0.12, Sigmoid::long_tail);
-    double container_in_place = tolerance(container_to_target, 0, 0.12,
-                                          dist3(ep_.obj_init, g) - 0.12, Sigmoid::long_tail);
+    double stick_in_place =
+        tolerance(stick_to_target, 0, 0.12, dist3(ep_.stick_init, g) - 0.12, Sigmoid::long_tail);
+    double container_in_place =
+        tolerance(container_to_target, 0, 0.12, dist3(ep_.obj_init, g) - 0.12, Sigmoid::long_tail);
     // the caging reward about the stick point, with the stick's start in place of o0
     CagingParams cp{0.04, 0.05, 0.01, 0.01, true, false};
     double og = gripper_caging(sim, act, s, ep_.stick_init, cp);

@@ -13,16 +13,20 @@ namespace env {
 
 namespace {
 
+// clang-format off
 const TaskSpec kSweepSpec = {
     "sweep", "sweep.xml", "sawyer_sweep_v2.xml", {0, 0.6, 0.2},
     3, {-0.1f, 0.6f, 0.02f}, {0.1f, 0.7f, 0.02f},
     0, {0.49, 0.6, 0.0}, {0.51, 0.7, 0.02}};
+// clang-format on
 
+// clang-format off
 const TaskSpec kSweepIntoSpec = {
     "sweep-into", "sweep_into.xml", "sawyer_table_with_hole.xml", {0, 0.6, 0.2},
     6, {-0.1f, 0.6f, 0.02f, -0.001f, 0.8399f, 0.0199f},
     {0.1f, 0.7f, 0.02f, 0.001f, 0.8401f, 0.0201f},
     0.15, {-0.001, 0.8399, 0.0199}, {0.001, 0.8401, 0.0201}};
+// clang-format on
 
 class SweepTask : public Task {
  public:
@@ -59,8 +63,8 @@ class SweepTask : public Task {
     double tcp[3];
     sim.tcp_center(tcp);
     double obj_to_target = dist3(p, target_);
-    double in_place = tolerance(obj_to_target, 0, 0.05, dist3(ep_.obj_init, target_),
-                                Sigmoid::long_tail);
+    double in_place =
+        tolerance(obj_to_target, 0, 0.05, dist3(ep_.obj_init, target_), Sigmoid::long_tail);
     double og = soft_caging(sim, p, ep_.obj_init, 0.02, 0.03, 0.005);
     StepInfo info;
     info.reward = obj_to_target < 0.05 ? 10.0 : 2 * og + 6 * hamacher(og, in_place);
@@ -137,8 +141,7 @@ class SweepIntoTask : public Task {
     // the goal at the block's own height: an XY distance
     const double g[3] = {target_[0], target_[1], p[2]};
     double obj_to_target = dist3(p, g);
-    double in_place =
-        tolerance(obj_to_target, 0, 0.05, dist3(ep_.obj_init, g), Sigmoid::long_tail);
+    double in_place = tolerance(obj_to_target, 0, 0.05, dist3(ep_.obj_init, g), Sigmoid::long_tail);
     double og = soft_caging(sim, p, ep_.obj_init, 0.02, 0.025, 0.01);
     StepInfo info;
     info.reward = obj_to_target < 0.05 ? 10.0 : 2 * og + 6 * hamacher(og, in_place);

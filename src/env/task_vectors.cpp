@@ -11,7 +11,8 @@ double NumpyLegacyRng::next_double() {
 }
 
 void NumpyLegacyRng::uniform(const SamplingSpec& spec, double* out) {
-  draw_task_vector(spec, [this] { return next_double(); }, out);
+  draw_task_vector(
+      spec, [this] { return next_double(); }, out);
 }
 
 void NumpyLegacyRng::uniform(const TaskSpec& spec, double* out) {
@@ -28,6 +29,7 @@ constexpr double kSweepIntoGoalXY[2] = {0.0, 0.84};
 // is used as is). The rules of assembly, basketball, peg-insert-side, pick-place-wall,
 // stick-push, stick-pull, push-wall, reach-wall and shelf-place can never fire with these bounds;
 // they are kept as Meta-World writes them.
+// clang-format off
 constexpr SamplingSpec kMT50Sampling[50] = {
     // part 1
     {"assembly", 6, {0.0f, 0.6f, 0.02f, -0.1f, 0.75f, 0.1f},
@@ -112,13 +114,16 @@ constexpr SamplingSpec kMT50Sampling[50] = {
     {"window-open", 3, {-0.1f, 0.7f, 0.16f}, {0.1f, 0.9f, 0.16f}, 0, nullptr},  // 48
     {"window-close", 3, {0.0f, 0.75f, 0.2f}, {0.0f, 0.9f, 0.2f}, 0, nullptr},  // 49
 };
+// clang-format on
 
 // the MT10 ten in MT10 order: reach, push, pick-place, door-open, drawer-open, drawer-close,
 // button-press-topdown, peg-insert-side, window-open, window-close
+// clang-format off
 constexpr SamplingSpec kMT10Sampling[10] = {
     kMT50Sampling[31], kMT50Sampling[33], kMT50Sampling[34], kMT50Sampling[15],
     kMT50Sampling[19], kMT50Sampling[18], kMT50Sampling[4],  kMT50Sampling[28],
     kMT50Sampling[48], kMT50Sampling[49]};
+// clang-format on
 
 const SamplingSpec* sampling_spec(const std::string& name) {
   const int i = mt50_index(name);
@@ -163,7 +168,8 @@ std::vector<double> mt1_task_vectors(const std::string& task, uint32_t seed) {
 }
 
 void fresh_task_vector(const SamplingSpec& spec, util::Rng& rng, double* out) {
-  draw_task_vector(spec, [&rng] { return rng.uniform(); }, out);
+  draw_task_vector(
+      spec, [&rng] { return rng.uniform(); }, out);
 }
 
 void fresh_task_vector(const TaskSpec& spec, util::Rng& rng, double* out) {

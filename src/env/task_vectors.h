@@ -20,9 +20,9 @@ constexpr int kGoalsPerTask = 50;  // Meta-World's _N_GOALS
 // Box stores them) and the redraw rule "redraw the whole vector while |v[0:2] - ref| < r", with
 // ref = v[3:5], or a fixed point where the task compares with one (sweep-into's goal)
 struct SamplingSpec {
-  const char* name;            // Meta-World name without "-v2"
-  int vec_dim;                 // 3 or 6
-  float low[6];                // unused slots 0
+  const char* name;  // Meta-World name without "-v2"
+  int vec_dim;       // 3 or 6
+  float low[6];      // unused slots 0
   float high[6];
   double reject_min_xy;        // r (0 = no redraw rule)
   const double* reject_point;  // fixed 2-D ref; nullptr = v[3:5]

@@ -9,15 +9,19 @@ namespace env {
 
 namespace {
 
+// clang-format off
 const TaskSpec kReachWallSpec = {
     "reach-wall", "reach_wall.xml", "sawyer_reach_wall_v2.xml", {0, 0.6, 0.2},
     6, {-0.05f, 0.6f, 0.015f, -0.05f, 0.85f, 0.05f}, {0.05f, 0.65f, 0.015f, 0.05f, 0.9f, 0.3f},
     0.15, {-0.05, 0.85, 0.05}, {0.05, 0.9, 0.3}};
+// clang-format on
 
+// clang-format off
 const TaskSpec kPushWallSpec = {
     "push-wall", "push_wall.xml", "sawyer_push_wall_v2.xml", {0, 0.6, 0.2},
     6, {-0.05f, 0.6f, 0.015f, -0.05f, 0.85f, 0.01f}, {0.05f, 0.65f, 0.015f, 0.05f, 0.9f, 0.02f},
     0.15, {-0.05, 0.85, 0.01}, {0.05, 0.9, 0.02}};
+// clang-format on
 
 class ReachWallTask : public Task {
  public:
@@ -62,8 +66,8 @@ class ReachWallTask : public Task {
     const double* hand = obs;
     const double* goal = obs + 36;
     // in front of the wall and low: climb steeply while closing in; then straight to the goal
-    bool before_wall = hand[0] >= -0.1 && hand[0] <= 0.3 && hand[1] >= 0.6 && hand[1] <= 0.8 &&
-                       hand[2] < 0.25;
+    bool before_wall =
+        hand[0] >= -0.1 && hand[0] <= 0.3 && hand[1] >= 0.6 && hand[1] <= 0.8 && hand[2] < 0.25;
     double to[3] = {goal[0], goal[1], goal[2] + (before_wall ? 1.0 : 0.0)};
     for (int k = 0; k < 3; ++k) act[k] = 5 * (to[k] - hand[k]);
     act[3] = 0;
@@ -111,9 +115,9 @@ class PushWallTask : public Task {
     double dm = std::sqrt(9 * (p[0] - mid[0]) * (p[0] - mid[0]) +
                           (p[1] - mid[1]) * (p[1] - mid[1]) + (p[2] - mid[2]) * (p[2] - mid[2]));
     const double* o0 = ep_.obj_init;
-    double dm0 = std::sqrt(9 * (o0[0] - mid[0]) * (o0[0] - mid[0]) +
-                           (o0[1] - mid[1]) * (o0[1] - mid[1]) +
-                           (o0[2] - mid[2]) * (o0[2] - mid[2]));
+    double dm0 =
+        std::sqrt(9 * (o0[0] - mid[0]) * (o0[0] - mid[0]) + (o0[1] - mid[1]) * (o0[1] - mid[1]) +
+                  (o0[2] - mid[2]) * (o0[2] - mid[2]));
     double part1 = tolerance(dm, 0, 0.05, dm0, Sigmoid::long_tail);
     double part2 = tolerance(obj_to_target, 0, 0.05, dist3(o0, target_), Sigmoid::long_tail);
     CagingParams cp{0.015, 0.05, 0.01, 0.005, true, false};
@@ -132,8 +136,7 @@ class PushWallTask : public Task {
     info.success = obj_to_target <= 0.07;
     info.near_object = tcp_to_obj <= 0.03;
     // cheap conditions first: the contact scan runs only when they hold
-    info.grasp_success =
-        obs[3] > 0 && p[2] - 0.02 > o0[2] && touching_both_pads(sim, obj_geom_);
+    info.grasp_success = obs[3] > 0 && p[2] - 0.02 > o0[2] && touching_both_pads(sim, obj_geom_);
     info.grasp_reward = og;
     info.in_place_reward = part2;
     info.obj_to_target = obj_to_target;

@@ -8,10 +8,12 @@ namespace env {
 
 namespace {
 
+// clang-format off
 const TaskSpec kWindowCloseSpec = {
     "window-close", "window.xml", "sawyer_window_horizontal.xml", {0, 0.4, 0.2},
     3, {0.0f, 0.75f, 0.2f, 0, 0, 0}, {0.0f, 0.9f, 0.2f, 0, 0, 0},
     0, {-0.5, 0.40, 0.05}, {0.5, 1.0, 0.5}};
+// clang-format on
 
 constexpr double kTargetRadius = 0.05;
 constexpr double kHandleRadius = 0.02;

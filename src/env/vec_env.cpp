@@ -140,7 +140,8 @@ void VecEnv::reset_all() {
   for_instances(false, [&](int i) {
     reset_instance(i);
     const double* o = obs_d_.data() + (size_t)i * kObsDim;
-    for (int k = 0; k < kObsDim; ++k) obs_[(size_t)i * kObsDim + k] = next_obs_[(size_t)i * kObsDim + k] = (float)o[k];
+    for (int k = 0; k < kObsDim; ++k)
+      obs_[(size_t)i * kObsDim + k] = next_obs_[(size_t)i * kObsDim + k] = (float)o[k];
     reward_[i] = 0;
     success_[i] = terminated_[i] = truncated_[i] = ep_success_[i] = 0;
     ep_return_[i] = 0;
@@ -311,8 +312,10 @@ void VecEnv::load_state(util::ByteReader& r) {
     r.raw(dims, sizeof(dims));
     int32_t want[8] = {task_index_[i], m->nq, m->nv, m->na, m->nu, m->nmocap, m->nbody, m->nsite};
     if (std::memcmp(dims, want, sizeof(dims)) != 0)
-      util::fail("env state: instance %d has another task or scene layout (scene files changed "
-                 "since the checkpoint was written?)", i);
+      util::fail(
+          "env state: instance %d has another task or scene layout (scene files changed "
+          "since the checkpoint was written?)",
+          i);
     d->time = r.get<double>();
     r.get_array(d->qpos, m->nq);
     r.get_array(d->qvel, m->nv);

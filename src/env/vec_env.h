@@ -4,9 +4,9 @@
 // Schedule (more than one thread): the scenes' step costs differ several-fold (MT50: a plain reach
 // against a door with its contacts), so a fixed split of the instances leaves a thread idle while
 // the other finishes the costly ones. `balanced` (the default) hands the instances out one at a
-// time (OpenMP dynamic), costliest first by each instance's measured step CPU time (a running mean):
-// the last ones handed out are the cheapest, so the threads finish within about one cheap step of
-// each other. `round_robin` is the fixed static split (chunks of 1), kept for comparison.
+// time (OpenMP dynamic), costliest first by each instance's measured step CPU time (a running
+// mean): the last ones handed out are the cheapest, so the threads finish within about one cheap
+// step of each other. `round_robin` is the fixed static split (chunks of 1), kept for comparison.
 //
 // Determinism: each instance has its own util::Rng stream ("env", i) from one seed, and nothing in
 // step() depends on the thread that runs an instance, so the same seed gives bit-identical
@@ -41,18 +41,18 @@ enum class Variation {
 };
 
 struct VecEnvConfig {
-  Benchmark benchmark;              // the task list and its goal vectors (default MT10)
+  Benchmark benchmark;  // the task list and its goal vectors (default MT10)
   // task per instance, each one of the benchmark's (copies allowed, any order); empty = one
   // instance per benchmark task in benchmark order
   std::vector<std::string> tasks;
-  std::string assets;              // "" = our scenes; else a Meta-World V2 assets dir
+  std::string assets;  // "" = our scenes; else a Meta-World V2 assets dir
   uint64_t seed = 0;
   // instance i's RNG stream id under seed (empty: i); lets a run of instances be split into parts
   // that draw exactly what the whole would
   std::vector<uint64_t> stream_ids;
-  int max_steps = 150;             // time limit (1..500)
+  int max_steps = 150;  // time limit (1..500)
   Variation variation = Variation::mt10_rand;
-  int threads = 1;                 // OpenMP threads for step()/reset_all()
+  int threads = 1;  // OpenMP threads for step()/reset_all()
 };
 
 // per-instance episode bookkeeping and counters
@@ -98,8 +98,8 @@ class VecEnv {
   const float* next_obs() const { return next_obs_.data(); }  // (N, 39) reached by the last step
   const float* reward() const { return reward_.data(); }      // (N,)
   const uint8_t* success() const { return success_.data(); }  // (N,) per-step success
-  const uint8_t* terminated() const { return terminated_.data(); }  // (N,) always 0
-  const uint8_t* truncated() const { return truncated_.data(); }    // (N,) time limit / recovery
+  const uint8_t* terminated() const { return terminated_.data(); }   // (N,) always 0
+  const uint8_t* truncated() const { return truncated_.data(); }     // (N,) time limit / recovery
   const uint8_t* episode_done() const { return truncated_.data(); }  // (N,) step ended episode
   // of the episode that the last step belonged to (final values when episode_done)
   const uint8_t* episode_success() const { return ep_success_.data(); }  // (N,) success so far
@@ -148,13 +148,13 @@ class VecEnv {
   std::vector<float> obs_, next_obs_;   // (N, 39)
   std::vector<float> reward_;           // (N,)
   std::vector<uint8_t> success_, terminated_, truncated_, ep_success_;  // (N,)
-  std::vector<double> ep_return_;       // (N,)
+  std::vector<double> ep_return_;                                       // (N,)
   std::vector<int32_t> ep_length_, ep_first_success_, task_index_;      // (N,)
-  std::vector<StepInfo> info_;          // (N,)
+  std::vector<StepInfo> info_;                                          // (N,)
   Schedule schedule_ = Schedule::balanced;
-  std::vector<double> step_cost_;       // (N,) running mean step seconds per instance
-  std::vector<double> step_seconds_;    // (N,) summed step and reset seconds per instance
-  std::vector<int32_t> order_;          // (N,) instances by decreasing step_cost_
+  std::vector<double> step_cost_;     // (N,) running mean step seconds per instance
+  std::vector<double> step_seconds_;  // (N,) summed step and reset seconds per instance
+  std::vector<int32_t> order_;        // (N,) instances by decreasing step_cost_
 };
 
 }  // namespace env

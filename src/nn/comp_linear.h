@@ -119,7 +119,7 @@ class CompLinear {
   // for the constructor and planned_bytes, so the plan is what gets allocated)
   struct Sizes {
     bool bf16 = false;  // the layer computes in bf16 (uses_bf16())
-    size_t W = 0, b = 0, Wt = 0, dx_work = 0, db = 0, dw_vec = 0;  // floats
+    size_t W = 0, b = 0, Wt = 0, dx_work = 0, db = 0, dw_vec = 0;       // floats
     size_t Wp = 0, Wdx = 0, xb = 0, xb2 = 0, dyb = 0, Xp = 0, dYp = 0;  // bf16 values
   };
   static Sizes sizes(const CompLinearShape& s, bool with_grads, int max_rows, bool bf16);

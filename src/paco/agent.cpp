@@ -804,8 +804,8 @@ void Agent::next_state_action_grads(int i) {
   critic_[i].backward(sel.offset.data(), sel.input.data(), sel.dq.data(), w_critic(), g);
   for (int j = 0; j < n; ++j)
     if (sel.rows[j] >= 0)
-      std::memcpy(&daction_next_[(size_t)sel.rows[j] * act_dim_], &sel.daction[(size_t)j * act_dim_],
-                  sizeof(float) * act_dim_);
+      std::memcpy(&daction_next_[(size_t)sel.rows[j] * act_dim_],
+                  &sel.daction[(size_t)j * act_dim_], sizeof(float) * act_dim_);
 }
 
 // through the tanh-Gaussian head and the actor (its activations are those of the s pass; with

@@ -188,16 +188,16 @@ class Agent {
   std::vector<float> alpha_;       // (T) alpha used by this update
   std::vector<float> task_loss_;   // (T) per-task loss scratch
   // actor_two_step only (empty otherwise): the actor and alpha losses at the next states s'
-  util::FloatBuffer q_next_pi_[2];  // (N) the critics at (s', a')
-  util::FloatBuffer dq_next_[2];    // (N) the s' actor loss's grads wrt those
-  util::FloatBuffer dlogp_next_;    // (N) dL/dlog pi(a'|s')
-  util::FloatBuffer daction_next_;  // (N, A) dL/da'
-  util::FloatBuffer dhead_next_;    // (N, 2A) through the head at s'
-  std::vector<int> all_rows_;       // (N) 0..N-1: the actor's s' batch moved whole for backward
+  util::FloatBuffer q_next_pi_[2];      // (N) the critics at (s', a')
+  util::FloatBuffer dq_next_[2];        // (N) the s' actor loss's grads wrt those
+  util::FloatBuffer dlogp_next_;        // (N) dL/dlog pi(a'|s')
+  util::FloatBuffer daction_next_;      // (N, A) dL/da'
+  util::FloatBuffer dhead_next_;        // (N, 2A) through the head at s'
+  std::vector<int> all_rows_;           // (N) 0..N-1: the actor's s' batch moved whole for backward
   std::vector<float> dlog_alpha_next_;  // (T) the alpha loss's grads at s'
   std::vector<float> task_loss_next_;   // (T) the s' actor loss per task
-  std::vector<float> w_unit_;      // (T, K) rows of w normalised (w_normalize only)
-  std::vector<float> w_norm_;      // (T) their norms (w_normalize only)
+  std::vector<float> w_unit_;           // (T, K) rows of w normalised (w_normalize only)
+  std::vector<float> w_norm_;           // (T) their norms (w_normalize only)
   // the parameters that learn when sets are frozen (frozen_sets > 0): the actor's, the critics'
   // (the same layout for both critics and their targets)
   std::vector<ParamRange> actor_trainable_, critic_trainable_;

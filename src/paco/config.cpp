@@ -59,8 +59,7 @@ void add_fields(util::ConfigTable& t, Config* c, const std::string& p) {
   t.add_float(p + "log_alpha_init", &c->log_alpha_init, util::kAnyLo, util::kAnyHi,
               "initial log alpha of every task");
   t.add_bool(p + "log_alpha_cap", &c->log_alpha_cap, "clamp log alpha <= 0 after each step");
-  t.add_bool(p + "log_alpha_floor", &c->log_alpha_floor,
-             "read alpha as exp(max(log alpha, -10))");
+  t.add_bool(p + "log_alpha_floor", &c->log_alpha_floor, "read alpha as exp(max(log alpha, -10))");
   t.add_bool(p + "actor_sees_updated_critics", &c->actor_sees_updated_critics,
              "false: one parameter snapshot per update; true: the actor reads the stepped critics");
   t.add_float(p + "log_std_min", &c->log_std_min, util::kAnyLo, util::kAnyHi,

@@ -68,7 +68,7 @@ struct Config {
   // the actor and alpha losses also on the batch's next states s' (2N states, as the reference's
   // length-2 sequences), the critic loss at half weight (its time-average over such a sequence)
   bool actor_two_step = false;
-  double log_std_min = -10.0;               // the policy log-std is clipped to [min, max]
+  double log_std_min = -10.0;  // the policy log-std is clipped to [min, max]
   double log_std_max = 2.0;
 
   // replay

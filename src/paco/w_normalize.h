@@ -1,6 +1,7 @@
 // The paper's "normalize activation" on the task vectors (§5.4, the policy-subspace study): every
-// net reads u_t = w_t / ||w_t|| instead of the trainable w_t, so each task's policy lies on the unit
-// sphere of w-space (the unit circle for K = 2), and the gradient flows through the normalisation:
+// net reads u_t = w_t / ||w_t|| instead of the trainable w_t, so each task's policy lies on the
+// unit sphere of w-space (the unit circle for K = 2), and the gradient flows through the
+// normalisation:
 //   dL/dw_t = (dL/du_t - u_t <u_t, dL/du_t>) / ||w_t||
 // (the component along u_t vanishes: scaling w_t does not change u_t).
 #pragma once

@@ -273,8 +273,7 @@ void VideoWriter::close() {
   if (pipe_fd_ >= 0) ::close(pipe_fd_);
   pipe_fd_ = -1;
   int status = 0;
-  while (waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
-  }
+  while (waitpid(pid_, &status, 0) < 0 && errno == EINTR) {}
   pid_ = -1;
   // ffmpeg's last message line, for the error
   std::string last;

@@ -100,8 +100,8 @@ CheckpointReader::CheckpointReader(const std::string& path) : path_(path) {
   util::ByteReader r(file_.data() + 8, total - 8, path);
   header.version = r.get<uint32_t>();
   if (header.version != kCheckpointVersion)
-    util::fail("checkpoint %s was written by format version %u; this build reads %u",
-               path.c_str(), header.version, kCheckpointVersion);
+    util::fail("checkpoint %s was written by format version %u; this build reads %u", path.c_str(),
+               header.version, kCheckpointVersion);
   uint32_t count = r.get<uint32_t>();
   header.env_steps = r.get<uint64_t>();
   header.updates = r.get<uint64_t>();
@@ -130,7 +130,8 @@ bool CheckpointReader::has(const std::string& name) const {
 
 util::ByteReader CheckpointReader::section(const std::string& name) const {
   for (auto& s : spans_)
-    if (s.name == name) return util::ByteReader(file_.data() + s.at, s.len, path_ + " [" + name + "]");
+    if (s.name == name)
+      return util::ByteReader(file_.data() + s.at, s.len, path_ + " [" + name + "]");
   util::fail("%s: checkpoint has no section '%s'", path_.c_str(), name.c_str());
 }
 

@@ -4,8 +4,8 @@
 //           u64 config hash
 //   per section: u32 name length, name bytes, u64 data length, data bytes
 //   trailer: u64 total length of everything before the trailer, u32 CRC-32C of it, magic "END!"
-// Written atomically: DIR/ckpt-<env_steps>.bin.tmp, fsync, rename to ckpt-<env_steps>.bin, fsync the
-// folder, then DIR/latest (a text file holding the file name) is replaced the same way.
+// Written atomically: DIR/ckpt-<env_steps>.bin.tmp, fsync, rename to ckpt-<env_steps>.bin, fsync
+// the folder, then DIR/latest (a text file holding the file name) is replaced the same way.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -48,7 +48,7 @@ class CheckpointReader {
   explicit CheckpointReader(const std::string& path);
   CheckpointHeader header;
   bool has(const std::string& name) const;
-  util::ByteReader section(const std::string& name) const;  // fails if missing
+  util::ByteReader section(const std::string& name) const;   // fails if missing
   std::string section_bytes(const std::string& name) const;  // a section's raw bytes
   std::vector<std::string> names() const;
   const std::string& path() const { return path_; }
@@ -56,7 +56,10 @@ class CheckpointReader {
  private:
   std::string path_;
   std::vector<uint8_t> file_;
-  struct Span { std::string name; size_t at, len; };
+  struct Span {
+    std::string name;
+    size_t at, len;
+  };
   std::vector<Span> spans_;
 };
 

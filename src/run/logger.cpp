@@ -19,7 +19,6 @@ namespace app {
 
 // ---- files ----
 
-
 uint64_t file_size(const std::string& path) {
   struct stat st;
   return ::stat(path.c_str(), &st) == 0 ? (uint64_t)st.st_size : 0;
@@ -52,9 +51,10 @@ std::string default_run_dir(const std::string& preset, int64_t seed) {
 void flush_or_fail(std::FILE* f, const std::string& path) {
   if (!f) return;
   if (std::fflush(f) != 0 || std::ferror(f))
-    util::fail("%s: write failed (%s); the run stops here and resumes from its last checkpoint "
-               "(--resume) once the file can be written",
-               path.c_str(), std::strerror(errno));
+    util::fail(
+        "%s: write failed (%s); the run stops here and resumes from its last checkpoint "
+        "(--resume) once the file can be written",
+        path.c_str(), std::strerror(errno));
 }
 
 // ---- CSV ----
@@ -67,8 +67,7 @@ static std::string join(const std::vector<std::string>& v) {
   return s;
 }
 
-void CsvFile::open(const std::string& path, const std::vector<std::string>& columns,
-                   bool append) {
+void CsvFile::open(const std::string& path, const std::vector<std::string>& columns, bool append) {
   close();
   path_ = path;
   columns_ = columns;

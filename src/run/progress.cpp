@@ -10,7 +10,6 @@
 
 namespace app {
 
-
 Progress::Progress(std::FILE* out, double plain_every_s)
     : out_(out), tty_(isatty(fileno(out)) == 1), every_(plain_every_s) {}
 

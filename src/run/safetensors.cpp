@@ -55,12 +55,13 @@ const Tensor* SafetensorsFile::find(const std::string& name) const {
 SafetensorsFile read_safetensors(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) util::fail("%s: cannot read", path.c_str());
-  const std::vector<char> file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::vector<char> file((std::istreambuf_iterator<char>(in)),
+                               std::istreambuf_iterator<char>());
   if (file.size() < 8) util::fail("%s: too short for a safetensors file", path.c_str());
   uint64_t len = 0;
   for (int i = 0; i < 8; ++i) len |= (uint64_t)(uint8_t)file[i] << (8 * i);
-  if (len > file.size() - 8) util::fail("%s: header length %llu past the end", path.c_str(),
-                                        (unsigned long long)len);
+  if (len > file.size() - 8)
+    util::fail("%s: header length %llu past the end", path.c_str(), (unsigned long long)len);
   nlohmann::json header;
   try {
     header = nlohmann::json::parse(file.begin() + 8, file.begin() + 8 + (long)len);
@@ -73,7 +74,8 @@ SafetensorsFile read_safetensors(const std::string& path) {
   try {
     for (auto it = header.begin(); it != header.end(); ++it) {
       if (it.key() == "__metadata__") {
-        for (auto m = it->begin(); m != it->end(); ++m) out.metadata[m.key()] = m->get<std::string>();
+        for (auto m = it->begin(); m != it->end(); ++m)
+          out.metadata[m.key()] = m->get<std::string>();
         continue;
       }
       Tensor t;

@@ -29,7 +29,9 @@ static void put_varint(std::string& s, uint64_t v) {
   }
   s.push_back((char)v);
 }
-static void put_key(std::string& s, int field, int wire) { put_varint(s, (uint64_t)(field << 3 | wire)); }
+static void put_key(std::string& s, int field, int wire) {
+  put_varint(s, (uint64_t)(field << 3 | wire));
+}
 static void put_bytes(std::string& s, int field, const std::string& b) {
   put_key(s, field, 2);
   put_varint(s, b.size());
@@ -134,11 +136,16 @@ struct Pb {
   // skip a field of the given wire type
   void skip(int wire) {
     const uint8_t* d;
-    if (wire == 0) varint();
-    else if (wire == 1) take(8, d);
-    else if (wire == 5) take(4, d);
-    else if (wire == 2) take(varint(), d);
-    else ok = false;
+    if (wire == 0)
+      varint();
+    else if (wire == 1)
+      take(8, d);
+    else if (wire == 5)
+      take(4, d);
+    else if (wire == 2)
+      take(varint(), d);
+    else
+      ok = false;
   }
 };
 

@@ -35,7 +35,8 @@ Replay::Replay(int num_tasks, int obs_dim, int act_dim, int64_t capacity_total, 
   cap_ = capacity_total / num_tasks;
   // charged in full now (the rows fill it over the run), then new[] without value-init: the OS
   // maps pages only as rows are written
-  const std::string what = util::fmt("the replay (%lld transitions)", (long long)(cap_ * num_tasks));
+  const std::string what =
+      util::fmt("the replay (%lld transitions)", (long long)(cap_ * num_tasks));
   charge_ = util::MemoryCharge((size_t)reserved_bytes(), what.c_str());
   data_.reset(new float[(size_t)num_tasks * cap_ * row_floats()]);
   size_.assign(num_tasks, 0);

@@ -36,8 +36,10 @@ void flatten(const nlohmann::json& obj, const std::string& prefix,
              std::vector<std::pair<std::string, nlohmann::json>>* out) {
   for (auto it = obj.begin(); it != obj.end(); ++it) {
     const std::string key = prefix.empty() ? it.key() : prefix + "." + it.key();
-    if (it->is_object()) flatten(*it, key, out);
-    else out->emplace_back(key, *it);
+    if (it->is_object())
+      flatten(*it, key, out);
+    else
+      out->emplace_back(key, *it);
   }
 }
 
@@ -57,9 +59,10 @@ std::string script_text(const nlohmann::json& v, const std::string& what, const 
   if (!v.is_string()) util::fail("%s: slurm.%s: expected a string", path.c_str(), what.c_str());
   const std::string s = v.get<std::string>();
   if (s.find_first_of("\n\r'\"`$\\") != std::string::npos)
-    util::fail("%s: slurm.%s: line breaks, quotes, '$', '`' and '\\' are not allowed (an sbatch "
-               "script line holds it)",
-               path.c_str(), what.c_str());
+    util::fail(
+        "%s: slurm.%s: line breaks, quotes, '$', '`' and '\\' are not allowed (an sbatch "
+        "script line holds it)",
+        path.c_str(), what.c_str());
   return s;
 }
 
@@ -100,21 +103,30 @@ SlurmOptions read_slurm(const nlohmann::json& j, const std::string& path) {
   if (!j.is_object()) util::fail("%s: slurm: expected an object", path.c_str());
   for (auto it = j.begin(); it != j.end(); ++it) {
     const std::string& k = it.key();
-    if (k == "cpus_per_task") o.cpus_per_task = (int)int_option(*it, "slurm.cpus_per_task", 1, 4096, path);
-    else if (k == "signal_s") o.signal_s = (int)int_option(*it, "slurm.signal_s", 0, 86400, path);
-    else if (k == "max_running") o.max_running = (int)int_option(*it, "slurm.max_running", 0, 1e6, path);
-    else if (k == "mem") o.mem = it->is_number() ? std::to_string(int_option(*it, "slurm.mem", 1, 1e12, path)) + "M"
-                                                 : script_text(*it, k, path);
-    else if (k == "time") o.time = script_text(*it, k, path);
-    else if (k == "partition") o.partition = script_text(*it, k, path);
-    else if (k == "account") o.account = script_text(*it, k, path);
+    if (k == "cpus_per_task")
+      o.cpus_per_task = (int)int_option(*it, "slurm.cpus_per_task", 1, 4096, path);
+    else if (k == "signal_s")
+      o.signal_s = (int)int_option(*it, "slurm.signal_s", 0, 86400, path);
+    else if (k == "max_running")
+      o.max_running = (int)int_option(*it, "slurm.max_running", 0, 1e6, path);
+    else if (k == "mem")
+      o.mem = it->is_number() ? std::to_string(int_option(*it, "slurm.mem", 1, 1e12, path)) + "M"
+                              : script_text(*it, k, path);
+    else if (k == "time")
+      o.time = script_text(*it, k, path);
+    else if (k == "partition")
+      o.partition = script_text(*it, k, path);
+    else if (k == "account")
+      o.account = script_text(*it, k, path);
     else if (k == "extra") {
-      if (!it->is_array()) util::fail("%s: slurm.extra: expected a list of sbatch options", path.c_str());
+      if (!it->is_array())
+        util::fail("%s: slurm.extra: expected a list of sbatch options", path.c_str());
       for (auto& e : *it) o.extra.push_back(script_text(e, "extra", path));
     } else
-      util::fail("%s: slurm: unknown key '%s' (expected cpus_per_task, mem, time, partition, "
-                 "account, signal_s, max_running, extra)",
-                 path.c_str(), k.c_str());
+      util::fail(
+          "%s: slurm: unknown key '%s' (expected cpus_per_task, mem, time, partition, "
+          "account, signal_s, max_running, extra)",
+          path.c_str(), k.c_str());
   }
   if (!o.mem.empty() && !check_mem_text(o.mem))
     util::fail("%s: slurm.mem '%s': expected a size as sbatch --mem takes it (4000M, 4G)",
@@ -158,8 +170,9 @@ Plan load_plan(const std::string& path, const std::string& dir) {
   for (auto it = j.begin(); it != j.end(); ++it)
     if (it.key() != "dir" && it.key() != "base" && it.key() != "grid" &&
         it.key() != "stop_relaunch" && it.key() != "slurm" && it.key() != "about")
-      util::fail("%s: unknown plan key '%s' (expected dir, base, grid, stop_relaunch, slurm, about)",
-                 path.c_str(), it.key().c_str());
+      util::fail(
+          "%s: unknown plan key '%s' (expected dir, base, grid, stop_relaunch, slurm, about)",
+          path.c_str(), it.key().c_str());
 
   // the sweep folder: given, or the plan's (relative to the current folder)
   std::string d = dir;
@@ -174,18 +187,21 @@ Plan load_plan(const std::string& path, const std::string& dir) {
   // base keys and grid lists, flat
   std::vector<std::pair<std::string, nlohmann::json>> base, grid;
   if (j.contains("base")) {
-    if (!j["base"].is_object()) util::fail("%s: \"base\": expected an object of config keys", path.c_str());
+    if (!j["base"].is_object())
+      util::fail("%s: \"base\": expected an object of config keys", path.c_str());
     flatten(j["base"], "", &base);
   }
   if (j.contains("grid")) {
     if (!j["grid"].is_object())
-      util::fail("%s: \"grid\": expected an object of config keys, each a list of values", path.c_str());
+      util::fail("%s: \"grid\": expected an object of config keys, each a list of values",
+                 path.c_str());
     flatten(j["grid"], "", &grid);
   }
   std::set<std::string> base_keys;
   for (auto& [k, v] : base) {
     if (v.is_array() || v.is_null())
-      util::fail("%s: base: '%s' must be one value (lists go in \"grid\")", path.c_str(), k.c_str());
+      util::fail("%s: base: '%s' must be one value (lists go in \"grid\")", path.c_str(),
+                 k.c_str());
     base_keys.insert(k);
   }
   for (auto& [k, v] : grid) {
@@ -196,7 +212,8 @@ Plan load_plan(const std::string& path, const std::string& dir) {
         util::fail("%s: grid: '%s' has a value that is not a number, string or bool (%s)",
                    path.c_str(), k.c_str(), e.dump().c_str());
     if (base_keys.count(k))
-      util::fail("%s: '%s' is in both base and grid (give it in one of them)", path.c_str(), k.c_str());
+      util::fail("%s: '%s' is in both base and grid (give it in one of them)", path.c_str(),
+                 k.c_str());
   }
   for (auto* list : {&base, &grid})
     for (auto& [k, v] : *list) {
@@ -207,9 +224,11 @@ Plan load_plan(const std::string& path, const std::string& dir) {
       if (is_start_key(k))
         for (auto& e : v.is_array() ? v : nlohmann::json::array({v}))
           if (!e.is_string())
-            util::fail("%s: '%s' = %s: expected a string", path.c_str(), k.c_str(), e.dump().c_str());
+            util::fail("%s: '%s' = %s: expected a string", path.c_str(), k.c_str(),
+                       e.dump().c_str());
     }
-  if (j.contains("stop_relaunch")) plan.stop_relaunch = read_stop_relaunch(j["stop_relaunch"], path);
+  if (j.contains("stop_relaunch"))
+    plan.stop_relaunch = read_stop_relaunch(j["stop_relaunch"], path);
   if (j.contains("slurm")) plan.slurm = read_slurm(j["slurm"], path);
 
   // the grid's key order: the preset first, the seed last, the rest alphabetically between
@@ -227,7 +246,8 @@ Plan load_plan(const std::string& path, const std::string& dir) {
     Point p;
     p.index = (int)plan.points.size();
     std::vector<std::pair<std::string, nlohmann::json>> grid_values;
-    for (size_t g = 0; g < grid.size(); ++g) grid_values.emplace_back(grid[g].first, grid[g].second[at[g]]);
+    for (size_t g = 0; g < grid.size(); ++g)
+      grid_values.emplace_back(grid[g].first, grid[g].second[at[g]]);
     // the name: preset, the other grid keys, the seed
     auto lookup = [&](const std::string& key, const std::string& fallback) {
       for (auto* list : {&base, &grid_values})
@@ -271,15 +291,17 @@ Plan load_plan(const std::string& path, const std::string& dir) {
     p.name = p.method + "-s" + std::to_string(p.seed);
     p.env_steps = s->train.env_steps;
     if (!names.insert(p.name).second)
-      util::fail("%s: two points are named %s (grid values that differ only in characters "
-                 "outside [A-Za-z0-9._=+-], or a value listed twice)",
-                 path.c_str(), p.name.c_str());
+      util::fail(
+          "%s: two points are named %s (grid values that differ only in characters "
+          "outside [A-Za-z0-9._=+-], or a value listed twice)",
+          path.c_str(), p.name.c_str());
     if (plan.stop_relaunch.enabled) {
       const StopRelaunch& r = plan.stop_relaunch;
       if (p.seed >= r.seed_offset)
-        util::fail("%s: stop_relaunch: seed %lld of point %s is not below seed_offset %lld (the "
-                   "relaunch seeds s + r x offset must not be any point's own seed)",
-                   path.c_str(), (long long)p.seed, p.name.c_str(), (long long)r.seed_offset);
+        util::fail(
+            "%s: stop_relaunch: seed %lld of point %s is not below seed_offset %lld (the "
+            "relaunch seeds s + r x offset must not be any point's own seed)",
+            path.c_str(), (long long)p.seed, p.name.c_str(), (long long)r.seed_offset);
       if ((double)p.seed + (double)r.max_relaunches * (double)r.seed_offset > 9e15)
         util::fail("%s: stop_relaunch: the relaunch seeds of point %s pass 9e15", path.c_str(),
                    p.name.c_str());
@@ -316,9 +338,19 @@ std::vector<std::string> train_args(const Plan& plan, const Point& p, int64_t se
   if (resume) {
     a = {"train", "--resume", dir, "--threads", std::to_string(threads)};
   } else {
-    a = {"train",     "--backend", p.backend, "--preset", p.preset,
-         "--profile", p.profile,   "--run-dir", dir,      "--threads",
-         std::to_string(threads),  "--seed",    std::to_string(seed)};
+    a = {"train",
+         "--backend",
+         p.backend,
+         "--preset",
+         p.preset,
+         "--profile",
+         p.profile,
+         "--run-dir",
+         dir,
+         "--threads",
+         std::to_string(threads),
+         "--seed",
+         std::to_string(seed)};
     for (auto it = p.keys.begin(); it != p.keys.end(); ++it) {
       a.push_back("--set");
       a.push_back(it.key() + "=" + value_text(*it));

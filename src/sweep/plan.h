@@ -26,13 +26,13 @@ namespace sweep {
 
 // one grid point, resolved
 struct Point {
-  int index = 0;           // position in the plan's order (the Slurm array index)
-  std::string name;        // e.g. "paco-s1"
-  std::string method;      // the name without its seed part, e.g. "paco"
+  int index = 0;       // position in the plan's order (the Slurm array index)
+  std::string name;    // e.g. "paco-s1"
+  std::string method;  // the name without its seed part, e.g. "paco"
   std::string backend = "mt10", preset = "paco", profile = "paper";
-  int64_t seed = 1;        // the seed the plan gives this point
-  nlohmann::json keys;     // every other key it sets (base, then its grid values): flat object
-  int64_t env_steps = 0;   // the run's length once resolved (a run is finished at >= this)
+  int64_t seed = 1;          // the seed the plan gives this point
+  nlohmann::json keys;       // every other key it sets (base, then its grid values): flat object
+  int64_t env_steps = 0;     // the run's length once resolved (a run is finished at >= this)
   size_t planned_bytes = 0;  // the learner's memory plan (nets, optimiser, workspace, replay)
   size_t process_bytes = 0;  // what the trainer process holds in all: the plan and the rest
 };
@@ -53,19 +53,19 @@ struct StopRelaunch {
 // the resources of one Slurm array element (plan values; flags override them)
 struct SlurmOptions {
   int cpus_per_task = 2;
-  std::string mem;             // sbatch --mem ("4G", "4000M"); "" = from the memory plan
-  std::string time;            // sbatch --time; "" = the partition's default
+  std::string mem;   // sbatch --mem ("4G", "4000M"); "" = from the memory plan
+  std::string time;  // sbatch --time; "" = the partition's default
   std::string partition, account;
-  int signal_s = 180;          // SIGTERM this many seconds before the time limit
-  int max_running = 0;         // array throttle (%M); 0 = none
+  int signal_s = 180;              // SIGTERM this many seconds before the time limit
+  int max_running = 0;             // array throttle (%M); 0 = none
   std::vector<std::string> extra;  // more sbatch options, one per #SBATCH line
 };
 
 struct Plan {
-  std::string path;            // the file it was read from
-  std::string text;            // the file as given (copied to SWEEP_DIR/plan.json)
-  nlohmann::json json;         // parsed
-  std::string dir;             // the sweep folder (absolute)
+  std::string path;     // the file it was read from
+  std::string text;     // the file as given (copied to SWEEP_DIR/plan.json)
+  nlohmann::json json;  // parsed
+  std::string dir;      // the sweep folder (absolute)
   StopRelaunch stop_relaunch;
   SlurmOptions slurm;
   std::vector<Point> points;

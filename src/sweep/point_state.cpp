@@ -63,11 +63,16 @@ PointState read_state(const Plan& plan, const Point& p) {
 }
 
 void write_state(const Plan& plan, const Point& p, const PointState& s) {
-  const nlohmann::json j = {{"point", p.name},          {"method", p.method},
-                            {"seed", p.seed},           {"seeds_tried", s.seeds_tried},
-                            {"relaunches", s.relaunches}, {"state", s.state},
-                            {"reason", s.reason},       {"env_steps", s.env_steps},
-                            {"requeues", s.requeues},   {"slurm_job", s.slurm_job},
+  const nlohmann::json j = {{"point", p.name},
+                            {"method", p.method},
+                            {"seed", p.seed},
+                            {"seeds_tried", s.seeds_tried},
+                            {"relaunches", s.relaunches},
+                            {"state", s.state},
+                            {"reason", s.reason},
+                            {"env_steps", s.env_steps},
+                            {"requeues", s.requeues},
+                            {"slurm_job", s.slurm_job},
                             {"updated", now_text()}};
   const std::string text = j.dump(1) + "\n";
   util::write_file_atomic(point_dir(plan, p) + "/point.json", text.data(), text.size());
@@ -105,9 +110,10 @@ void prepare_sweep_dir(const Plan& plan) {
     a.erase("dir");
     b.erase("dir");
     if (a != b)
-      util::fail("%s holds another plan than %s (a sweep folder runs one plan: start a new "
-                 "folder, or remove the sweep)",
-                 copy.c_str(), plan.path.c_str());
+      util::fail(
+          "%s holds another plan than %s (a sweep folder runs one plan: start a new "
+          "folder, or remove the sweep)",
+          copy.c_str(), plan.path.c_str());
   } else {
     util::write_file_atomic(copy, plan.text.data(), plan.text.size());
   }
@@ -140,9 +146,10 @@ void print_status(const Plan& plan, std::FILE* out) {
       } else {
         // written as running by a process that is gone (killed): the next launch resumes it
         state = "stopped";
-        text = steps >= 0 ? util::fmt("stopped (its process ended without a word): resumes at "
-                                      "%lld env steps",
-                                      (long long)steps)
+        text = steps >= 0 ? util::fmt(
+                                "stopped (its process ended without a word): resumes at "
+                                "%lld env steps",
+                                (long long)steps)
                           : "stopped (its process ended without a word, before a checkpoint)";
       }
     } else {

@@ -22,7 +22,7 @@ struct PointState {
   int relaunches = 0;
   std::string state = "pending";
   std::string reason;
-  int64_t env_steps = 0;             // of its latest checkpoint (the final one when finished)
+  int64_t env_steps = 0;  // of its latest checkpoint (the final one when finished)
   int requeues = 0;
   std::string slurm_job;
 };

@@ -94,8 +94,7 @@ int run_command(const std::vector<std::string>& argv_in, std::string* out) {
   }
   ::close(fds[0]);
   int st = 0;
-  while (::waitpid(pid, &st, 0) < 0 && errno == EINTR) {
-  }
+  while (::waitpid(pid, &st, 0) < 0 && errno == EINTR) {}
   // a command that exec could not run reports 127
   return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + (WIFSIGNALED(st) ? WTERMSIG(st) : 0);
 }

@@ -133,7 +133,8 @@ void Runner::move_attempt(const Point& p, int64_t seed) {
   // the discarded attempt's files, kept for a look: SWEEP_DIR/discarded/<point>-seed<seed>[-n]
   std::string dest = plan_.dir + "/discarded/" + p.name + "-seed" + std::to_string(seed);
   for (int n = 2; util::file_exists(dest); ++n)
-    dest = plan_.dir + "/discarded/" + p.name + "-seed" + std::to_string(seed) + "-" + std::to_string(n);
+    dest = plan_.dir + "/discarded/" + p.name + "-seed" + std::to_string(seed) + "-" +
+           std::to_string(n);
   util::make_dirs(dest);
   for (auto& e : fs::directory_iterator(point_dir(plan_, p))) {
     const std::string name = e.path().filename().string();
@@ -149,7 +150,8 @@ void Runner::start(int index) {
   slot.index = index;
   std::string holder;
   if (!slot.lock.try_lock(point_lock_path(plan_, p), &holder)) {
-    say(util::fmt("%s: in use by another sweep process (pid %s): skipped", p.name.c_str(), holder.c_str()));
+    say(util::fmt("%s: in use by another sweep process (pid %s): skipped", p.name.c_str(),
+                  holder.c_str()));
     ++busy_;
     return;
   }
@@ -164,12 +166,14 @@ void Runner::start(int index) {
       s.env_steps = steps;
       write_state(plan_, p, s);
     }
-    say(util::fmt("%s: finished at %lld env steps: skipped", p.name.c_str(), (long long)s.env_steps));
+    say(util::fmt("%s: finished at %lld env steps: skipped", p.name.c_str(),
+                  (long long)s.env_steps));
     ++finished_;
     return;
   }
   if (s.state == "failed" && !o_.retry_failed) {
-    say(util::fmt("%s: failed earlier (%s): skipped (--retry-failed runs it again)", p.name.c_str(), s.reason.c_str()));
+    say(util::fmt("%s: failed earlier (%s): skipped (--retry-failed runs it again)", p.name.c_str(),
+                  s.reason.c_str()));
     ++failed_;
     return;
   }
@@ -217,12 +221,14 @@ void Runner::finish(Slot& slot, int status) {
     s.state = "finished";
     s.reason = "";
     ++finished_;
-    say(util::fmt("%s: finished at %lld env steps (%.1f s)", p.name.c_str(), (long long)steps, secs));
+    say(util::fmt("%s: finished at %lld env steps (%.1f s)", p.name.c_str(), (long long)steps,
+                  secs));
   } else if (code == 0 || (stop_signal_ && WIFSIGNALED(status) &&
-                            (WTERMSIG(status) == SIGINT || WTERMSIG(status) == SIGTERM))) {
+                           (WTERMSIG(status) == SIGINT || WTERMSIG(status) == SIGTERM))) {
     // stopped by a signal with a checkpoint (or while it was still starting): resumable
     s.state = "pending";
-    s.reason = steps >= 0 ? util::fmt("stopped by a signal at %lld env steps (checkpoint written)", (long long)steps)
+    s.reason = steps >= 0 ? util::fmt("stopped by a signal at %lld env steps (checkpoint written)",
+                                      (long long)steps)
                           : "stopped by a signal before its first checkpoint";
     ++stopped_;
     say(p.name + ": " + s.reason);
@@ -240,12 +246,16 @@ void Runner::finish(Slot& slot, int status) {
       s.env_steps = 0;
       say(p.name + ": " + s.reason);
       // launched again at once, from scratch (unless the sweep is stopping)
-      if (!stop_signal_) queue_.push_front(slot.index);
-      else ++stopped_;
+      if (!stop_signal_)
+        queue_.push_front(slot.index);
+      else
+        ++stopped_;
     } else {
       s.state = "failed";
-      s.reason = r.enabled ? util::fmt("stop-relaunch: %s, after %d relaunches (the most the "
-                                       "plan allows)", what.c_str(), s.relaunches)
+      s.reason = r.enabled ? util::fmt(
+                                 "stop-relaunch: %s, after %d relaunches (the most the "
+                                 "plan allows)",
+                                 what.c_str(), s.relaunches)
                            : "stop-relaunch detector: " + what;
       ++failed_;
       say(p.name + ": failed: " + s.reason);
@@ -253,10 +263,10 @@ void Runner::finish(Slot& slot, int status) {
   } else {
     std::string why = last_error(dir + "/output.log", slot.log_from);
     if (why.empty())
-      why = WIFSIGNALED(status)
-                ? util::fmt("the trainer was killed by signal %d (%s)", WTERMSIG(status),
-                            strsignal(WTERMSIG(status)))
-                : util::fmt("the trainer exited with code %d (see %s/output.log)", code, dir.c_str());
+      why = WIFSIGNALED(status) ? util::fmt("the trainer was killed by signal %d (%s)",
+                                            WTERMSIG(status), strsignal(WTERMSIG(status)))
+                                : util::fmt("the trainer exited with code %d (see %s/output.log)",
+                                            code, dir.c_str());
     s.state = "failed";
     s.reason = why;
     ++failed_;
@@ -281,10 +291,10 @@ bool Runner::requeue(const Point& p) {
   if (rc == 0) return true;
   while (!out.empty() && out.back() == '\n') out.pop_back();
   s.requeues--;
-  s.reason = util::fmt("stopped by Slurm (signal %d) at %lld env steps; scontrol requeue %s "
-                       "failed (%s): submit the sweep again to resume it",
-                       stop_signal_, (long long)s.env_steps, job.c_str(),
-                       rc < 0 ? "not run" : out.c_str());
+  s.reason = util::fmt(
+      "stopped by Slurm (signal %d) at %lld env steps; scontrol requeue %s "
+      "failed (%s): submit the sweep again to resume it",
+      stop_signal_, (long long)s.env_steps, job.c_str(), rc < 0 ? "not run" : out.c_str());
   write_state(plan_, p, s);
   say(p.name + ": " + s.reason);
   return false;
@@ -365,10 +375,12 @@ int run_points(const Plan& plan, const RunOptions& o) {
   size_t need = 0;
   for (size_t i = 0; i < sizes.size() && (int)i < o.parallel; ++i) need += sizes[i];
   if (need > util::memory_budget())
-    util::fail("--parallel %d: the %d largest points need %.2f GiB together (their learners' "
-               "memory plans and the rest of each process), this machine has %.2f GiB available: lower --parallel",
-               o.parallel, std::min<int>(o.parallel, (int)sizes.size()), need / 1073741824.0,
-               util::memory_budget() / 1073741824.0);
+    util::fail(
+        "--parallel %d: the %d largest points need %.2f GiB together (their learners' "
+        "memory plans and the rest of each process), this machine has %.2f GiB available: lower "
+        "--parallel",
+        o.parallel, std::min<int>(o.parallel, (int)sizes.size()), need / 1073741824.0,
+        util::memory_budget() / 1073741824.0);
   prepare_sweep_dir(plan);
   Runner r(plan, o);
   return r.run();

@@ -68,9 +68,10 @@ std::string sbatch_script(const Plan& plan, const SlurmOptions& o, const std::ve
                           const std::string& exe, const std::string& cwd) {
   for (const std::string* path : {&plan.dir, &cwd})
     if (path->find_first_of(" \t\n'\"$`\\%") != std::string::npos)
-      util::fail("slurm: the path '%s' has a space, quote, '$', '%%' or '\\' (sbatch's #SBATCH "
-                 "lines cannot hold it): use another folder",
-                 path->c_str());
+      util::fail(
+          "slurm: the path '%s' has a space, quote, '$', '%%' or '\\' (sbatch's #SBATCH "
+          "lines cannot hold it): use another folder",
+          path->c_str());
   std::string name = std::filesystem::path(plan.dir).filename().string();
   for (char& c : name)
     if (!std::isalnum((unsigned char)c) && c != '-' && c != '_' && c != '.') c = '_';
@@ -79,7 +80,8 @@ std::string sbatch_script(const Plan& plan, const SlurmOptions& o, const std::ve
   std::string s;
   s += "#!/bin/bash\n";
   s += "# paco-mt10 sweep " + plan.dir + ": one grid point per array element (written by\n";
-  s += "# paco_mt10 sweep --launcher slurm; the points: " + plan.dir + "/plan.json, sweep --status)\n";
+  s += "# paco_mt10 sweep --launcher slurm; the points: " + plan.dir +
+       "/plan.json, sweep --status)\n";
   s += "#SBATCH --job-name=paco-" + name + "\n";
   s += "#SBATCH --array=" + array_spec(points, o.max_running) + "\n";
   s += "#SBATCH --ntasks=1\n";
@@ -116,8 +118,9 @@ int submit_slurm(const Plan& plan, const SlurmOptions& o, bool submit, bool retr
     todo.push_back(p.index);
   }
   if (todo.empty()) {
-    std::printf("[sweep] %s: nothing to submit: every point finished%s\n", plan.dir.c_str(),
-                failed ? util::fmt(" or failed (%d; --retry-failed submits them)", failed).c_str() : "");
+    std::printf(
+        "[sweep] %s: nothing to submit: every point finished%s\n", plan.dir.c_str(),
+        failed ? util::fmt(" or failed (%d; --retry-failed submits them)", failed).c_str() : "");
     return 0;
   }
   // a job of this sweep still in the queue would run the same points twice
@@ -129,9 +132,10 @@ int submit_slurm(const Plan& plan, const SlurmOptions& o, bool submit, bool retr
     const std::string job = last.substr(0, last.find(' '));
     std::string out;
     if (run_command({"squeue", "-h", "-j", job, "-o", "%i"}, &out) == 0 && !out.empty())
-      util::fail("%s: Slurm job %s of this sweep is still queued or running (squeue -j %s): "
-                 "wait for it or cancel it (scancel %s) before submitting again",
-                 plan.dir.c_str(), job.c_str(), job.c_str(), job.c_str());
+      util::fail(
+          "%s: Slurm job %s of this sweep is still queued or running (squeue -j %s): "
+          "wait for it or cancel it (scancel %s) before submitting again",
+          plan.dir.c_str(), job.c_str(), job.c_str(), job.c_str());
   }
   prepare_sweep_dir(plan);
   util::make_dirs(plan.dir + "/slurm");
@@ -147,7 +151,8 @@ int submit_slurm(const Plan& plan, const SlurmOptions& o, bool submit, bool retr
   std::string out;
   const int rc = run_command({"sbatch", "--parsable", script_path}, &out);
   if (rc < 0) util::fail("slurm: sbatch not found (is this a Slurm login node?)");
-  if (rc != 0) util::fail("slurm: sbatch %s failed: %s", script_path.c_str(), first_line(out).c_str());
+  if (rc != 0)
+    util::fail("slurm: sbatch %s failed: %s", script_path.c_str(), first_line(out).c_str());
   // --parsable: "JOBID" or "JOBID;CLUSTER"
   std::string job = first_line(out);
   job = job.substr(0, job.find(';'));
@@ -168,12 +173,13 @@ int submit_slurm(const Plan& plan, const SlurmOptions& o, bool submit, bool retr
     s.slurm_job = job + "_" + std::to_string(i);
     write_state(plan, p, s);
   }
-  std::printf("[sweep] submitted Slurm job %s: %zu points (array %s), %d CPUs and %s per "
-              "element; follow it with: paco_mt10 sweep --status --dir %s\n",
-              job.c_str(), todo.size(), array_spec(todo, o.max_running).c_str(), o.cpus_per_task,
-              o.mem.empty() ? (std::to_string(element_memory_mib(plan, todo)) + "M").c_str()
-                            : o.mem.c_str(),
-              plan.dir.c_str());
+  std::printf(
+      "[sweep] submitted Slurm job %s: %zu points (array %s), %d CPUs and %s per "
+      "element; follow it with: paco_mt10 sweep --status --dir %s\n",
+      job.c_str(), todo.size(), array_spec(todo, o.max_running).c_str(), o.cpus_per_task,
+      o.mem.empty() ? (std::to_string(element_memory_mib(plan, todo)) + "M").c_str()
+                    : o.mem.c_str(),
+      plan.dir.c_str());
   return 0;
 }
 

@@ -24,22 +24,22 @@ namespace app {
 class TaskEnvs {
  public:
   virtual ~TaskEnvs() = default;
-  virtual int size() const = 0;                     // N
+  virtual int size() const = 0;  // N
   virtual int obs_dim() const = 0;
   virtual int act_dim() const = 0;
-  virtual const int32_t* task() const = 0;          // (N) task id of each instance
-  virtual const float* obs() const = 0;             // (N, obs_dim) observation to act on
+  virtual const int32_t* task() const = 0;  // (N) task id of each instance
+  virtual const float* obs() const = 0;     // (N, obs_dim) observation to act on
   // step every instance; episodes that end are reset automatically (obs() then holds the first
   // observation of the new episode, next_obs() the last one of the old)
-  virtual void step(const float* actions) = 0;      // actions (N, act_dim) in [-1, 1]
-  virtual const float* next_obs() const = 0;        // (N, obs_dim) observation reached
-  virtual const float* reward() const = 0;          // (N)
-  virtual const uint8_t* success() const = 0;       // (N) success at this step
-  virtual const uint8_t* terminated() const = 0;    // (N) true terminal (never for Meta-World)
-  virtual const uint8_t* truncated() const = 0;     // (N) time limit reached at this step
-  virtual void save(util::ByteWriter& w) const = 0;       // every instance's state and RNG
+  virtual void step(const float* actions) = 0;       // actions (N, act_dim) in [-1, 1]
+  virtual const float* next_obs() const = 0;         // (N, obs_dim) observation reached
+  virtual const float* reward() const = 0;           // (N)
+  virtual const uint8_t* success() const = 0;        // (N) success at this step
+  virtual const uint8_t* terminated() const = 0;     // (N) true terminal (never for Meta-World)
+  virtual const uint8_t* truncated() const = 0;      // (N) time limit reached at this step
+  virtual void save(util::ByteWriter& w) const = 0;  // every instance's state and RNG
   virtual void load(util::ByteReader& r) = 0;
-  virtual int64_t fault_count() const { return 0; } // recovered NaN actions / diverged sims
+  virtual int64_t fault_count() const { return 0; }  // recovered NaN actions / diverged sims
   // fingerprint of the simulated scenes (0: none to check); a checkpoint resumes only on equal
   virtual uint64_t scene_hash() const { return 0; }
 };

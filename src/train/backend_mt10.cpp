@@ -165,7 +165,7 @@ class Mt10Learner : public Learner {
   paco::Agent agent_;
   sac::Replay replay_;
   sac::Batch batch_;
-  util::Rng act_noise_;          // the acting policy's noise stream
+  util::Rng act_noise_;  // the acting policy's noise stream
   int num_tasks_;
   std::vector<int> act_offset_;  // (T+1) task-group offsets of an act() chunk
 };
@@ -186,9 +186,10 @@ class Mt10Backend : public Backend {
     const env::Benchmark b = benchmark_of(train_);
     // the preset's K = T and the profile's per-task sizes were resolved for the preset's T
     if (b.size() != preset_tasks_)
-      util::fail("config key 'benchmark' = '%s' (%d tasks) was set after the preset and profile "
-                 "were applied for %d tasks: give it as --benchmark (before the preset)",
-                 train_.benchmark.c_str(), b.size(), preset_tasks_);
+      util::fail(
+          "config key 'benchmark' = '%s' (%d tasks) was set after the preset and profile "
+          "were applied for %d tasks: give it as --benchmark (before the preset)",
+          train_.benchmark.c_str(), b.size(), preset_tasks_);
     try {
       paco::validate(learner_config(train_, 0), "sac.");
     } catch (const util::Error& e) {
@@ -223,7 +224,7 @@ class Mt10Backend : public Backend {
   }
   const TrainConfig& train_;  // the setup's trainer keys (the benchmark)
   paco::Config cfg_;
-  int preset_tasks_ = 10;     // the number of tasks the preset and profile were applied for
+  int preset_tasks_ = 10;  // the number of tasks the preset and profile were applied for
 };
 
 }  // namespace

@@ -106,10 +106,10 @@ class ToyEnvs : public TaskEnvs {
   bool random_goals_;
   std::vector<int32_t> task_;
   std::vector<util::Rng> rng_;
-  std::vector<double> pos_, goal_;  // (N, 3)
-  std::vector<int32_t> episode_step_;          // (N) steps into the episode
-  std::vector<float> obs_, next_obs_;   // (N, kObs)
-  std::vector<float> reward_;          // (N)
+  std::vector<double> pos_, goal_;                         // (N, 3)
+  std::vector<int32_t> episode_step_;                      // (N) steps into the episode
+  std::vector<float> obs_, next_obs_;                      // (N, kObs)
+  std::vector<float> reward_;                              // (N)
   std::vector<uint8_t> success_, terminated_, truncated_;  // (N)
 };
 
@@ -185,7 +185,8 @@ class ToyLearner : public Learner {
         for (int a = 0; a < kAct; ++a) {
           float m = 0;
           for (int k = 0; k < kObs; ++k) m += w[a * kObs + k] * o[k];
-          float err = std::atanh(std::max(-0.999f, std::min(0.999f, actions_[slot * kAct + a]))) - m;
+          float err =
+              std::atanh(std::max(-0.999f, std::min(0.999f, actions_[slot * kAct + a]))) - m;
           for (int k = 0; k < kObs; ++k)
             w[a * kObs + k] += (float)(config_.lr / config_.batch_per_task) * adv * err * o[k];
           task_loss += err * err / config_.batch_per_task;
@@ -249,20 +250,21 @@ class ToyLearner : public Learner {
 
  private:
   ToyConfig config_;
-  std::vector<float> weights_;         // (T, A, O)
+  std::vector<float> weights_;   // (T, A, O)
   std::vector<float> baseline_;  // (T)
   util::Rng noise_, sample_;
   int64_t updates_ = 0;
-  paco::UpdateStats stats_;             // of the last update
+  paco::UpdateStats stats_;                    // of the last update
   std::vector<float> obs_, actions_, reward_;  // (T, cap, O), (T, cap, A), (T, cap)
-  std::vector<int64_t> head_, count_;   // (T)
+  std::vector<int64_t> head_, count_;          // (T)
 };
 
 class ToyBackend : public Backend {
  public:
   explicit ToyBackend(const TrainConfig& train) : train_(train) {}
   void add_fields(ConfigTable& t) override {
-    t.add_int("toy.batch_per_task", &config_.batch_per_task, 1, 1e6, "toy: rows per task per update");
+    t.add_int("toy.batch_per_task", &config_.batch_per_task, 1, 1e6,
+              "toy: rows per task per update");
     t.add_int("toy.replay_per_task", &config_.replay_per_task, 1, 1e8, "toy: replay rows per task");
     t.add_float("toy.lr", &config_.lr, 0, 10, "toy: step size");
     t.add_float("toy.noise", &config_.noise, 0, 10, "toy: action noise");
@@ -274,8 +276,10 @@ class ToyBackend : public Backend {
   // its ten point-reaching tasks are its own: the benchmark key stays at its default
   void validate() override {
     if (train_.benchmark != "mt10")
-      util::fail("config key 'benchmark' = '%s': the toy backend has its own ten tasks (leave "
-                 "the key at mt10)", train_.benchmark.c_str());
+      util::fail(
+          "config key 'benchmark' = '%s': the toy backend has its own ten tasks (leave "
+          "the key at mt10)",
+          train_.benchmark.c_str());
   }
   std::vector<std::string> task_names() const override {
     std::vector<std::string> n;

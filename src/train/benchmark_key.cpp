@@ -44,7 +44,7 @@ env::Benchmark checkpoint_benchmark(const CheckpointReader& r, const nlohmann::j
     // before the record: the config's key, or MT10 (before the key)
     const auto it = config.find("benchmark");
     return benchmark_of_text(it != config.end() && it->is_string() ? it->get<std::string>()
-                                                                    : "mt10");
+                                                                   : "mt10");
   }
   util::ByteReader s = r.section("benchmark");
   const std::string text = s.get_string();
@@ -54,10 +54,11 @@ env::Benchmark checkpoint_benchmark(const CheckpointReader& r, const nlohmann::j
   s.expect_done();
   const env::Benchmark b = benchmark_of_text(text);
   if (tasks != b.tasks())
-    util::fail("%s: its benchmark record lists %zu task(s) (first %s) that are not what '%s' "
-               "names in this build (%s)",
-               r.path().c_str(), tasks.size(), tasks.empty() ? "none" : tasks[0].c_str(),
-               text.c_str(), benchmark_label(b).c_str());
+    util::fail(
+        "%s: its benchmark record lists %zu task(s) (first %s) that are not what '%s' "
+        "names in this build (%s)",
+        r.path().c_str(), tasks.size(), tasks.empty() ? "none" : tasks[0].c_str(), text.c_str(),
+        benchmark_label(b).c_str());
   return b;
 }
 

@@ -12,7 +12,6 @@
 
 namespace app {
 
-
 EvalResult eval_aggregate(int T, int copies, const uint8_t* any_success, const double* ret) {
   EvalResult r;
   r.episodes_per_task = copies;
@@ -40,7 +39,7 @@ EvalResult evaluate(Backend& backend, Learner& learner, const TrainConfig& c, ui
   double t0 = util::now_seconds();
   const int copies = c.eval_episodes, T = learner.num_tasks();
   std::vector<uint8_t> any_success((size_t)T * copies, 0);  // (T, copies)
-  std::vector<double> ret((size_t)T * copies, 0.0);          // (T, copies)
+  std::vector<double> ret((size_t)T * copies, 0.0);         // (T, copies)
   // the episodes in waves of at most wave_episodes per task, so memory does not grow with the
   // episode count (an instance of the genuine scenes holds ≈ 14 MB); each episode's stream is
   // that of its copy in the whole, so any wave size gives the same episodes

@@ -32,7 +32,6 @@ EvalResult evaluate(Backend& backend, Learner& learner, const TrainConfig& c, ui
 // ret (T, copies) returns; success rates are counts over episodes (10 of 10 is exactly 1)
 EvalResult eval_aggregate(int T, int copies, const uint8_t* any_success, const double* ret);
 
-
 // {"env_steps":..., "success_mean":..., "tasks": {"reach": {"success":..., "return":...}, ...}}
 // the learned w of a learner as JSON: {"K", "w": {task: [K values]}, "cosine": {task: {task: c}}}
 // (cosine similarity of the task vectors); null when the method has no w

@@ -25,9 +25,9 @@ std::unique_ptr<Setup> checkpoint_setup(const CheckpointReader& r,
   const env::Benchmark trained = checkpoint_benchmark(r, cj);
   require_same_benchmark(r.path(), trained, asked_benchmark);
   const auto backend = cj.find("backend");
-  auto s = make_setup(backend != cj.end() && backend->is_string() ? backend->get<std::string>()
-                                                                  : "mt10",
-                      "paco", "paper", trained.text());
+  auto s =
+      make_setup(backend != cj.end() && backend->is_string() ? backend->get<std::string>() : "mt10",
+                 "paco", "paper", trained.text());
   cj.erase("build");
   s->table.apply_json(cj, r.path() + " [config]");
   // the config's own key says the same as the record (a record without the key: an old config)

@@ -151,8 +151,9 @@ Trainer::Trainer(Setup& s, bool resume, const std::string& from_ckpt)
     std::string path = from_ckpt.empty() ? read_latest(ckpt_dir_) : from_ckpt;
     // an older checkpoint of the same run would not help then
     bool other_scenes = false, other_benchmark = false;
-    if (path.empty()) util::fail("%s: no checkpoint to resume from (no %s/latest)",
-                                 run_dir_.c_str(), ckpt_dir_.c_str());
+    if (path.empty())
+      util::fail("%s: no checkpoint to resume from (no %s/latest)", run_dir_.c_str(),
+                 ckpt_dir_.c_str());
     try {
       CheckpointReader r(path);
       // the benchmark first: its own line, not the general one below (and no older checkpoint
@@ -161,8 +162,8 @@ Trainer::Trainer(Setup& s, bool resume, const std::string& from_ckpt)
       other_benchmark = trained != benchmark_of(config_);
       require_same_benchmark(path, trained, config_.benchmark);
       if (r.header.config_hash != setup_.table.learning_hash())
-        util::fail("%s: written with a different configuration than %s/config.json",
-                   path.c_str(), run_dir_.c_str());
+        util::fail("%s: written with a different configuration than %s/config.json", path.c_str(),
+                   run_dir_.c_str());
       util::ByteReader tr = r.section("trainer");
       state_.load(tr);
       at.load(tr);
@@ -179,9 +180,10 @@ Trainer::Trainer(Setup& s, bool resume, const std::string& from_ckpt)
       sc.expect_done();
       other_scenes = scene_hash != envs_->scene_hash();
       if (other_scenes)
-        util::fail("%s: written on other scene files than the current ones (models/ or the "
-                   "assets folder changed since); its policy can still be evaluated with eval",
-                   path.c_str());
+        util::fail(
+            "%s: written on other scene files than the current ones (models/ or the "
+            "assets folder changed since); its policy can still be evaluated with eval",
+            path.c_str());
       util::ByteReader er = r.section("envs");
       envs_->load(er);
       er.expect_done();
@@ -206,9 +208,9 @@ Trainer::Trainer(Setup& s, bool resume, const std::string& from_ckpt)
 }
 
 std::vector<std::string> Trainer::train_columns() const {
-  std::vector<std::string> c = {"env_steps",  "vec_steps",     "updates",      "episodes",
-                                "critic_loss", "actor_loss",   "entropy",   "masked_tasks",
-                                "reset_tasks", "total_masked", "total_resets", "env_faults",
+  std::vector<std::string> c = {"env_steps",       "vec_steps",     "updates",      "episodes",
+                                "critic_loss",     "actor_loss",    "entropy",      "masked_tasks",
+                                "reset_tasks",     "total_masked",  "total_resets", "env_faults",
                                 "env_steps_per_s", "updates_per_s", "success_mean"};
   for (auto& t : task_names_) c.push_back("success_" + t);
   for (auto& t : task_names_) c.push_back("return_" + t);
@@ -362,7 +364,8 @@ void Trainer::run_eval() {
   // a clip per task at the evaluations that passed a multiple of video_every (state_.last_eval_step
   // is the previous evaluation's step here; -1 before the first)
   if (config_.video_every > 0 &&
-      state_.env_steps / config_.video_every > std::max<int64_t>(state_.last_eval_step, 0) / config_.video_every)
+      state_.env_steps / config_.video_every >
+          std::max<int64_t>(state_.last_eval_step, 0) / config_.video_every)
     render_training_clips(*learner_, config_, task_names_, state_.env_steps);
   phase_seconds_.eval += util::now_seconds() - t0;
 }
@@ -430,8 +433,8 @@ void Trainer::close_event_window() {
 
 nlohmann::json Trainer::event_line(size_t t, std::vector<float>& w, int& K) const {
   if (w.empty()) w = learner_->task_vectors(&K);
-  nlohmann::json e = {{"env_steps", state_.env_steps}, {"update", state_.updates},
-                      {"task", task_names_[t]}};
+  nlohmann::json e = {
+      {"env_steps", state_.env_steps}, {"update", state_.updates}, {"task", task_names_[t]}};
   if (K > 0) e["w"] = std::vector<float>(w.begin() + t * K, w.begin() + (t + 1) * K);
   return e;
 }
@@ -440,10 +443,11 @@ void Trainer::require_finite_learner(const char* when) const {
   std::string where;
   if (learner_->state_finite(&where)) return;
   const std::string latest = read_latest(ckpt_dir_);
-  util::fail("learner diverged %s (update %lld, env step %lld): its %s became non-finite; no "
-             "checkpoint was written after that, the last one is %s",
-             when, (long long)state_.updates, (long long)state_.env_steps, where.c_str(),
-             latest.empty() ? "none (no checkpoint yet)" : latest.c_str());
+  util::fail(
+      "learner diverged %s (update %lld, env step %lld): its %s became non-finite; no "
+      "checkpoint was written after that, the last one is %s",
+      when, (long long)state_.updates, (long long)state_.env_steps, where.c_str(),
+      latest.empty() ? "none (no checkpoint yet)" : latest.c_str());
 }
 
 void Trainer::write_checkpoint() {
@@ -498,11 +502,11 @@ void Trainer::record_stop_relaunch(const paco::UpdateStats& update) {
                               {"J", tasks}};
   const std::string text = rec.dump() + "\n";
   util::write_file_atomic(run_dir_ + "/stop_relaunch.json", text.data(), text.size());
-  std::printf("stop-relaunch: the loss of %s passed epsilon at %lld env steps (update %lld); the "
-              "run ends without a checkpoint (exit code %d: a sweep launches it again with the "
-              "next seed)\n",
-              names.c_str(), (long long)state_.env_steps, (long long)state_.updates,
-              kExitStopRelaunch);
+  std::printf(
+      "stop-relaunch: the loss of %s passed epsilon at %lld env steps (update %lld); the "
+      "run ends without a checkpoint (exit code %d: a sweep launches it again with the "
+      "next seed)\n",
+      names.c_str(), (long long)state_.env_steps, (long long)state_.updates, kExitStopRelaunch);
   std::fflush(stdout);
 }
 
@@ -525,10 +529,11 @@ int Trainer::run() {
     // a signal or --stop-after: checkpoint here and stop (the state is consistent between steps)
     if (g_stop_signal || (config_.stop_after > 0 && state_.env_steps >= config_.stop_after)) {
       write_checkpoint();
-      progress.message(util::fmt("stopped at %lld env steps (%s): checkpoint written; continue "
-                                 "with: paco_mt10 train --resume %s",
-                                 (long long)state_.env_steps,
-                                 g_stop_signal ? "signal" : "--stop-after", run_dir_.c_str()));
+      progress.message(
+          util::fmt("stopped at %lld env steps (%s): checkpoint written; continue "
+                    "with: paco_mt10 train --resume %s",
+                    (long long)state_.env_steps, g_stop_signal ? "signal" : "--stop-after",
+                    run_dir_.c_str()));
       stopped = true;
       break;
     }
@@ -572,10 +577,11 @@ int Trainer::run() {
       double dt = std::max(1e-9, now - t_win);
       // maskout / w-reset activity is rare and worth a line of its own (details: events.jsonl)
       if (state_.window_masked > 0 || state_.window_resets > 0)
-        progress.message(util::fmt("%lld env steps: %lld masked task-updates, %lld w-resets since "
-                                   "the last log line (events.jsonl)",
-                                   (long long)state_.env_steps, (long long)state_.window_masked,
-                                   (long long)state_.window_resets));
+        progress.message(
+            util::fmt("%lld env steps: %lld masked task-updates, %lld w-resets since "
+                      "the last log line (events.jsonl)",
+                      (long long)state_.env_steps, (long long)state_.window_masked,
+                      (long long)state_.window_resets));
       log_row((state_.env_steps - steps_win) / dt, (state_.updates - upd_win) / dt);
       close_event_window();
       t_win = now;
@@ -614,10 +620,11 @@ int Trainer::run() {
   progress.finish();
   dump_params();
   double wall = util::now_seconds() - t_start;
-  std::printf("phases (s, this process): act %.2f | env %.2f | store %.2f | update %.2f | eval %.2f"
-              " | ckpt %.2f | total %.2f\n",
-              phase_seconds_.act, phase_seconds_.env, phase_seconds_.store, phase_seconds_.update,
-              phase_seconds_.eval, phase_seconds_.ckpt, wall);
+  std::printf(
+      "phases (s, this process): act %.2f | env %.2f | store %.2f | update %.2f | eval %.2f"
+      " | ckpt %.2f | total %.2f\n",
+      phase_seconds_.act, phase_seconds_.env, phase_seconds_.store, phase_seconds_.update,
+      phase_seconds_.eval, phase_seconds_.ckpt, wall);
   logs_.close();
   return exit_code;
 }

@@ -59,8 +59,8 @@ struct TrainerState {
   int64_t env_steps = 0, vec_steps = 0, updates = 0, episodes = 0, evals = 0;
   int64_t next_log = 0, next_eval = 0, next_ckpt = 0;
   util::Rng rng;                         // trainer's stream (uniform warm-up actions)
-  std::vector<double> episode_return;     // (N) return of each instance's running episode
-  std::vector<uint8_t> episode_success;   // (N) success so far in the running episode
+  std::vector<double> episode_return;    // (N) return of each instance's running episode
+  std::vector<uint8_t> episode_success;  // (N) success so far in the running episode
   // window since the last train.csv row
   std::vector<double> window_success, window_return, window_episodes;  // (T)
   std::vector<double> window_alpha, window_task_loss;                  // (T) sums over updates
@@ -116,7 +116,7 @@ class Trainer {
   // events_per_window (summed into one line at the window's end); checkpointed
   struct EventWindow {
     std::vector<int64_t> lines, extra, extra_masked, extra_reset;  // (T)
-    std::vector<float> extra_J_max;                                 // (T)
+    std::vector<float> extra_J_max;                                // (T)
     // an empty window for T tasks
     void clear(size_t T) {
       for (auto* v : {&lines, &extra, &extra_masked, &extra_reset}) v->assign(T, 0);

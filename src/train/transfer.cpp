@@ -102,8 +102,8 @@ std::unique_ptr<Setup> make_transfer_setup(const std::string& from_ckpt, const s
   if (target.size() != 1 || target.goals() != env::Benchmark::Goals::mt50)
     util::fail("transfer: --task '%s' must name one task (e.g. drawer-close)", task.c_str());
   if (source_tasks.index(target.tasks()[0]) >= 0)
-    util::fail("transfer: %s is already one of the source's tasks (%s)",
-               target.tasks()[0].c_str(), source_tasks.text().c_str());
+    util::fail("transfer: %s is already one of the source's tasks (%s)", target.tasks()[0].c_str(),
+               source_tasks.text().c_str());
   // the source's config with one task: the learner and run sizes as the source had them
   std::unique_ptr<Setup> s = setup_on_benchmark(r, target.text());
   // what the new task can be learned on: a PaCo learner with one learned w, on inputs that do
@@ -115,12 +115,12 @@ std::unique_ptr<Setup> make_transfer_setup(const std::string& from_ckpt, const s
   if (!(layout == "ac-shared" || layout == "output-only") || key("sac.append_task_id") == "true" ||
       key("sac.learn_w") != "true" || key("sac.separate_w") == "true" ||
       key("sac.polyak_w") == "true")
-    util::fail("transfer: %s was trained with layout %s, append_task_id=%s, learn_w=%s, "
-               "separate_w=%s, polyak_w=%s: transfer needs one learned w on compositional layers "
-               "(layout ac-shared or output-only), no one-hot task id, no separate or Polyak w",
-               from_ckpt.c_str(), layout.c_str(), key("sac.append_task_id").c_str(),
-               key("sac.learn_w").c_str(), key("sac.separate_w").c_str(),
-               key("sac.polyak_w").c_str());
+    util::fail(
+        "transfer: %s was trained with layout %s, append_task_id=%s, learn_w=%s, "
+        "separate_w=%s, polyak_w=%s: transfer needs one learned w on compositional layers "
+        "(layout ac-shared or output-only), no one-hot task id, no separate or Polyak w",
+        from_ckpt.c_str(), layout.c_str(), key("sac.append_task_id").c_str(),
+        key("sac.learn_w").c_str(), key("sac.separate_w").c_str(), key("sac.polyak_w").c_str());
   const int K = std::stoi(key("sac.K")), Kn = grow > 0 ? grow : K;
   if (Kn < K) util::fail("transfer: --grow %d is below the source's K = %d", Kn, K);
   // the source's config with one task on K' sets, the first K frozen
@@ -169,9 +169,10 @@ bool write_merged_checkpoint(const std::string& transfer_ckpt, const std::string
   RestoredLearner src = restore_learner(ts.transfer.from);
   const env::Benchmark old = benchmark_of_text(src.setup->train.benchmark);
   if (old.goals() != env::Benchmark::Goals::mt50) {
-    *why = util::fmt("the source's benchmark %s draws its goals from %s; with a task added the "
-                     "list's goals (MT50's) would differ for the old tasks",
-                     old.text().c_str(), old.goals_text().c_str());
+    *why = util::fmt(
+        "the source's benchmark %s draws its goals from %s; with a task added the "
+        "list's goals (MT50's) would differ for the old tasks",
+        old.text().c_str(), old.goals_text().c_str());
     return false;
   }
   // the source's config with the new task appended, on the transfer's K' sets (nothing frozen:

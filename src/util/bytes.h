@@ -1,6 +1,6 @@
-// The one binary serialiser: plain values, arrays and strings appended to a byte buffer and read back
-// with length and overrun checks. Checkpoint sections of the agent, the replay, the envs and the
-// trainer are all written with it.
+// The one binary serialiser: plain values, arrays and strings appended to a byte buffer and read
+// back with length and overrun checks. Checkpoint sections of the agent, the replay, the envs and
+// the trainer are all written with it.
 #pragma once
 #include <cstdint>
 #include <cstring>
@@ -25,7 +25,9 @@ class ByteWriter {
     raw(p, n * sizeof(T));
   }
   template <typename T>
-  void put_vector(const std::vector<T>& v) { put_array(v.data(), v.size()); }
+  void put_vector(const std::vector<T>& v) {
+    put_array(v.data(), v.size());
+  }
   void put_string(const std::string& s) { put_array(s.data(), s.size()); }
   void raw(const void* p, size_t n) {
     size_t at = buf_.size();
@@ -41,7 +43,8 @@ class ByteWriter {
 // reads back what ByteWriter wrote; any overrun or size mismatch is a util::Error naming `what`
 class ByteReader {
  public:
-  ByteReader(const uint8_t* p, size_t n, std::string what) : p_(p), end_(p + n), what_(std::move(what)) {}
+  ByteReader(const uint8_t* p, size_t n, std::string what)
+      : p_(p), end_(p + n), what_(std::move(what)) {}
   template <typename T>
   T get() {
     T v;

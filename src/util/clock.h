@@ -9,8 +9,7 @@ namespace util {
 
 // seconds since an arbitrary fixed point (monotonic)
 inline double now_seconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 // CPU seconds the calling thread has run (not counting time it waited for a core): a cost that a

@@ -123,11 +123,16 @@ std::string ConfigTable::suggest(const std::string& key) const {
 const char* ConfigTable::type_name(const ConfigField& f) {
   switch (f.type) {
     case Type::Int32:
-    case Type::Int64: return "int";
-    case Type::Float64: return "number";
-    case Type::Bool: return "bool";
-    case Type::String: return "string";
-    case Type::Choice: return "choice";
+    case Type::Int64:
+      return "int";
+    case Type::Float64:
+      return "number";
+    case Type::Bool:
+      return "bool";
+    case Type::String:
+      return "string";
+    case Type::Choice:
+      return "choice";
   }
   return "?";
 }
@@ -154,8 +159,10 @@ static std::string expected_text(const ConfigField& f) {
       return std::string(f.type == Type::Float64 ? "a number" : "an integer") +
              (r.empty() ? "" : " in " + r);
     }
-    case Type::Bool: return "true or false";
-    case Type::String: return "a string";
+    case Type::Bool:
+      return "true or false";
+    case Type::String:
+      return "a string";
     case Type::Choice: {
       std::string s;
       for (auto& c : f.choices) s += (s.empty() ? "" : "|") + c;
@@ -183,10 +190,17 @@ static void store_number(const ConfigField& f, double v, const std::string& text
                          const std::string& origin) {
   if (!number_ok(f, v)) bad_value(f, text, origin);
   switch (f.type) {
-    case Type::Int32: *(int32_t*)f.ptr = (int32_t)v; break;
-    case Type::Int64: *(int64_t*)f.ptr = (int64_t)v; break;
-    case Type::Float64: *(double*)f.ptr = v; break;
-    default: PACO_CHECK(false, "not a number field");
+    case Type::Int32:
+      *(int32_t*)f.ptr = (int32_t)v;
+      break;
+    case Type::Int64:
+      *(int64_t*)f.ptr = (int64_t)v;
+      break;
+    case Type::Float64:
+      *(double*)f.ptr = v;
+      break;
+    default:
+      PACO_CHECK(false, "not a number field");
   }
 }
 
@@ -211,11 +225,16 @@ void ConfigTable::set_text(const std::string& key, const std::string& value,
       break;
     }
     case Type::Bool:
-      if (value == "true" || value == "1" || value == "on") *(bool*)f.ptr = true;
-      else if (value == "false" || value == "0" || value == "off") *(bool*)f.ptr = false;
-      else bad_value(f, value, origin);
+      if (value == "true" || value == "1" || value == "on")
+        *(bool*)f.ptr = true;
+      else if (value == "false" || value == "0" || value == "off")
+        *(bool*)f.ptr = false;
+      else
+        bad_value(f, value, origin);
       break;
-    case Type::String: *(std::string*)f.ptr = value; break;
+    case Type::String:
+      *(std::string*)f.ptr = value;
+      break;
     case Type::Choice:
       if (!is_choice(f, value)) bad_value(f, value, origin);
       *(std::string*)f.ptr = value;
@@ -250,8 +269,10 @@ void ConfigTable::apply_json(const nlohmann::json& obj, const std::string& origi
   if (!obj.is_object()) util::fail("%s: expected a JSON object of config keys", origin.c_str());
   for (auto it = obj.begin(); it != obj.end(); ++it) {
     std::string key = prefix.empty() ? it.key() : prefix + "." + it.key();
-    if (it->is_object()) apply_json(*it, origin, key);
-    else set_json(key, *it, origin);
+    if (it->is_object())
+      apply_json(*it, origin, key);
+    else
+      set_json(key, *it, origin);
   }
 }
 
@@ -291,8 +312,10 @@ void ConfigTable::check_values(const std::string& origin) const {
 
 nlohmann::json ConfigTable::value_json(const ConfigField& f) const {
   switch (f.type) {
-    case Type::Int32: return *(int32_t*)f.ptr;
-    case Type::Int64: return *(int64_t*)f.ptr;
+    case Type::Int32:
+      return *(int32_t*)f.ptr;
+    case Type::Int64:
+      return *(int64_t*)f.ptr;
     case Type::Float64: {
       // whole numbers as JSON integers ("loss_threshold": 3000): config.json files and the
       // learning hash of every earlier run were written that way
@@ -300,9 +323,11 @@ nlohmann::json ConfigTable::value_json(const ConfigField& f) const {
       if (std::isfinite(d) && d == std::floor(d) && std::abs(d) < 9e15) return (int64_t)d;
       return d;
     }
-    case Type::Bool: return *(bool*)f.ptr;
+    case Type::Bool:
+      return *(bool*)f.ptr;
     case Type::String:
-    case Type::Choice: return *(std::string*)f.ptr;
+    case Type::Choice:
+      return *(std::string*)f.ptr;
   }
   return nullptr;
 }

@@ -19,7 +19,7 @@ namespace util {
 // one named, typed, range-checked value that lives in some struct (the table points into it)
 struct ConfigField {
   enum class Type { Int32, Int64, Float64, Bool, String, Choice };
-  std::string key;                   // e.g. "env_steps" or "sac.batch_per_task"
+  std::string key;  // e.g. "env_steps" or "sac.batch_per_task"
   Type type = Type::String;
   void* ptr = nullptr;               // points at the struct member
   double lo = 1, hi = 0;             // range of a number (lo > hi: any finite value)
@@ -71,7 +71,7 @@ class ConfigTable {
   // failure -> one-line util::Error prefixed by `origin`
   void check_values(const std::string& origin) const;
 
-  nlohmann::json to_json() const;                     // flat object, every key
+  nlohmann::json to_json() const;  // flat object, every key
   nlohmann::json value_json(const ConfigField& f) const;
   std::string value_text(const std::string& key) const;
   const ConfigField* find(const std::string& key) const;
@@ -83,7 +83,7 @@ class ConfigTable {
   uint64_t learning_hash() const;
 
   // how a field reads in --help and the docs
-  static const char* type_name(const ConfigField& f);  // int | number | bool | string | choice
+  static const char* type_name(const ConfigField& f);   // int | number | bool | string | choice
   static std::string range_text(const ConfigField& f);  // "[1, 256]", "(0, inf)", "a, b", ""
 
  private:

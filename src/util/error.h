@@ -31,11 +31,11 @@ template <typename... Args>
 }  // namespace util
 
 // internal invariant (not user input): always checked, also in Release builds
-#define PACO_CHECK(cond, msg)                                                                 \
-  do {                                                                                        \
-    if (!(cond)) {                                                                            \
+#define PACO_CHECK(cond, msg)                                                                \
+  do {                                                                                       \
+    if (!(cond)) {                                                                           \
       std::fprintf(stderr, "paco_mt10: internal check failed at %s:%d: %s (%s)\n", __FILE__, \
-                   __LINE__, #cond, msg);                                                     \
-      std::abort();                                                                           \
-    }                                                                                         \
+                   __LINE__, #cond, msg);                                                    \
+      std::abort();                                                                          \
+    }                                                                                        \
   } while (0)

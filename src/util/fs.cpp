@@ -14,7 +14,8 @@
 namespace util {
 
 static void fsync_dir(const std::string& path) {
-  std::string dir = path.substr(0, path.find_last_of('/') == std::string::npos ? 0 : path.find_last_of('/'));
+  std::string dir =
+      path.substr(0, path.find_last_of('/') == std::string::npos ? 0 : path.find_last_of('/'));
   if (dir.empty()) dir = ".";
   int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
   if (fd >= 0) {
@@ -25,7 +26,7 @@ static void fsync_dir(const std::string& path) {
 
 // write all chunks to path.tmp, fsync, rename over path, fsync the folder
 void write_chunks_atomic(const std::string& path,
-                                const std::vector<std::pair<const void*, size_t>>& chunks) {
+                         const std::vector<std::pair<const void*, size_t>>& chunks) {
   std::string tmp = path + ".tmp";
   int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   if (fd < 0) fail("%s: cannot create (%s)", tmp.c_str(), std::strerror(errno));
@@ -68,8 +69,8 @@ void check_output_path(const std::string& path, const char* what) {
   // the folder the file (and its .tmp) is written in
   const size_t slash = path.find_last_of('/');
   const std::string dir = slash == std::string::npos ? "."
-                          : slash == 0                ? "/"
-                                                      : path.substr(0, slash);
+                          : slash == 0               ? "/"
+                                                     : path.substr(0, slash);
   if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
     fail("%s: cannot write %s (folder %s does not exist)", what, path.c_str(), dir.c_str());
   if (::access(dir.c_str(), W_OK) != 0)

@@ -67,10 +67,11 @@ void charge_memory(size_t bytes, const char* what) {
   size_t before = g_charged.fetch_add(bytes, std::memory_order_relaxed);
   if (before + bytes > budget || before + bytes < before) {
     g_charged.fetch_sub(bytes, std::memory_order_relaxed);
-    fail("not enough memory: %s of %.2f GiB on top of the %.2f GiB already allocated exceeds "
-         "the %.2f GiB this machine had available (lower sac.replay_capacity, sac.hidden, sac.K "
-         "or sac.batch_per_task)",
-         what, gib(bytes), gib(before), gib(budget));
+    fail(
+        "not enough memory: %s of %.2f GiB on top of the %.2f GiB already allocated exceeds "
+        "the %.2f GiB this machine had available (lower sac.replay_capacity, sac.hidden, sac.K "
+        "or sac.batch_per_task)",
+        what, gib(bytes), gib(before), gib(budget));
   }
 }
 

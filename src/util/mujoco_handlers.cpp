@@ -19,7 +19,9 @@ static void on_mujoco_error(const char* msg) {
 }
 
 // warning: counted; the env handles the instance it concerns
-static void on_mujoco_warning(const char* msg) { g_warnings.fetch_add(1, std::memory_order_relaxed); }
+static void on_mujoco_warning(const char* msg) {
+  g_warnings.fetch_add(1, std::memory_order_relaxed);
+}
 
 void install_mujoco_handlers() {
   static std::once_flag once;

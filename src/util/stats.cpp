@@ -92,7 +92,8 @@ WelchTest welch_t_test(const std::vector<double>& a, const std::vector<double>& 
   }
   w.t = diff / std::sqrt(se2);
   w.dof = se2 * se2 / (sa * sa / (ma.n - 1) + sb * sb / (mb.n - 1));
-  w.p = std::fabs(w.t) == INFINITY ? 0 : incomplete_beta(w.dof / (w.dof + w.t * w.t), 0.5 * w.dof, 0.5);
+  w.p = std::fabs(w.t) == INFINITY ? 0
+                                   : incomplete_beta(w.dof / (w.dof + w.t * w.t), 0.5 * w.dof, 0.5);
   w.valid = true;
   return w;
 }

@@ -59,7 +59,8 @@ std::string did_you_mean(const std::string& word, const std::vector<std::string>
   std::stable_sort(near.begin(), near.end(),
                    [](const auto& x, const auto& y) { return x.first < y.first; });
   std::string text;
-  for (size_t i = 0; i < near.size() && i < max_count; ++i) text += (i ? ", " : "") + near[i].second;
+  for (size_t i = 0; i < near.size() && i < max_count; ++i)
+    text += (i ? ", " : "") + near[i].second;
   return text.empty() ? "" : " (did you mean: " + text + "?)";
 }
 
