@@ -4,6 +4,9 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/wait.h>
+
+#include <cstdio>
 
 #include <fstream>
 #include <iterator>
@@ -18,6 +21,24 @@ namespace test_util {
 inline std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// run PACO_MAIN_BINARY with `args` (or, program = false, `args` as a shell command) and wait;
+// its exit code, stdout and stderr together in *out
+inline int run_cli(const std::string& args, std::string* out, bool program = true) {
+  const std::string cmd = (program ? std::string(PACO_MAIN_BINARY) + " " : "") + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  REQUIRE(p != nullptr);
+  char buf[4096];
+  out->clear();
+  while (size_t n = fread(buf, 1, sizeof(buf), p)) out->append(buf, n);
+  const int st = pclose(p);
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+// the program's output is exactly one error line
+inline bool one_line_error(const std::string& out) {
+  return out.rfind("paco_mt10: error: ", 0) == 0 && out.find('\n') == out.size() - 1;
 }
 
 // start PACO_MAIN_BINARY with `args` in the background, stdout/stderr to `out_path`/`err_path`

@@ -16,22 +16,17 @@
 #include <nlohmann/json.hpp>
 
 #include "run/safetensors.h"
+#include "child_process.h"
 #include "scratch.h"
 #include "util/error.h"
 #include "util/fs.h"
 
 namespace {
 
-// run the program (or any command line when `program` is false); exit code, output in *out
+using test_util::one_line_error;
+using test_util::slurp;
 int run(const std::string& args, std::string* out, bool program = true) {
-  const std::string cmd = (program ? std::string(PACO_MAIN_BINARY) + " " : "") + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  REQUIRE(p != nullptr);
-  char buf[4096];
-  out->clear();
-  while (size_t n = fread(buf, 1, sizeof(buf), p)) out->append(buf, n);
-  const int st = pclose(p);
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return test_util::run_cli(args, out, program);
 }
 
 // a tiny run of a preset with two evaluations and a final checkpoint
@@ -45,10 +40,6 @@ std::string tiny_run(const std::string& dir, const std::string& preset) {
                       &out) == 0,
                   out);
   return run_dir;
-}
-
-bool one_line_error(const std::string& out) {
-  return out.rfind("paco_mt10: error: ", 0) == 0 && out.find('\n') == out.size() - 1;
 }
 
 }  // namespace

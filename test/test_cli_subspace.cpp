@@ -16,30 +16,16 @@
 #include <nlohmann/json.hpp>
 
 #include "analyse/subspace.h"
+#include "child_process.h"
 #include "scratch.h"
 #include "util/config_table.h"
 
 namespace {
 
-// run the program; exit code, stdout and stderr in *out
-int run(const std::string& args, std::string* out) {
-  const std::string cmd = std::string(PACO_MAIN_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  REQUIRE(p != nullptr);
-  char buf[4096];
-  out->clear();
-  while (size_t n = fread(buf, 1, sizeof(buf), p)) out->append(buf, n);
-  const int st = pclose(p);
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
-bool one_line_error(const std::string& out) {
-  return out.rfind("paco_mt10: error: ", 0) == 0 && out.find('\n') == out.size() - 1;
+using test_util::one_line_error;
+using test_util::slurp;
+int run(const std::string& args, std::string* out, bool program = true) {
+  return test_util::run_cli(args, out, program);
 }
 
 size_t count(const std::string& s, const std::string& what) {
