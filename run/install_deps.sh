@@ -8,8 +8,9 @@ pkgs=(build-essential cmake git clang-format libmujoco-dev libeigen3-dev libopen
       # zlib for PNG frames, ffmpeg for MP4 / GIF
       libegl-dev libegl-mesa0 libgl1-mesa-dri zlib1g-dev ffmpeg
       # the sweep's Slurm launcher: its test starts a single-node Slurm of its own (own
-      # munge socket, configuration and ports, whatever services the packages start)
-      slurm-wlm munge)
+      # munge socket, configuration and ports, whatever services the packages start); ss
+      # (iproute2) finds its free ports: without it the test would skip
+      slurm-wlm munge iproute2)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
