@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "paco_test_util.h"
 #include "nn/bf16_gemm.h"
 #include "nn/tile_gemm.h"
 #include "paco/agent.h"
@@ -212,36 +213,14 @@ void check_fixture(const std::string& name) {
   check_close("log alpha", ag.log_alpha(), at(fx, "log_alpha1"), 0, 2e-6);
 }
 
-// a small PaCo config for the structural tests
+// the shared small agent (test/paco_test_util.h) with this suite's seed and batch stream
 paco::Config small_config(const char* preset = "paco") {
-  paco::Config c;
-  c.num_tasks = 3;
-  paco::apply_preset(preset, &c);
-  c.obs_dim = 6;
-  c.act_dim = 2;
-  c.hidden = 16;
-  c.hidden_layers = 2;
-  c.batch_per_task = 8;
-  c.target_entropy = -2;
-  c.replay_capacity = 3000;
-  c.seed = 11;
-  return c;
+  return test_util::small_paco_config(preset, 11);
 }
-
-// a random task-grouped batch from a named stream
 sac::Batch random_batch(const paco::Config& c, uint64_t seed) {
-  sac::Batch b;
-  b.resize(c.num_tasks, c.batch_per_task, c.obs_dim, c.act_dim);
-  util::Rng r = util::Rng::stream(seed, "test-batch");
-  for (auto& x : b.obs) x = (float)r.normal();
-  for (auto& x : b.next_obs) x = (float)r.normal();
-  for (auto& x : b.act) x = (float)r.uniform(-0.9, 0.9);
-  for (auto& x : b.reward) x = (float)r.uniform();
-  for (auto& x : b.terminal) x = r.uniform() < 0.1 ? 1.f : 0.f;
-  return b;
+  return test_util::random_paco_batch(c, seed, "test-batch");
 }
-
-std::vector<float> flat(const float* p, size_t n) { return std::vector<float>(p, p + n); }
+using test_util::flat;
 
 // every parameter of the agent, in a fixed order
 struct Snapshot {

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <vector>
 
+#include "paco_test_util.h"
 #include "alloc_counter.h"
 #include "nn/mlp.h"
 #include "paco/agent.h"
@@ -21,36 +22,12 @@
 
 namespace {
 
-// a small agent config of a preset (3 tasks, 2 x 16 nets, 8 rows per task)
-paco::Config small_config(const char* preset) {
-  paco::Config c;
-  c.num_tasks = 3;
-  paco::apply_preset(preset, &c);
-  c.obs_dim = 6;
-  c.act_dim = 2;
-  c.hidden = 16;
-  c.hidden_layers = 2;
-  c.batch_per_task = 8;
-  c.target_entropy = -2;
-  c.replay_capacity = 3000;
-  c.seed = 5;
-  return c;
-}
-
-// a random task-grouped batch from a named stream
+// the shared small agent (test/paco_test_util.h) with this suite's seed and batch stream
+paco::Config small_config(const char* preset) { return test_util::small_paco_config(preset, 5); }
 sac::Batch random_batch(const paco::Config& c, uint64_t seed) {
-  sac::Batch b;
-  b.resize(c.num_tasks, c.batch_per_task, c.obs_dim, c.act_dim);
-  util::Rng r = util::Rng::stream(seed, "subspace-test-batch");
-  for (auto& x : b.obs) x = (float)r.normal();
-  for (auto& x : b.next_obs) x = (float)r.normal();
-  for (auto& x : b.act) x = (float)r.uniform(-0.9, 0.9);
-  for (auto& x : b.reward) x = (float)r.uniform();
-  for (auto& x : b.terminal) x = r.uniform() < 0.1 ? 1.f : 0.f;
-  return b;
+  return test_util::random_paco_batch(c, seed, "subspace-test-batch");
 }
-
-std::vector<float> flat(const float* p, size_t n) { return std::vector<float>(p, p + n); }
+using test_util::flat;
 
 // L(w) = sum_tk c_tk u_tk(w) with u = the normalised rows, in double (the FD side)
 double weighted_unit_sum(int T, int K, const std::vector<double>& w, const std::vector<double>& c) {
