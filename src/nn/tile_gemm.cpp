@@ -668,6 +668,24 @@ void transpose_masked(int rows, int cols, const float* src, int lds, const float
     transpose_blocks<false>(rows, cols, src, lds, nullptr, 0, dst, ldd);
 }
 
+#if defined(__AVX512F__)
+// one task's 16 × 16 block of W_τ = Σ_k w_τ[k] Φ_k into b (16 rows of 16 columns), from the block
+// of Φ_0 at p (row stride `out`, set stride E = in·out); k = 0 multiplied, the others fused in
+// in the order k = 1 .. K-1 (the plain loop's order); the 16 row sums are independent chains
+static inline void compose_block16(const float* p, long out, long E, const float* wt, int K,
+                                   __m512 b[16]) {
+  const __m512 w0 = _mm512_set1_ps(wt[0]);
+#pragma GCC unroll 16
+  for (int i = 0; i < 16; ++i) b[i] = _mm512_mul_ps(w0, _mm512_loadu_ps(p + i * out));
+  for (int k = 1; k < K; ++k) {
+    const __m512 wk = _mm512_set1_ps(wt[k]);
+    const float* pk = p + k * E;
+#pragma GCC unroll 16
+    for (int i = 0; i < 16; ++i) b[i] = _mm512_fmadd_ps(wk, _mm512_loadu_ps(pk + i * out), b[i]);
+  }
+}
+#endif
+
 void compose_rows(int in, int out, int K, int T, const float* phi, const float* w, float* W,
                   float* Wt, int i0, int i1) {
   const long E = (long)in * out;
@@ -684,18 +702,7 @@ void compose_rows(int in, int out, int K, int T, const float* phi, const float* 
           // loop); the sets outside, the 16 rows inside: 16 independent sums in flight (one row's
           // chain of K dependent FMAs at a time waited on the FMA latency)
           __m512 b[16];
-          const float* wt = w + (long)t * K;
-          const float* p = phi + (long)r0 * out + c0;
-          const __m512 w0 = _mm512_set1_ps(wt[0]);
-#pragma GCC unroll 16
-          for (int i = 0; i < 16; ++i) b[i] = _mm512_mul_ps(w0, _mm512_loadu_ps(p + (long)i * out));
-          for (int k = 1; k < K; ++k) {
-            const __m512 wk = _mm512_set1_ps(wt[k]);
-            const float* pk = p + k * E;
-#pragma GCC unroll 16
-            for (int i = 0; i < 16; ++i)
-              b[i] = _mm512_fmadd_ps(wk, _mm512_loadu_ps(pk + (long)i * out), b[i]);
-          }
+          compose_block16(phi + (long)r0 * out + c0, out, E, w + (long)t * K, K, b);
 #pragma GCC unroll 16
           for (int i = 0; i < 16; ++i)
             _mm512_stream_ps(W + t * E + (long)(r0 + i) * out + c0, b[i]);
@@ -744,18 +751,7 @@ void compose_rows_bf16(int in, int out, int K, int T, const float* phi, const fl
           // this task's 16 × 16 block, Σ_k in the order k = 0 .. K-1 (as compose_rows, and as
           // there the sets outside and the 16 independent row sums inside)
           __m512 b[16];
-          const float* wt = w + (long)t * K;
-          const float* p = phi + (long)r0 * out + c0;
-          const __m512 w0 = _mm512_set1_ps(wt[0]);
-#pragma GCC unroll 16
-          for (int i = 0; i < 16; ++i) b[i] = _mm512_mul_ps(w0, _mm512_loadu_ps(p + (long)i * out));
-          for (int k = 1; k < K; ++k) {
-            const __m512 wk = _mm512_set1_ps(wt[k]);
-            const float* pk = p + k * E;
-#pragma GCC unroll 16
-            for (int i = 0; i < 16; ++i)
-              b[i] = _mm512_fmadd_ps(wk, _mm512_loadu_ps(pk + (long)i * out), b[i]);
-          }
+          compose_block16(phi + (long)r0 * out + c0, out, E, w + (long)t * K, K, b);
           // Wp row (r0/2 + q): columns c0 .. c0+15 of rows r0+2q, r0+2q+1
           for (int q = 0; q < 8; ++q)
             _mm512_stream_si512((__m512i*)(Wp + t * E + (long)(r0 / 2 + q) * 2 * out + 2 * c0),
