@@ -2,7 +2,8 @@
 // errors, point names and order, the sbatch script; and the local launcher end to end on tiny
 // MT10 runs: 2 presets x 2 seeds killed in the middle (SIGTERM to the sweep) and started again
 // finish without repeating finished points; CARE's stop-relaunch relaunches a point with the
-// next reserved seed at most R times. The Slurm launcher's own test: test/sweep_slurm_test.sh.
+// next reserved seed at most R times, and a point whose first try passes epsilon and whose relaunch
+// does not finishes as that relaunch. The Slurm launcher's own tests: test/sweep_slurm*_test.sh.
 #include <doctest/doctest.h>
 
 #include <signal.h>
@@ -461,4 +462,72 @@ TEST_CASE(
   CHECK(run(b, d).code == 3);
   CHECK(util::file_exists(d + "/b/stop_relaunch.json"));
   CHECK(!util::file_exists(d + "/a/stop_relaunch.json"));
+}
+
+TEST_CASE(
+    "sweep stop-relaunch: a point whose first try passes epsilon and whose relaunch does not "
+    "finishes as the relaunch, counted once") {
+  const std::string d = scratch("relaunch_ok");
+  const std::string s = d + "/s";
+  // a real crossing, no test hook: MT-SAC's task loss J on the tiny profile is set by the seed's
+  // initial nets and warm-up data. Measured (--threads 1, every update's J logged with a tiny
+  // epsilon): seed 3's first update has a J of 24.1 (reach), while seed 13 stays at or below
+  // 14.0 over the 20 updates of a 400-step run. Epsilon 19 is far from both, so seed 3 ends at
+  // its first update and its relaunch (3 + 1 x 10) runs to the end.
+  const nlohmann::json j = {
+      {"dir", s},
+      {"base",
+       {{"profile", "tiny"}, {"env_steps", 400}, {"eval_every", 0}, {"sac.loss_threshold", 19}}},
+      {"grid",
+       {{"preset", nlohmann::json::array({"mt-sac"})}, {"seed", nlohmann::json::array({3})}}},
+      {"stop_relaunch", {{"max_relaunches", 2}, {"seed_offset", 10}}}};
+  const Result r = run({"sweep", "--plan", write_plan(d, "p.json", j), "--threads", "1"}, d);
+  REQUIRE_MESSAGE(r.code == 0, (r.out + r.err));
+  CHECK(r.out.find("mt-sac-s3: a task loss passed epsilon 19 at 210 env steps with seed 3") !=
+        std::string::npos);
+  CHECK(r.out.find("relaunch 1 of 2 with seed 13") != std::string::npos);
+  CHECK(r.out.find("mt-sac-s3: finished at 400 env steps") != std::string::npos);
+  const nlohmann::json m = point_json(s, "mt-sac-s3");
+  CHECK(m["state"] == "finished");
+  CHECK(m["relaunches"] == 1);
+  CHECK(m["seed"] == 3);
+  CHECK(m["seeds_tried"] == nlohmann::json::array({3, 13}));
+  CHECK(m["env_steps"] == 400);
+  CHECK(m["reason"] == "");
+  // the finished run folder is the relaunch's: its config, checkpoint and log say seed 13
+  const std::string run_dir = s + "/runs/mt-sac-s3";
+  const nlohmann::json config = nlohmann::json::parse(slurp(run_dir + "/config.json"));
+  CHECK(config["seed"] == 13);
+  CHECK(config["stop_relaunch_exit"] == true);
+  CHECK(sweep::checkpoint_steps(run_dir) == 400);
+  CHECK(eval_steps(run_dir + "/eval.csv") == std::vector<long long>{400});
+  CHECK(!util::file_exists(run_dir + "/stop_relaunch.json"));
+  const std::string log = slurp(run_dir + "/output.log");
+  CHECK(count(log, "\n[sweep] ") + (log.rfind("[sweep] ", 0) == 0) == 1);  // one attempt here
+  CHECK(log.find(" --seed 13 ") != std::string::npos);
+  CHECK(log.find("stop-relaunch:") == std::string::npos);
+  // the first try is kept as it ended: seed 3, its crossing recorded, no checkpoint
+  const std::string first = s + "/discarded/mt-sac-s3-seed3";
+  CHECK(nlohmann::json::parse(slurp(first + "/config.json"))["seed"] == 3);
+  const nlohmann::json crossing = nlohmann::json::parse(slurp(first + "/stop_relaunch.json"));
+  CHECK(crossing["seed"] == 3);
+  CHECK(crossing["env_steps"] == 210);
+  CHECK(crossing["J"]["reach"].get<double>() > 19);
+  CHECK(!util::file_exists(first + "/ckpt/latest"));
+  CHECK(slurp(first + "/output.log").find(" --seed 3 ") != std::string::npos);
+  CHECK(!util::file_exists(s + "/discarded/mt-sac-s3-seed13"));
+  // status and summary count the one relaunch
+  const Result status = run({"sweep", "--status", "--dir", s}, d);
+  CHECK(status.code == 0);
+  CHECK(status.out.find("1 points: 1 finished") != std::string::npos);
+  CHECK(status.out.find("mt-sac-s3  finished at 400 env steps [relaunched 1 x; seeds 3, 13]") !=
+        std::string::npos);
+  const Result sum = run({"summarize", s, "--out", d + "/summary"}, d);
+  REQUIRE_MESSAGE(sum.code == 0, (sum.out + sum.err));
+  const nlohmann::json summary = nlohmann::json::parse(slurp(d + "/summary/summary.json"));
+  const nlohmann::json method = summary["methods"]["mt-sac"];
+  CHECK(method["runs"] == 1);
+  CHECK(method["finished"] == 1);
+  CHECK(method["relaunches"] == 1);
+  CHECK(summary["methods"].size() == 1);
 }
