@@ -169,7 +169,7 @@ add_test(NAME sweep_slurm
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(sweep_slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 # Slurm's own stop signals, each on a cluster of its own: a preemption by a job of a
-# higher-priority partition (~15 s), and the time-limit warning of --signal (~40 s: slurmctld
+# higher-priority partition (~25 s), and the time-limit warning of --signal (~45 s: slurmctld
 # checks time limits every 30 s, so it has a suite of its own)
 foreach(mode preempt timelimit)
   add_test(NAME sweep_slurm_${mode}

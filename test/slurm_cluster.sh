@@ -45,6 +45,11 @@ slurm_start() {
   while [ "$node_port" = "$ctl_port" ]; do node_port=$(slurm_free_port); done
   # half the machine's memory, so slurmd never finds less than configured
   mem_mb=$(( $(awk '/MemTotal/ {print $2}' /proc/meminfo) / 2048 ))
+  # AuthInfo's cred_expire is also how long a requeued job waits before it starts again (120 s
+  # by default). Releasing it earlier (scontrol update StartTime=now) raced slurmd, which refused
+  # the new launch while the old run's revoked credential stood ("Job credential revoked"). A
+  # job whose begin time passes starts at the next full scheduling pass: sched_interval (60 s by
+  # default) 2 s here
   cat > "$d/slurm.conf" <<CONF
 ClusterName=pacotest$$
 SlurmctldHost=localhost(127.0.0.1)
@@ -53,7 +58,7 @@ SlurmdPort=$node_port
 SlurmUser=root
 SlurmdUser=root
 AuthType=auth/munge
-AuthInfo=socket=$d/munge/munge.sock
+AuthInfo=socket=$d/munge/munge.sock,cred_expire=5
 CredType=cred/munge
 StateSaveLocation=$d/state
 SlurmdSpoolDir=$d/spool/slurmd-%n
@@ -71,6 +76,7 @@ JobCompType=jobcomp/none
 MpiDefault=none
 SwitchType=switch/none
 SchedulerType=sched/builtin
+SchedulerParameters=sched_interval=2
 SelectType=select/cons_tres
 SelectTypeParameters=CR_CPU
 ReturnToService=2

@@ -7,7 +7,7 @@
 #     least) and --signal=B:TERM@20; slurmctld sends the warning at its periodic time-limit check,
 #     the first one within 20 + 30 s of the end. It checks every 30 s from its start (measured on
 #     slurm-wlm 22.05; slurm.conf(5) has no option for it): here the first check, ~27 s after the
-#     element starts, so this suite takes ~40 s.
+#     element starts, so this suite takes ~45 s.
 #   preempt (ctest sweep_slurm_preempt): the element runs in partition "low"; a job in partition
 #     "high" (PriorityTier 2) that needs the whole node preempts it (PreemptMode=REQUEUE,
 #     GraceTime 30 s, preempt_send_user_signal: the element's own B:TERM at once).
@@ -132,14 +132,10 @@ frozen=""
 
 requeued() { grep -q '"requeues": 1' "$run/point.json"; }
 wait_for 60 requeued || fail "paco-s1 was not requeued"
-# Slurm holds a requeued job about two minutes before it is eligible again: let it go now (and,
-# for the time limit, give the rest of the run room: a real run gets its whole --time again)
-pending_begin() { [ "$(squeue -h -j "$element" -t PD -o %r 2>/dev/null)" = "BeginTime" ]; }
-wait_for 30 pending_begin || fail "$element is not pending after its requeue"
+# the requeued element starts again by itself after the cluster's cred_expire (5 s); for the time
+# limit, the rest of the run gets room (a real run gets its whole --time again)
 if [ "$mode" = timelimit ]; then
-  scontrol update JobId="$element" StartTime=now TimeLimit=10 || fail "could not release $element"
-else
-  scontrol update JobId="$element" StartTime=now || fail "could not release $element"
+  scontrol update JobId="$element" TimeLimit=10 || fail "could not raise the time limit of $element"
 fi
 
 all_done() { [ -z "$(squeue -h -o %i 2>/dev/null)" ]; }

@@ -80,10 +80,7 @@ wait_for 60 requeued || fail "paco-s1 was not requeued"
 kill "$scancel_pid" 2>/dev/null
 wait "$scancel_pid" 2>/dev/null
 scancel_pid=""
-# a requeued job waits about two minutes before it is eligible again: let it go now
-pending_begin() { [ "$(squeue -h -j "${job}_0" -t PD -o %r 2>/dev/null)" = "BeginTime" ]; }
-wait_for 30 pending_begin || fail "${job}_0 is not pending after its requeue"
-scontrol update JobId="${job}_0" StartTime=now || fail "could not release ${job}_0"
+# (the requeued element starts again by itself after the cluster's cred_expire, 5 s)
 
 # every element to its end
 all_done() { [ -z "$(squeue -h -j "$job" -o %i 2>/dev/null)" ]; }
@@ -116,6 +113,7 @@ status=$("$bin" sweep --status --dir "$tmp/sweep") || fail "sweep --status faile
 echo "$status"
 echo "$status" | grep -q "4 points: 4 finished" || fail "status does not show 4 finished"
 echo "$status" | grep -q "paco-s1    finished at 2000 env steps \[requeued 1 x\]" || fail "status: paco-s1"
+scontrol show job "${job}_0" | grep -q "Restarts=1 " || fail "Slurm does not count one restart of ${job}_0"
 
 # a summary where the binary has one (summarize), else the files above were the check
 if "$bin" summarize --help >/dev/null 2>&1; then
