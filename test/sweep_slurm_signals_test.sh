@@ -12,8 +12,8 @@
 #     "high" (PriorityTier 2) that needs the whole node preempts it (PreemptMode=REQUEUE,
 #     GraceTime 30 s, preempt_send_user_signal: the element's own B:TERM at once).
 # In both, the element forwards SIGTERM to its trainer, which checkpoints; the element records the
-# point as pending and requeues itself; released, it runs again, resumes from that checkpoint and
-# finishes; its eval.csv is byte-equal to an uninterrupted run of the same point (a local sweep of
+# point as pending and requeues itself; Slurm starts it again (after the cluster's cred_expire), it
+# resumes from that checkpoint and finishes; its eval.csv is byte-equal to an uninterrupted run of the same point (a local sweep of
 # the same plan), as resume is bit-identical. So that the run is still running when the signal
 # comes on any machine, the test pauses the trainer (SIGSTOP, after its first checkpoint) until the
 # element has received Slurm's signal, then lets it go on (SIGCONT): the signal handling itself is
