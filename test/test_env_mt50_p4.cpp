@@ -176,6 +176,43 @@ TEST_CASE("peg-unplug-side: the press fit holds the idle plug; the wall stops th
   CHECK(obs[5] < 0.74 - 0.019);
 }
 
+// the two facts of V2's models that parted the hybrid-arm check's hands by centimetres until our
+// scenes had them (docs/environment.md): the plug's flange, turned 1.57 rad rather than pi/2,
+// meets all five wall boxes at reset (the prong the four socket faces: 9 contacts; a flange at
+// exactly pi/2 or a wall without V2's fifth box gives 8), and the thermos weighs V2's 3.3303 kg
+TEST_CASE("peg-unplug-side's reset contacts and the stick tasks' thermos mass are V2's") {
+  auto e = make_env("peg-unplug-side");
+  const double B[3] = {-0.2, 0.7, 0.0};
+  double obs[39];
+  e->reset(B, obs);
+  const Sim& s = e->sim();
+  const int plug = s.body("plug"), wall = s.body("plug_wall");
+  int plug_wall = 0, flange_wall = 0;
+  for (int i = 0; i < s.d->ncon; ++i) {
+    const int b1 = s.m->geom_bodyid[s.d->contact[i].geom1];
+    const int b2 = s.m->geom_bodyid[s.d->contact[i].geom2];
+    if ((b1 == plug && b2 == wall) || (b1 == wall && b2 == plug)) ++plug_wall;
+    const int g1 = s.d->contact[i].geom1, g2 = s.d->contact[i].geom2;
+    if (g1 == s.geom("plug_flange") || g2 == s.geom("plug_flange")) ++flange_wall;
+  }
+  CHECK(s.d->ncon == 9);
+  CHECK(plug_wall == 9);
+  CHECK(flange_wall == 5);
+  auto t = make_env("stick-push");
+  const Sim& ts = t->sim();
+  CHECK(ts.m->body_mass[ts.body("thermos")] == doctest::Approx(3.3303276).epsilon(1e-7));
+  const std::string assets = kPart.genuine();
+  if (assets.empty()) return;
+  auto g = make_env("stick-push", assets);
+  const Sim& gs = g->sim();
+  // the genuine thermos is the unnamed child of `object`
+  int therm = -1;
+  for (int b = 0; b < gs.m->nbody; ++b)
+    if (gs.m->body_parentid[b] == gs.body("object")) therm = b;
+  REQUIRE(therm >= 0);
+  CHECK(ts.m->body_mass[ts.body("thermos")] == gs.m->body_mass[therm]);
+}
+
 //---- V2 rewards at hand-set states ----
 
 TEST_CASE("reach-wall and plate-slide-back-side rewards at set hand positions") {
