@@ -489,9 +489,7 @@ const ExpertCase kExpertCases[] = {
     {"soccer", 0.9},
     {"stick-push", 0.9},
     {"stick-pull", 0.9},
-    // below the 0.95 target: 46 of 50 on our scenes (8 of the CSV's first 10), 43 of 50 on the
-    // genuine ones; a known shortfall of this expert, pinned here so a regression still shows
-    {"peg-unplug-side", 0.8, 0.8},
+    {"peg-unplug-side", 0.9},
 };
 // PACO_P4_ONLY=name runs the expert checks of that task alone
 bool selected(const char* name) {

@@ -20,6 +20,10 @@ const TaskSpec kPegUnplugSideSpec = {
 
 // the gripper effort the caging reward asks for (C_e, MT50 spec P4.0.2)
 constexpr double kDesiredEffort = 0.8;
+// the expert's hand heights: where it grips the plug's body (V2's policy's), and the height it
+// comes over the plug at (the open fingers clear the plug's knob, top z ~0.171)
+constexpr double kGraspHeight = 0.15;
+constexpr double kHoverHeight = 0.25;
 
 class PegUnplugSideTask : public Task {
  public:
@@ -86,22 +90,29 @@ class PegUnplugSideTask : public Task {
     return info;
   }
 
+  // our expert (not V2's policy, which closes its fingers while still coming down, squeezes at
+  // 0.1 and creeps out at 2.5 mm a step, and so runs out of its 150 steps in about one episode
+  // of ten): over the plug's body with the fingers open, down to hand height 0.15, close firmly
+  // and, once the fingers have met the body, pull along +x until the pegEnd is at the target
   void expert(const double obs[39], double act[4]) const override {
     const double* hand = obs;
     const double aim[3] = {obs[4] - 0.02, obs[5], obs[6] + 0.035};
     double xy = std::hypot(hand[0] - aim[0], hand[1] - aim[1]);
-    // over the plug's body, down to hand height 0.15, then pull it out along +x
-    double to[3];
-    if (xy > 0.04) {
-      to[0] = aim[0], to[1] = aim[1], to[2] = aim[2] + 0.2;
-    } else if (std::fabs(hand[2] - 0.15) > 0.02) {
-      to[0] = aim[0], to[1] = aim[1], to[2] = 0.15;
-    } else {
-      to[0] = hand[0] + 0.01, to[1] = hand[1], to[2] = hand[2];  // 2.5 mm a step
+    bool down = std::fabs(hand[2] - kGraspHeight) <= 0.01;
+    double to[3] = {aim[0], aim[1], kGraspHeight};
+    double grip = -1.0;
+    if (xy > (down ? 0.04 : 0.02)) {
+      to[2] = kHoverHeight;  // over the aim point first (a wider window once down)
+    } else if (down) {
+      grip = 0.5;
+      // pull once the fingers have closed on the plug's body (openness 1 is fully open)
+      if (obs[3] < 0.95) {
+        double dx = std::min(0.01, std::max(-0.01, obs[36] - obs[4]));  // 2.5 mm a step
+        to[0] = hand[0] + dx, to[1] = hand[1];
+      }
     }
     for (int k = 0; k < 3; ++k) act[k] = 25 * (to[k] - hand[k]);
-    bool away = xy > 0.04 || std::fabs(hand[2] - aim[2]) > 0.15;
-    act[3] = away ? -1.0 : 0.1;
+    act[3] = grip;
   }
 
   EpisodeState episode_state() override { return {ep_.obj_init, 3}; }
