@@ -91,8 +91,9 @@ class StickTaskBase : public Task {
 
   // the spec's branches toward the loop: hover over the stick point s, down to it, then (held)
   // line up with the loop point th in y and z and go to it; once within 4 cm of it in x, to
-  // the final point. While lining up we hold the hand's own x (V2 aims at the stick's x, and a
-  // stick that hangs off-centre in the fingers then walks the hand away in -x)
+  // the final point. Lining up moves the hand by the stick point's offset from th (V2 moves the
+  // hand itself to th's y and z: a stick held off-centre or sagging in the fingers then never
+  // lines up and the hand stops where it is), and keeps the hand's own x until y and z agree
   static void approach(const double hand[3], double openness, const double s[3], const double th[3],
                        const double final_to[3], double to[3]) {
     double xy = std::hypot(hand[0] - s[0], hand[1] - s[1]);
@@ -103,12 +104,13 @@ class StickTaskBase : public Task {
     } else if (std::fabs(hand[2] - s[2]) > (openness < 0.6 ? 0.04 : 0.02)) {
       // (a stick held in the closed fingers may sag a little: a wider band then)
       to[0] = s[0], to[1] = s[1], to[2] = s[2];
-    } else if (std::fabs(s[1] - th[1]) > 0.02) {
-      to[0] = hand[0], to[1] = th[1], to[2] = s[2];
-    } else if (std::fabs(s[2] - th[2]) > 0.02) {
-      to[0] = hand[0], to[1] = th[1], to[2] = th[2];
     } else {
-      to[0] = th[0], to[1] = th[1], to[2] = th[2];
+      // y first, then z, then x
+      bool y_far = std::fabs(s[1] - th[1]) > 0.02;
+      bool z_far = std::fabs(s[2] - th[2]) > 0.02;
+      to[0] = y_far || z_far ? hand[0] : hand[0] + th[0] - s[0];
+      to[1] = hand[1] + th[1] - s[1];
+      to[2] = y_far ? hand[2] : hand[2] + th[2] - s[2];
     }
   }
 
@@ -251,7 +253,12 @@ class StickPullTask : public StickTaskBase {
     const double* hand = obs;
     const double s[3] = {obs[4] - 0.015, obs[5], obs[6] + 0.03};
     const double th[3] = {obs[11] - 0.015, obs[12], obs[13] + 0.03};
-    const double final_to[3] = {obs[36] - 0.05, obs[37], obs[38]};
+    // the final point: in x and y the hand moves by the handle's offset from the target, so
+    // that the handle, not the hand, ends on it (V2 aims the hand at target - (0.05, 0, 0), and
+    // the dragged handle can stall 3-5 cm off, outside the 0.043 XY window); its z is V2's, the
+    // target's 0.02, out of the hand's reach, so the hand presses the stick onto the loop's
+    // lower arm
+    const double final_to[3] = {obs[0] + obs[36] - obs[11], obs[1] + obs[37] - obs[12], obs[38]};
     double to[3];
     approach(hand, obs[3], s, th, final_to, to);
     for (int k = 0; k < 3; ++k) act[k] = 25 * (to[k] - hand[k]);
