@@ -9,10 +9,13 @@
             solref="0.01 1" rgba="0.25 0.25 0.28 1"/>
     </default>
   </default>
+  <!-- the table, the mug, the gripper, the machine: Meta-World's body order, so that the joints
+       (mug, arm, button) and the contacts come in the genuine order -->
   <worldbody>
-    <include file="objects/coffee_machine.xml"/>
     <include file="common/table.xml"/>
+    <include file="objects/mug.xml"/>
     <include file="common/gripper.xml"/>
+    <include file="objects/coffee_machine.xml"/>
   </worldbody>
   <include file="common/gripper_control.xml"/>
 </mujoco>

@@ -534,6 +534,41 @@ TEST_CASE("coffee-push: mug pushed under the spout; V2 reward (effort 0.7)") {
   check_expert("coffee-push", 0.9, 0.9);
 }
 
+// the mug falls from 10 cm during the hand hold, as in V2 (P1.9): our free hand starts the hold
+// at hand_init, clear of it (CoffeeTask::before_hold), so the fall leaves the mug as the genuine
+// scene's does (yawed by about 1.4 deg, upright); the genuine arm is not moved
+TEST_CASE(
+    "coffee: the mug's fall during the hand hold is the genuine one; our hand is kept clear") {
+  auto ours = make_env("coffee-push");
+  Sim& s = ours->sim();
+  const int mug_joint = s.m->body_jntadr[s.body("obj")];
+  // the scene puts the mug 10 cm up, our hand at (0, 0.6, 0.2) around it
+  CHECK(s.m->qpos0[s.m->jnt_qposadr[mug_joint] + 2] == doctest::Approx(0.1));
+  CHECK(s.m->body_pos[3 * s.ids.hand + 1] == doctest::Approx(0.6));
+  auto vecs = task_vectors("coffee-push");
+  double obs[39];
+  ours->reset(vecs[0].data(), obs);
+  const double* q = s.d->qpos + s.m->jnt_qposadr[mug_joint];  // (pos 3, quat w x y z)
+  // upright (tilt under 1 deg) and yawed by 1-2 deg: the fall, not a knock by a finger
+  const double tilt = 2 * std::asin(std::min(1.0, std::hypot(q[4], q[5])));
+  const double yaw = 2 * std::atan2(q[6], q[3]);
+  CHECK(tilt < 1.0 * M_PI / 180);
+  CHECK(std::fabs(yaw) > 1.0 * M_PI / 180);
+  CHECK(std::fabs(yaw) < 2.0 * M_PI / 180);
+  const std::string genuine = kPart.genuine();
+  if (genuine.empty()) {
+    MESSAGE("genuine comparison skipped: the genuine Meta-World V2 scenes are absent");
+    return;
+  }
+  // the genuine scene after its own hold: the same mug orientation (to 1e-6; the two solvers see
+  // different arms, so the last bits may differ)
+  auto gen = make_env("coffee-push", genuine);
+  Sim& g = gen->sim();
+  gen->reset(vecs[0].data(), obs);
+  const double* qg = g.d->qpos + g.m->jnt_qposadr[g.m->body_jntadr[g.body("obj")]];
+  for (int k = 3; k < 7; ++k) CHECK(q[k] == doctest::Approx(qg[k]).epsilon(1e-6));
+}
+
 //---- bin-picking ----
 
 TEST_CASE("bin-picking: two bins, cube placement, mocap floor 0.07, V2 reward, expert") {

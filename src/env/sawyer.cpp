@@ -205,6 +205,7 @@ void SawyerEnv::reset(const double* vec, double obs[39]) {
     for (int k = 0; k < 3; ++k) sim_.init_tcp[k] = hold_tcp_[k];
   } else {
     mj_resetData(sim_.m, sim_.d);
+    task_->before_hold(sim_);
     reset_hand();
     if (cache_hold_) {
       hold_ = mj_makeData(sim_.m);

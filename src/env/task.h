@@ -54,6 +54,9 @@ class Task {
   // look up the bodies/sites/joints/geoms this task reads (Meta-World's names) in a new model;
   // a missing name throws util::Error naming the scene file and the name (use sim.body(...) etc.)
   virtual void bind(const Sim& sim) = 0;
+  // runs after mj_resetData, before the base's 50-step hand hold (default: nothing; the coffee
+  // tasks move our free hand out of the falling mug's way)
+  virtual void before_hold(Sim& sim) { (void)sim; }
   // runs after the base's 50-step hand hold: place objects from the task vector `vec`
   // (spec.vec_dim numbers), set target_, record initial quantities; call sim.forward() after
   // placing (as v3 does)

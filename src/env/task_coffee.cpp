@@ -48,6 +48,19 @@ class CoffeeTask : public Task {
 
   EpisodeState episode_state() override { return {ep_.obj_init, 3}; }
 
+  // V2's mug starts 10 cm up at (0, 0.6) and falls during the hand hold, which leaves it yawed
+  // and rocking (spec P1.8, P1.9); our scene keeps that start, so that the mug's state after the
+  // hold is the genuine one. Our free hand starts at (0, 0.6, 0.2) (gripper.xml), its open
+  // fingers around the falling mug, and on its way to hand_init one finger would knock the mug
+  // over; so it starts the hold at hand_init, 20 cm clear of the mug. A hand without a free
+  // joint of its own (the genuine arm's) stays where its scene puts it.
+  void before_hold(Sim& sim) override {
+    const int j = sim.m->body_jntadr[sim.ids.hand];
+    if (j < 0 || sim.m->jnt_type[j] != mjJNT_FREE) return;
+    double* q = sim.d->qpos + sim.m->jnt_qposadr[j];
+    for (int k = 0; k < 3; ++k) q[k] = sim.hand_init[k];
+  }
+
  protected:
   // V2's set-object helper: the mug's position only. Meta-World zeroes qvel[9:15] there, which
   // in this layout are arm dofs, not the mug's (spec P1.8); we do not copy that write, and like
