@@ -18,15 +18,18 @@
           <!-- foot disc and column, z 0 to 0.105 -->
           <geom class="faucet_solid" name="faucet_foot" pos="0 0 0.009" size="0.046 0.009"/>
           <geom class="faucet_solid" name="faucet_column" pos="0 0 0.061" size="0.017 0.044"/>
-          <!-- the turning part: hub, neck and lever (axes along local y: zaxis 0 1 0) -->
+          <!-- the turning part: neck, lever and hub (the first two along local y) -->
           <body pos="0 0 0.124" name="faucet_link2">
             <joint name="knob_Joint_1" type="hinge" axis="0 0 1" limited="true"
                    range="-1.57 1.57" damping="2" armature="0.001"/>
-            <geom class="faucet_solid" name="faucet_hub" pos="0 0 0.001" size="0.032 0.02"/>
+            <!-- the neck, the lever and the hub, in Meta-World's order and with its 1.57 rad
+                 (not pi/2) turn about x, so that the compiled inertia and the contact order
+                 are the genuine ones to the last bit -->
             <geom class="faucet_solid" name="faucet_neck" pos="0 -0.05 0.001" size="0.012 0.021"
-                  zaxis="0 1 0"/>
+                  euler="1.57 0 0"/>
             <geom class="faucet_solid" name="faucet_lever" type="capsule" pos="0 -0.12 0.001"
-                  size="0.017 0.055" zaxis="0 1 0" rgba="0.8 0.15 0.15 1"/>
+                  size="0.017 0.055" euler="1.57 0 0" rgba="0.8 0.15 0.15 1"/>
+            <geom class="faucet_solid" name="faucet_hub" pos="0 0 0.001" size="0.032 0.02"/>
             <!-- beside the lever's end on its -x side (open) and +x side (close) -->
             <site name="handleStartOpen" pos="-0.015 -0.175 0" size="0.005" group="3"
                   rgba="0 0.8 0 1"/>
