@@ -9,7 +9,7 @@
     <include file="common/gripper.xml"/>
     <include file="objects/puck.xml"/>
     <!-- the task moves the cage to its sampled position -->
-    <body name="puck_goal" pos="-0.3 0.6 0" quat="0.707388 0 0 0.706825">
+    <body name="puck_goal" pos="-0.3 0.6 0" euler="0 0 1.57">
       <include file="objects/puck_goal.xml"/>
     </body>
     <!-- goal marker (cosmetic) -->

@@ -4,40 +4,49 @@
      0.008. Stiff contact, contype/conaffinity 1 (the plate and the gripper touch it). -->
 <mujoco>
   <body name="puck_goal_cage">
-    <!-- back net, slanted from y 0.079 at the bottom to y 0.0375 at the top -->
-    <geom name="cage_back_net" type="box" pos="0 0.05825 0.09225" size="0.103 0.002 0.0858"
-          euler="0.2443 0 0" group="4" contype="1" conaffinity="1" condim="3"
+    <!-- Meta-World's order of the collision solids (back net, left net, roof, right net,
+         rails, posts, bars: the contact order) and its 1.571 rad (not pi/2) turns of the
+         capsules, so that where the plate or the gripper meets a capsule, the contact is the
+         genuine one to the last bit -->
+    <!-- the nets: boxes whose inner faces lie on the inner faces of the genuine collision
+         hulls (measured on the compiled genuine scene, 2026-12-24): the back net's inner face
+         runs from y 0.07614 at z 0.00941 up to y 0.03532 at z 0.17401 (0.2431 rad from
+         vertical), the side nets' inner faces are at x = -0.09975 and +0.09975, the roof's
+         underside at z 0.17403. What still differs: the genuine nets are convex meshes, which
+         MuJoCo meets with its general convex collider, one contact per pair, where our boxes
+         give two to four; plate-slide-side, which drives the plate into the back net, parts
+         there (docs/environment.md) -->
+    <geom name="cage_back_net" type="box" pos="0 0.057671 0.092191" size="0.103 0.002 0.084793"
+          euler="0.24309 0 0" group="4" contype="1" conaffinity="1" condim="3"
           solimp="0.99 0.99 0.01" solref="0.01 1" rgba="0.7 0.7 0.7 0.6"/>
-    <!-- side nets at x = +-(0.098..0.105) -->
-    <geom name="cage_side_net_right" type="box" pos="0.1015 0.004 0.093"
-          size="0.0035 0.074 0.084" group="4" contype="1" conaffinity="1" condim="3"
+    <geom name="cage_side_net_left" type="box" pos="-0.101875 0.0028 0.09173"
+          size="0.002625 0.07261 0.08232" group="4" contype="1" conaffinity="1" condim="3"
           solimp="0.99 0.99 0.01" solref="0.01 1" rgba="0.7 0.7 0.7 0.6"/>
-    <geom name="cage_side_net_left" type="box" pos="-0.1015 0.004 0.093"
-          size="0.0035 0.074 0.084" group="4" contype="1" conaffinity="1" condim="3"
-          solimp="0.99 0.99 0.01" solref="0.01 1" rgba="0.7 0.7 0.7 0.6"/>
-    <!-- roof -->
-    <geom name="cage_roof" type="box" pos="0 -0.01625 0.1765" size="0.103 0.05375 0.0025"
+    <geom name="cage_roof" type="box" pos="0 -0.016155 0.1767" size="0.10306 0.053655 0.00267"
           group="4" contype="1" conaffinity="1" condim="3" solimp="0.99 0.99 0.01"
           solref="0.01 1" rgba="0.7 0.7 0.7 0.6"/>
-    <!-- bottom rails along y -->
-    <geom name="cage_rail_right" type="capsule" fromto="0.1 -0.069 0.009 0.1 0.077 0.009"
-          size="0.008" group="4" contype="1" conaffinity="1" condim="3"
+    <geom name="cage_side_net_right" type="box" pos="0.101875 0.0028 0.09173"
+          size="0.002625 0.07261 0.08232" group="4" contype="1" conaffinity="1" condim="3"
+          solimp="0.99 0.99 0.01" solref="0.01 1" rgba="0.7 0.7 0.7 0.6"/>
+    <!-- bottom rails along y (y -0.069..0.077) -->
+    <geom name="cage_rail_left" type="capsule" size="0.008 0.073" pos="-0.1 0.004 0.009"
+          euler="1.571 0 0" group="4" contype="1" conaffinity="1" condim="3"
           solimp="0.99 0.99 0.01" solref="0.01 1" rgba="0.5 0.5 0.5 1"/>
-    <geom name="cage_rail_left" type="capsule" fromto="-0.1 -0.069 0.009 -0.1 0.077 0.009"
-          size="0.008" group="4" contype="1" conaffinity="1" condim="3"
+    <geom name="cage_rail_right" type="capsule" size="0.008 0.073" pos="0.1 0.004 0.009"
+          euler="1.571 0 0" group="4" contype="1" conaffinity="1" condim="3"
           solimp="0.99 0.99 0.01" solref="0.01 1" rgba="0.5 0.5 0.5 1"/>
-    <!-- front posts, the front top bar and the bottom back bar -->
-    <geom name="cage_post_right" type="capsule" fromto="0.1 -0.0685 0.009 0.1 -0.0685 0.173"
-          size="0.008" group="4" contype="1" conaffinity="1" condim="3"
+    <!-- front posts (z 0.009..0.173), the front top bar and the bottom back bar (along x) -->
+    <geom name="cage_post_left" type="capsule" size="0.008 0.082" pos="-0.1 -0.0685 0.091"
+          group="4" contype="1" conaffinity="1" condim="3"
           solimp="0.99 0.99 0.01" solref="0.01 1" rgba="0.5 0.5 0.5 1"/>
-    <geom name="cage_post_left" type="capsule" fromto="-0.1 -0.0685 0.009 -0.1 -0.0685 0.173"
-          size="0.008" group="4" contype="1" conaffinity="1" condim="3"
+    <geom name="cage_post_right" type="capsule" size="0.008 0.082" pos="0.1 -0.0685 0.091"
+          group="4" contype="1" conaffinity="1" condim="3"
           solimp="0.99 0.99 0.01" solref="0.01 1" rgba="0.5 0.5 0.5 1"/>
-    <geom name="cage_top_bar" type="capsule" fromto="-0.1 -0.0685 0.174 0.1 -0.0685 0.174"
-          size="0.008" group="4" contype="1" conaffinity="1" condim="3"
+    <geom name="cage_top_bar" type="capsule" size="0.008 0.1" pos="0 -0.0685 0.174"
+          euler="0 1.571 0" group="4" contype="1" conaffinity="1" condim="3"
           solimp="0.99 0.99 0.01" solref="0.01 1" rgba="0.5 0.5 0.5 1"/>
-    <geom name="cage_back_bar" type="capsule" fromto="-0.1 0.077 0.009 0.1 0.077 0.009"
-          size="0.008" group="4" contype="1" conaffinity="1" condim="3"
+    <geom name="cage_back_bar" type="capsule" size="0.008 0.1" pos="0 0.077 0.009"
+          euler="0 1.571 0" group="4" contype="1" conaffinity="1" condim="3"
           solimp="0.99 0.99 0.01" solref="0.01 1" rgba="0.5 0.5 0.5 1"/>
   </body>
 </mujoco>
