@@ -50,8 +50,9 @@ struct KnownGap {
   double bound_m;
 };
 constexpr KnownGap kKnownGaps[] = {
-    {"coffee-push", 0.030},      {"faucet-open", 0.025},     {"hammer", 0.015},
-    {"plate-slide-side", 0.120}, {"peg-unplug-side", 0.025}, {"stick-push", 0.040},
+    {"plate-slide-side", 0.120},
+    {"peg-unplug-side", 0.025},
+    {"stick-push", 0.040},
     {"stick-pull", 0.070},
 };
 
