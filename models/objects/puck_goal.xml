@@ -19,13 +19,13 @@
     <geom name="cage_back_net" type="box" pos="0 0.057671 0.092191" size="0.103 0.002 0.084793"
           euler="0.24309 0 0" group="4" contype="1" conaffinity="1" condim="3"
           solimp="0.99 0.99 0.01" solref="0.01 1" rgba="0.7 0.7 0.7 0.6"/>
-    <geom name="cage_side_net_left" type="box" pos="-0.101875 0.0028 0.09173"
+    <geom name="cage_side_net_left" type="box" pos="-0.102375 0.0028 0.09173"
           size="0.002625 0.07261 0.08232" group="4" contype="1" conaffinity="1" condim="3"
           solimp="0.99 0.99 0.01" solref="0.01 1" rgba="0.7 0.7 0.7 0.6"/>
     <geom name="cage_roof" type="box" pos="0 -0.016155 0.1767" size="0.10306 0.053655 0.00267"
           group="4" contype="1" conaffinity="1" condim="3" solimp="0.99 0.99 0.01"
           solref="0.01 1" rgba="0.7 0.7 0.7 0.6"/>
-    <geom name="cage_side_net_right" type="box" pos="0.101875 0.0028 0.09173"
+    <geom name="cage_side_net_right" type="box" pos="0.102375 0.0028 0.09173"
           size="0.002625 0.07261 0.08232" group="4" contype="1" conaffinity="1" condim="3"
           solimp="0.99 0.99 0.01" solref="0.01 1" rgba="0.7 0.7 0.7 0.6"/>
     <!-- bottom rails along y (y -0.069..0.077) -->
