@@ -50,9 +50,6 @@ struct KnownGap {
   double bound_m;
 };
 constexpr KnownGap kKnownGaps[] = {
-    {"coffee-push", 0.030},
-    {"faucet-open", 0.025},
-    {"hammer", 0.015},
     {"plate-slide-side", 0.120},
 };
 
