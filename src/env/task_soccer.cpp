@@ -21,6 +21,11 @@ const TaskSpec kSoccerSpec = {
 
 // the class constant V2's caging reward uses: half the ball's real radius (0.026)
 constexpr double kObjRadius = 0.013;
+// the expert pushes from the side only while the ball is farther than this from the goal's x.
+// V2's 5 cm sits on a cliff: a ball 4.8-5.2 cm off is knocked sideways and rolls past the goal
+// (0.96 over 200 episodes on our scenes); 200 episodes, seeds 0/1, ours / genuine scenes:
+// 0.04: 0.60/0.40, 0.06: 1.00/0.92, 0.08: 1.00/0.98, 0.10: 0.97/0.94
+constexpr double kSidePushX = 0.08;
 
 class SoccerTask : public Task {
  public:
@@ -90,13 +95,13 @@ class SoccerTask : public Task {
     const double* ball = obs + 4;
     const double* goal = obs + 36;
     // the spec's waypoints: a push point beside the ball (toward the goal's x) until the ball
-    // is within 5 cm of it, then behind it; the closed fingers shove the ball
+    // is within kSidePushX of it (V2: 5 cm), then behind it; the closed fingers shove the ball
     double b[3] = {ball[0], ball[1], ball[2] + 0.03};
     double desired_z = std::hypot(hand[0] - b[0], hand[1] - b[1]) < 0.02 ? 0.1 : 0.03;
     double push[3] = {b[0], b[1] - 0.03, desired_z};
-    if (b[0] - goal[0] < -0.05) {
+    if (b[0] - goal[0] < -kSidePushX) {
       push[0] = b[0] - 0.03, push[1] = b[1];
-    } else if (b[0] - goal[0] > 0.05) {
+    } else if (b[0] - goal[0] > kSidePushX) {
       push[0] = b[0] + 0.03, push[1] = b[1];
     }
     const double* to = dist3(hand, push) > 0.01 ? push : b;
