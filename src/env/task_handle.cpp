@@ -200,6 +200,9 @@ class HandlePullTask : public HandleTask {
 
 //---- handle-pull-side (P3.2) ----
 
+// the expert descends onto the arm once its hand is this close to the arm's middle in XY
+constexpr double kDescendXY = 0.012;
+
 class HandlePullSideTask : public HandleTask {
  public:
   // the middle of the arm, observed; the target goalPull
@@ -231,13 +234,17 @@ class HandlePullSideTask : public HandleTask {
     double dz = std::fabs(hand[2] - grasp_z);
     bool held = xy <= 0.04 && dz <= 0.03 && obs[3] < 0.75;
     double to[3] = {h[0], h[1], h[2] + 0.1};
+    // down only once centred over the arm within kDescendXY: an earlier descent, still 1-2 cm
+    // off in y, lands a finger on the arm, presses it below its limit and grasps its edge
     if (held) {
       to[2] = hand[2] + 0.008;
-    } else if (xy <= 0.04) {
+    } else if (xy <= kDescendXY) {
       to[2] = grasp_z;
     }
     for (int k = 0; k < 3; ++k) act[k] = 25.0 * (to[k] - hand[k]);
-    act[3] = held ? 1.0 : (xy > 0.04 || dz > 0.01) ? 0.0 : 1.0;
+    // fingers wide open until the grasp (at 0, half closed, the genuine fingers read as
+    // "held" on the arm's top edge and the lift stalls there)
+    act[3] = held ? 1.0 : (xy > 0.04 || dz > 0.01) ? -1.0 : 1.0;
   }
 };
 
