@@ -2,7 +2,8 @@
 # A single-node Slurm of its own for the tests (sourced): munged, slurmctld and slurmd as root on
 # this machine, with a temporary slurm.conf, spool, state and munge key under one folder, on free
 # ports. slurm_start DIR starts it (exports SLURM_CONF); slurm_stop ends every job and daemon it
-# started (by pid) and is safe to call twice. Needs root and Debian's slurm-wlm + munge.
+# started (by pid) and is safe to call twice; fail and wait_for are the tests' shared helpers.
+# Needs root and Debian's slurm-wlm + munge.
 
 # a TCP port nobody listens on, from a range away from the usual services
 slurm_free_port() {
@@ -153,4 +154,28 @@ slurm_stop() {
     kill -9 "${p#/proc/}" 2>/dev/null
   done
   SLURM_TEST_DIR=""
+}
+
+# the tests' failure report (needs $suite, $bin, $tmp): the message, the sweep's status, the
+# queue, the tail of every job output and of both daemons' logs; exits 1
+fail() {
+  echo "FAIL ($suite): $*"
+  echo "--- sweep status"; "$bin" sweep --status --dir "$tmp/sweep" 2>&1
+  echo "--- squeue"; squeue 2>&1
+  for f in "$tmp"/sweep/slurm/*.out "$tmp"/*.out; do [ -f "$f" ] && { echo "--- $f"; tail -n 30 "$f"; }; done
+  echo "--- slurmctld.log"; tail -n 30 "$tmp/cluster/log/slurmctld.log" 2>/dev/null
+  echo "--- slurmd.log"; tail -n 30 "$tmp/cluster/log/slurmd.log" 2>/dev/null
+  exit 1
+}
+
+# wait_for SECONDS COMMAND...: until COMMAND succeeds; a failure after SECONDS (never hangs)
+wait_for() {
+  local limit=$1 t=0
+  shift
+  until "$@"; do
+    sleep 0.2
+    t=$((t + 1))
+    [ $t -ge $((limit * 5)) ] && return 1
+  done
+  return 0
 }

@@ -49,28 +49,6 @@ cleanup() {
 trap cleanup EXIT
 trap 'exit 1' INT TERM
 
-fail() {
-  echo "FAIL ($suite): $*"
-  echo "--- sweep status"; "$bin" sweep --status --dir "$tmp/sweep" 2>&1
-  echo "--- squeue"; squeue 2>&1
-  for f in "$tmp"/sweep/slurm/*.out "$tmp/high.out"; do [ -f "$f" ] && { echo "--- $f"; tail -n 30 "$f"; }; done
-  echo "--- slurmctld.log"; tail -n 30 "$tmp/cluster/log/slurmctld.log" 2>/dev/null
-  echo "--- slurmd.log"; tail -n 30 "$tmp/cluster/log/slurmd.log" 2>/dev/null
-  exit 1
-}
-
-# wait_for SECONDS COMMAND...: until COMMAND succeeds; a failure after SECONDS (never hangs)
-wait_for() {
-  local limit=$1 t=0
-  shift
-  until "$@"; do
-    sleep 0.2
-    t=$((t + 1))
-    [ $t -ge $((limit * 5)) ] && return 1
-  done
-  return 0
-}
-
 # the plan: one tiny point; the element's resources as the mode needs them
 if [ "$mode" = timelimit ]; then
   slurm='{"cpus_per_task": 1, "time": "00:01:00", "signal_s": 20}'

@@ -9,6 +9,7 @@
 set -uo pipefail
 bin=$1
 root=$2
+suite=sweep_slurm
 source "$root/test/slurm_cluster.sh"
 why=$(slurm_missing)
 if [ -n "$why" ]; then
@@ -26,27 +27,6 @@ cleanup() {
 trap cleanup EXIT
 trap 'exit 1' INT TERM
 
-fail() {
-  echo "FAIL (sweep_slurm): $*"
-  echo "--- sweep status"; "$bin" sweep --status --dir "$tmp/sweep" 2>&1
-  echo "--- squeue"; squeue 2>&1
-  for f in "$tmp"/sweep/slurm/*.out; do [ -f "$f" ] && { echo "--- $f"; tail -n 30 "$f"; }; done
-  echo "--- slurmctld.log"; tail -n 30 "$tmp/cluster/log/slurmctld.log" 2>/dev/null
-  echo "--- slurmd.log"; tail -n 30 "$tmp/cluster/log/slurmd.log" 2>/dev/null
-  exit 1
-}
-
-# wait_for SECONDS COMMAND...: until COMMAND succeeds; a failure after SECONDS (never hangs)
-wait_for() {
-  local limit=$1 t=0
-  shift
-  until "$@"; do
-    sleep 0.2
-    t=$((t + 1))
-    [ $t -ge $((limit * 5)) ] && return 1
-  done
-  return 0
-}
 
 # two CPUs: two elements at a time, one thread each
 slurm_start "$tmp/cluster" 2 || fail "the test's Slurm did not start"
