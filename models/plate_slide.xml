@@ -4,6 +4,7 @@
      goal. -->
 <mujoco model="paco_plate_slide">
   <include file="common/physics.xml"/>
+  <include file="objects/puck_goal_box_nets.xml"/>
   <worldbody>
     <include file="common/table.xml"/>
     <include file="common/gripper.xml"/>

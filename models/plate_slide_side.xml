@@ -4,6 +4,7 @@
      goal. -->
 <mujoco model="paco_plate_slide_side">
   <include file="common/physics.xml"/>
+  <include file="objects/puck_goal_mesh_nets.xml"/>
   <worldbody>
     <include file="common/table.xml"/>
     <include file="common/gripper.xml"/>

@@ -49,8 +49,10 @@ struct KnownGap {
   const char* task;
   double bound_m;
 };
+// plate-slide-side: 4.99 mm checked in the release build since its nets are convex meshes (76.1 mm
+// as boxes), too close to 5 mm to hold in every build
 constexpr KnownGap kKnownGaps[] = {
-    {"plate-slide-side", 0.120},
+    {"plate-slide-side", 0.0075},
 };
 
 // the bound of a task's checked statistic: 5 mm, or its known gap's

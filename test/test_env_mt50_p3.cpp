@@ -522,6 +522,72 @@ TEST_CASE("part-3 observed points, quaternions and targets agree with the genuin
   }
 }
 
+namespace {
+// the plate's contacts with each of the cage's first four colliders (the nets: back, left, roof,
+// right, in Meta-World's order) with the plate's centre set to (x, y), after a forward pass; (4)
+std::vector<int> plate_net_contacts(SawyerEnv& e, double x, double y) {
+  Sim& s = e.sim();
+  s.set_joint_qpos(s.joint("goal_slidex"), x);
+  s.set_joint_qpos(s.joint("goal_slidey"), y - 0.6);
+  s.forward();
+  // the cage's body (unnamed in the genuine scene): the child of puck_goal
+  const int goal = s.body("puck_goal");
+  int cage = -1;
+  for (int b = 0; b < s.m->nbody; ++b)
+    if (s.m->body_parentid[b] == goal && b != goal) cage = b;
+  REQUIRE(cage >= 0);
+  std::vector<int> nets;
+  for (int g = 0; g < s.m->ngeom && nets.size() < 4; ++g)
+    if (s.m->geom_bodyid[g] == cage && s.m->geom_contype[g]) nets.push_back(g);
+  REQUIRE(nets.size() == 4);
+  const int plate = s.m->body_geomadr[s.m->jnt_bodyid[s.joint("goal_slidex")]];
+  std::vector<int> count(4, 0);
+  for (int i = 0; i < s.d->ncon; ++i)
+    for (int k = 0; k < 4; ++k) {
+      const mjContact& c = s.d->contact[i];
+      const bool pair = (c.geom1 == nets[k] || c.geom2 == nets[k]) &&
+                        (s.m->geom_bodyid[c.geom1] == s.m->geom_bodyid[plate] ||
+                         s.m->geom_bodyid[c.geom2] == s.m->geom_bodyid[plate]);
+      count[k] += pair;
+    }
+  return count;
+}
+}  // namespace
+
+TEST_CASE("plate-slide-side's nets are box-shaped convex meshes: one contact per pair, as V2's") {
+  const char* nets[] = {"cage_back_net", "cage_side_net_left", "cage_roof", "cage_side_net_right"};
+  const std::vector<double> vecs = mt50_vectors("plate-slide-side", 1);
+  auto ours = make_env("plate-slide-side");
+  double obs[39];
+  ours->reset(vecs.data(), obs);
+  const mjModel* m = ours->sim().m;
+  for (const char* n : nets) {
+    const int g = ours->sim().geom(n);
+    CHECK(m->geom_type[g] == mjGEOM_MESH);
+    CHECK(m->mesh_vertnum[m->geom_dataid[g]] == 8);
+  }
+  // plate-slide's scene keeps the same nets as boxes (the meshes did not help there)
+  auto slide = make_env("plate-slide");
+  for (const char* n : nets) CHECK(slide->sim().m->geom_type[slide->sim().geom(n)] == mjGEOM_BOX);
+  // the plate's centre on the back net's and each side net's centre (x, y): one contact with
+  // that net, where a box gives two or more
+  const std::string assets = kPart.genuine();
+  auto gen = assets.empty() ? nullptr : make_env("plate-slide-side", assets);
+  if (gen) gen->reset(vecs.data(), obs);
+  for (int k : {0, 1, 3}) {
+    const double* at = ours->sim().geom_pos(ours->sim().geom(nets[k]));
+    const double x = at[0], y = at[1];
+    CAPTURE(nets[k]);
+    const std::vector<int> n = plate_net_contacts(*ours, x, y);
+    CHECK(n[k] == 1);
+    if (gen) CHECK(plate_net_contacts(*gen, x, y) == n);
+  }
+  // the box scene at the same offsets from its cage: more than one contact per pair
+  slide->reset(mt50_vectors("plate-slide", 1).data(), obs);
+  const double* back = slide->sim().geom_pos(slide->sim().geom("cage_back_net"));
+  CHECK(plate_net_contacts(*slide, back[0], back[1])[0] >= 2);
+}
+
 //---- scripted experts (all part-3 tasks) ----
 
 namespace {
