@@ -42,15 +42,16 @@ constexpr int kEpisodes = 12;
 constexpr double kBoundM = 0.005;
 constexpr int kChaoticEpisodes = 2;
 
-// tasks whose scenes still part the hands in most of their episodes (a difference of the scene, not
-// chaos: parted in every build), each bounded at about 1.5 times its largest measured statistic
+// tasks whose scenes still differ from the genuine ones (the hands parted in more episodes than
+// chaos explains, in every build), each bounded at about 1.5 times its largest measured statistic
 // over the builds, so that it cannot grow unnoticed; docs/environment.md has the numbers
 struct KnownGap {
   const char* task;
   double bound_m;
 };
-// plate-slide-side: 4.99 mm checked in the release build since its nets are convex meshes (76.1 mm
-// as boxes), too close to 5 mm to hold in every build
+// plate-slide-side: 4.99 mm checked (release, generic and sanitizer builds) since its nets are
+// convex meshes (76.1 mm as boxes), 0.01 mm under 5 mm, and 10 of 50 episodes above 5 mm: still a
+// difference of the scene (the hulls' shape), bounded on its own
 constexpr KnownGap kKnownGaps[] = {
     {"plate-slide-side", 0.0075},
 };
