@@ -169,14 +169,16 @@ add_test(NAME sweep_slurm
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(sweep_slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 # Slurm's own stop signals, each on a cluster of its own: a preemption by a job of a
-# higher-priority partition (~25 s), and the time-limit warning of --signal (~45 s: slurmctld
-# checks time limits every 30 s, so it has a suite of its own)
-foreach(mode preempt timelimit)
-  add_test(NAME sweep_slurm_${mode}
+# higher-priority partition (~25 s) with preempt_send_user_signal and without it (the SIGTERM
+# then goes to the job's steps: the element's signal step relays it), and the time-limit warning
+# of --signal (~45 s: slurmctld checks time limits every 30 s, so it has a suite of its own)
+foreach(mode preempt preempt-nosignal timelimit)
+  string(REPLACE "-" "_" suite_mode ${mode})
+  add_test(NAME sweep_slurm_${suite_mode}
            COMMAND bash ${CMAKE_SOURCE_DIR}/test/sweep_slurm_signals_test.sh
                    ${CMAKE_BINARY_DIR}/paco_mt10 ${CMAKE_SOURCE_DIR} ${mode}
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-  set_tests_properties(sweep_slurm_${mode} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  set_tests_properties(sweep_slurm_${suite_mode} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 endforeach()
 # mostly waiting for slurmctld: started first under ctest -j, it overlaps the CPU-bound suites
 set_tests_properties(sweep_slurm_timelimit PROPERTIES COST 1000)

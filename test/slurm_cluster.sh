@@ -25,11 +25,13 @@ slurm_missing() {
   echo ""
 }
 
-# slurm_start DIR CPUS [preempt]: a cluster named after DIR's pid-unique path, one node with CPUS
-# cpus and its partition "test". With "preempt": partition-priority preemption as well, two more
-# partitions on the same node: "low" (PriorityTier 1; its jobs are requeued when preempted, after
-# a GraceTime of SLURM_TEST_GRACE_S seconds, default 30, in which they get their --signal) and
-# "high" (PriorityTier 2, never preempted)
+# slurm_start DIR CPUS [preempt|preempt-nosignal]: a cluster named after DIR's pid-unique path,
+# one node with CPUS cpus and its partition "test". With "preempt": partition-priority preemption
+# as well, two more partitions on the same node: "low" (PriorityTier 1; its jobs are requeued
+# when preempted, after a GraceTime of SLURM_TEST_GRACE_S seconds, default 30, in which they get
+# their --signal) and "high" (PriorityTier 2, never preempted). "preempt-nosignal": the same
+# without preempt_send_user_signal, as most clusters run: at the start of GraceTime Slurm sends
+# SIGCONT and SIGTERM to the job's steps only, not to the batch shell
 slurm_start() {
   SLURM_TEST_DIR=$1
   local cpus=$2 d=$1 preempt=${3:-}
@@ -88,19 +90,18 @@ PlugStackConfig=$d/plugstack.conf
 NodeName=pacotestnode NodeHostname=$(hostname) NodeAddr=127.0.0.1 CPUs=$cpus RealMemory=$mem_mb State=UNKNOWN
 PartitionName=test Nodes=pacotestnode Default=YES MaxTime=INFINITE State=UP
 CONF
-  if [ "$preempt" = preempt ]; then
+  if [ "$preempt" = preempt ] || [ "$preempt" = preempt-nosignal ]; then
     # preempt_send_user_signal: a preempted job gets its own --signal (B:TERM to the batch shell,
-    # the sweep element) at the start of GraceTime. Without it the batch shell heard nothing
-    # until the end of GraceTime, then SIGTERM with the kill (KillWait s before SIGKILL)
-    # (measured, slurm-wlm 22.05: the first SIGTERM goes to the job's steps, and a sweep element
-    # has none)
+    # the sweep element) at the start of GraceTime. Without it the batch shell hears nothing
+    # until the end of GraceTime, then SIGTERM with the kill (KillWait s before SIGKILL); the
+    # job's steps get SIGCONT and SIGTERM at the start of GraceTime (measured, slurm-wlm 22.05)
     cat >> "$d/slurm.conf" <<CONF
 PreemptType=preempt/partition_prio
 PreemptMode=REQUEUE
-SlurmctldParameters=preempt_send_user_signal
 PartitionName=low Nodes=pacotestnode MaxTime=INFINITE State=UP PriorityTier=1 PreemptMode=REQUEUE GraceTime=${SLURM_TEST_GRACE_S:-30}
 PartitionName=high Nodes=pacotestnode MaxTime=INFINITE State=UP PriorityTier=2 PreemptMode=OFF
 CONF
+    [ "$preempt" = preempt ] && echo "SlurmctldParameters=preempt_send_user_signal" >> "$d/slurm.conf"
   fi
   : > "$d/plugstack.conf"
   export SLURM_CONF=$d/slurm.conf

@@ -11,6 +11,10 @@
 #   preempt (ctest sweep_slurm_preempt): the element runs in partition "low"; a job in partition
 #     "high" (PriorityTier 2) that needs the whole node preempts it (PreemptMode=REQUEUE,
 #     GraceTime 30 s, preempt_send_user_signal: the element's own B:TERM at once).
+#   preempt-nosignal (ctest sweep_slurm_preempt_nosignal): the same preemption on a cluster without
+#     preempt_send_user_signal, as most are: at the start of GraceTime Slurm sends SIGTERM to the
+#     job's steps only, never to the batch shell (the element); the element's signal step (an
+#     srun of `sweep --relay-term-to`) hears it and relays it to the element.
 # In both, the element forwards SIGTERM to its trainer, which checkpoints; the element records the
 # point as pending and requeues itself; Slurm starts it again (after the cluster's cred_expire), it
 # resumes from that checkpoint and finishes; its eval.csv is byte-equal to an uninterrupted run of the same point (a local sweep of
@@ -18,15 +22,15 @@
 # comes on any machine, the test pauses the trainer (SIGSTOP, after its first checkpoint) until the
 # element has received Slurm's signal, then lets it go on (SIGCONT): the signal handling itself is
 # untouched. Skipped (exit 77) where Slurm or munge is not installed or we are not root.
-# Usage: sweep_slurm_signals_test.sh PACO_MT10_BINARY REPO_ROOT timelimit|preempt
+# Usage: sweep_slurm_signals_test.sh PACO_MT10_BINARY REPO_ROOT timelimit|preempt|preempt-nosignal
 set -uo pipefail
 bin=$1
 root=$2
 mode=${3:-}
-suite=sweep_slurm_$mode
+suite=sweep_slurm_${mode//-/_}
 case "$mode" in
-  timelimit | preempt) ;;
-  *) echo "usage: $0 PACO_MT10_BINARY REPO_ROOT timelimit|preempt"; exit 2 ;;
+  timelimit | preempt | preempt-nosignal) ;;
+  *) echo "usage: $0 PACO_MT10_BINARY REPO_ROOT timelimit|preempt|preempt-nosignal"; exit 2 ;;
 esac
 source "$root/test/slurm_cluster.sh"
 why=$(slurm_missing)
@@ -70,7 +74,12 @@ write_plan "$tmp/ref_plan.json" "$tmp/ref"
 ref_pid=$!
 
 # two CPUs: the element takes one; the preempting job asks for both
-slurm_start "$tmp/cluster" 2 preempt || fail "the test's Slurm did not start"
+cluster=preempt
+[ "$mode" = preempt-nosignal ] && cluster=preempt-nosignal
+slurm_start "$tmp/cluster" 2 "$cluster" || fail "the test's Slurm did not start"
+if [ "$mode" = preempt-nosignal ]; then
+  scontrol show config | grep -q preempt_send_user_signal && fail "the cluster has preempt_send_user_signal"
+fi
 out=$("$bin" sweep --plan "$tmp/plan.json" --launcher slurm 2>&1) || fail "submit: $out"
 echo "$out"
 job=$(echo "$out" | sed -n 's/.*submitted Slurm job \([0-9]*\):.*/\1/p')
@@ -90,7 +99,7 @@ elif ! signalled; then
   fail "the trainer (pid '$trainer') ended before Slurm's signal"
 fi
 
-if [ "$mode" = preempt ]; then
+if [ "$mode" != timelimit ]; then
   # the preemptor: both CPUs of the node, from the higher partition
   high=$(sbatch --parsable -p high -c 2 -o "$tmp/high.out" --wrap 'echo "high job ran"') ||
     fail "could not submit the preempting job"
@@ -100,7 +109,7 @@ fi
 wait_for 90 signalled || fail "the element never got Slurm's SIGTERM"
 echo "the element got Slurm's SIGTERM at $(date +%T)"
 # Slurm's record: the element was chosen for preemption (its grace time started), or not
-if [ "$mode" = preempt ]; then
+if [ "$mode" != timelimit ]; then
   scontrol show job "$element" | grep -Eq "PreemptTime=[0-9]" || fail "Slurm shows no preemption of $element"
 else
   scontrol show job "$element" | grep -q "PreemptTime=None" || fail "Slurm shows a preemption of $element"
@@ -132,8 +141,13 @@ grep -q "paco-s1: resuming at $stopped_at env steps" "$element_log" || fail "no 
 [ "$(grep -c '^\[sweep\] .* train --resume ' "$run/output.log")" = 1 ] || fail "paco-s1 did not resume once"
 # Slurm's own count of the element's restarts
 scontrol show job "$element" | grep -q "Restarts=1 " || fail "Slurm does not count one restart"
-if [ "$mode" = preempt ]; then
+if [ "$mode" != timelimit ]; then
   grep -qx "high job ran" "$tmp/high.out" || fail "the preempting job did not run"
+fi
+# without preempt_send_user_signal the SIGTERM came to the job's steps: the signal step relayed it
+if [ "$mode" = preempt-nosignal ]; then
+  grep -q "signal step: SIGTERM to the job's steps: relayed to the element" "$element_log" ||
+    fail "the element's signal step did not relay Slurm's SIGTERM"
 fi
 
 /usr/bin/python3 - "$tmp/sweep" "$tmp/ref" <<'PYEOF' || fail "the run folders are not as expected"

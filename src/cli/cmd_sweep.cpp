@@ -45,6 +45,9 @@ int cmd_sweep(int argc, char** argv) {
                                      cxxopts::value<int>())(
       "max-running", "at most this many elements at a time (0: no limit)", cxxopts::value<int>())(
       "no-submit", "write the sbatch script only");
+  // what a Slurm element runs as its signal step (srun): not for users, so not in --help
+  opts.add_options("internal")("relay-term-to", "relay the job steps' SIGTERM to this pid",
+                               cxxopts::value<long>());
   cxxopts::ParseResult a;
   try {
     a = opts.parse(argc, argv);
@@ -57,6 +60,11 @@ int cmd_sweep(int argc, char** argv) {
   }
   if (!a.unmatched().empty())
     util::fail("sweep: unexpected argument '%s'", a.unmatched()[0].c_str());
+  if (a.count("relay-term-to")) {
+    const long pid = a["relay-term-to"].as<long>();
+    if (pid < 2) util::fail("--relay-term-to %ld: expected the pid of a sweep element", pid);
+    return sweep::relay_term((pid_t)pid);
+  }
   if (a.count("plan") == a.count("dir"))
     util::fail(
         "sweep: give the plan (--plan PLAN.json) or a sweep folder (--dir SWEEP_DIR), one of them");

@@ -63,6 +63,25 @@ pid_t spawn_logged(const std::string& exe, const std::vector<std::string>& args,
   return pid;
 }
 
+pid_t spawn_inherited(const std::vector<std::string>& argv_in, std::string* error) {
+  std::vector<std::string> all = argv_in;
+  std::vector<char*> argv = argv_of(all);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawnattr_t attr;
+  child_signals(&attr);
+  pid_t pid = -1;
+  const int e = posix_spawnp(&pid, all[0].c_str(), &fa, &attr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  posix_spawnattr_destroy(&attr);
+  if (e != 0) {
+    *error = std::strerror(e);
+    return -1;
+  }
+  return pid;
+}
+
 int run_command(const std::vector<std::string>& argv_in, std::string* out) {
   out->clear();
   int fds[2];

@@ -17,6 +17,10 @@ std::string self_exe();
 pid_t spawn_logged(const std::string& exe, const std::vector<std::string>& args,
                    const std::string& log_path);
 
+// start a command found on PATH with this process's stdout and stderr (stdin /dev/null), the
+// child's signals as spawn_logged's; -1 (and *error) when it could not be started
+pid_t spawn_inherited(const std::vector<std::string>& argv, std::string* error);
+
 // run a command found on PATH to its end; its stdout and stderr together in *out. The exit code,
 // or -1 when it could not be started (not installed)
 int run_command(const std::vector<std::string>& argv, std::string* out);

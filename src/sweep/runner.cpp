@@ -103,6 +103,8 @@ class Runner {
   void move_attempt(const Point& p, int64_t seed);
   void clear_partial(const Point& p);
   bool requeue(const Point& p);
+  void start_signal_step();
+  void stop_signal_step();
   // one line of the sweep's own log (stdout)
   void say(const std::string& line) const {
     std::printf("[sweep] %s\n", line.c_str());
@@ -118,6 +120,8 @@ class Runner {
   int stop_signal_ = 0;
   int finished_ = 0, failed_ = 0, stopped_ = 0, busy_ = 0;
   bool requeue_failed_ = false;
+  pid_t signal_step_ = -1;  // the srun of the element's signal step (-1: none running)
+  bool signal_step_started_ = false;
 };
 
 void Runner::clear_partial(const Point& p) {
@@ -276,6 +280,38 @@ void Runner::finish(Slot& slot, int status) {
   slot.lock.release();
 }
 
+void Runner::start_signal_step() {
+  // a Slurm element: one job step (srun) that hears what Slurm sends the job's steps and not its
+  // batch shell (the SIGTERM at the start of a preemption's GraceTime, scancel --signal without
+  // --batch) and relays it to this process (sweep --relay-term-to)
+  signal_step_started_ = true;
+  if (!std::getenv("SLURM_JOB_ID")) return;
+  const std::vector<std::string> argv = {
+      "srun", "--overlap", "--ntasks=1", "--nodes=1", "--cpus-per-task=1", "--input=none",
+      "--kill-on-bad-exit=0", "--job-name=paco-signal-step", exe_, "sweep", "--relay-term-to",
+      std::to_string(::getpid())};
+  std::string error;
+  signal_step_ = spawn_inherited(argv, &error);
+  if (signal_step_ < 0)
+    say(util::fmt(
+        "no signal step (srun: %s): a SIGTERM that Slurm sends only to the job's steps (a "
+        "preemption's grace time without preempt_send_user_signal) will not reach this element",
+        error.c_str()));
+}
+
+void Runner::stop_signal_step() {
+  // srun forwards SIGUSR1 to the step, which then ends; SIGKILL when it takes more than 5 s
+  if (signal_step_ < 0) return;
+  ::kill(signal_step_, SIGUSR1);
+  int st = 0;
+  for (int i = 0; i < 100 && ::waitpid(signal_step_, &st, WNOHANG) == 0; ++i) ::usleep(50000);
+  if (::waitpid(signal_step_, &st, WNOHANG) == 0) {
+    ::kill(signal_step_, SIGKILL);
+    ::waitpid(signal_step_, &st, 0);
+  }
+  signal_step_ = -1;
+}
+
 bool Runner::requeue(const Point& p) {
   PointState s = read_state(plan_, p);
   if (s.state == "finished" || s.state == "failed") return true;
@@ -290,6 +326,15 @@ bool Runner::requeue(const Point& p) {
   const int rc = job.empty() ? -1 : run_command({"scontrol", "requeue", job}, &out);
   if (rc == 0) return true;
   while (!out.empty() && out.back() == '\n') out.pop_back();
+  // Slurm requeued the job itself first (a preemption with PreemptMode=REQUEUE whose grace time
+  // ended: scontrol's answer is ESLURM_JOB_PENDING's text, the job is already pending again)
+  if (rc > 0 && out.find("Job is pending execution") != std::string::npos) {
+    s.reason = util::fmt("stopped by Slurm (signal %d) at %lld env steps; Slurm requeued job %s",
+                         stop_signal_, (long long)s.env_steps, job.c_str());
+    write_state(plan_, p, s);
+    say(p.name + ": " + s.reason);
+    return true;
+  }
   s.requeues--;
   s.reason = util::fmt(
       "stopped by Slurm (signal %d) at %lld env steps; scontrol requeue %s "
@@ -317,6 +362,7 @@ int Runner::run() {
       queue_.pop_front();
       start(i);
     }
+    if (o_.slurm_element && !running_.empty() && !signal_step_started_) start_signal_step();
     if (running_.empty()) break;
     siginfo_t info;
     const timespec wait = {1, 0};
@@ -332,12 +378,24 @@ int Runner::run() {
     for (int st = 0;;) {
       const pid_t pid = waitpid(-1, &st, WNOHANG);
       if (pid <= 0) break;
+      if (pid == signal_step_) {
+        // the signal step ended before the element: say so unless it relayed a signal
+        signal_step_ = -1;
+        if (!stop_signal_)
+          say(util::fmt(
+              "the signal step ended (%s): a SIGTERM that Slurm sends only to the job's steps "
+              "will not reach this element",
+              WIFEXITED(st) ? util::fmt("exit code %d", WEXITSTATUS(st)).c_str()
+                            : util::fmt("signal %d", WIFSIGNALED(st) ? WTERMSIG(st) : 0).c_str()));
+        continue;
+      }
       auto it = running_.find(pid);
       if (it == running_.end()) continue;
       finish(it->second, st);
       running_.erase(it);
     }
   }
+  stop_signal_step();
   // points never started because of the signal
   stopped_ += (int)queue_.size();
   int code = failed_ > 0 ? 1 : 0;
@@ -356,6 +414,29 @@ int Runner::run() {
 }
 
 }  // namespace
+
+int relay_term(pid_t element) {
+  // SIGTERM, SIGINT and SIGUSR1 (the element's "done") through sigtimedwait; once a second: is
+  // the element still there
+  sigset_t set;
+  sigemptyset(&set);
+  for (int sig : {SIGINT, SIGTERM, SIGUSR1}) sigaddset(&set, sig);
+  sigprocmask(SIG_BLOCK, &set, nullptr);
+  while (::kill(element, 0) == 0 || errno == EPERM) {
+    siginfo_t info;
+    const timespec wait = {1, 0};
+    const int sig = sigtimedwait(&set, &info, &wait);
+    if (sig == SIGUSR1) return 0;
+    if (sig == SIGTERM) {
+      std::printf("[sweep] signal step: SIGTERM to the job's steps: relayed to the element (pid %d)\n",
+                  (int)element);
+      std::fflush(stdout);
+      ::kill(element, SIGTERM);
+      return 0;
+    }
+  }
+  return 0;
+}
 
 bool point_finished(const Plan& plan, const Point& p) {
   return checkpoint_steps(point_dir(plan, p)) >= p.env_steps ||

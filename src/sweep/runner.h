@@ -5,6 +5,8 @@
 // its reserved range, at most R times. SIGINT/SIGTERM to the sweep is forwarded to the trainers,
 // which checkpoint at their next vector step; a Slurm element then requeues itself.
 #pragma once
+#include <sys/types.h>
+
 #include <string>
 #include <vector>
 
@@ -24,6 +26,13 @@ struct RunOptions {
 // run the points; the exit code: 0 all run points finished, 1 some failed (or a requeue
 // failed), 128 + signal when stopped by a signal (a Slurm element that requeued itself: 0)
 int run_points(const Plan& plan, const RunOptions& o);
+
+// the body of a Slurm element's signal step (sweep --relay-term-to PID, run by the element with
+// srun): waits for the SIGTERM that Slurm sends the job's steps and not the batch shell (at the
+// start of a preemption's GraceTime without preempt_send_user_signal; scancel --signal without
+// --batch), sends it on to the element PID and ends; ends as well on SIGUSR1 (the element's
+// "done", which srun forwards) or when PID is gone. Returns 0
+int relay_term(pid_t element);
 
 // the "finished" test of a point: its latest checkpoint is at or past its env_steps, or its
 // point.json says finished
