@@ -170,9 +170,10 @@ add_test(NAME sweep_slurm
 set_tests_properties(sweep_slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 # Slurm's own stop signals, each on a cluster of its own: a preemption by a job of a
 # higher-priority partition (~25 s) with preempt_send_user_signal and without it (the SIGTERM
-# then goes to the job's steps: the element's signal step relays it), and the time-limit warning
-# of --signal (~45 s: slurmctld checks time limits every 30 s, so it has a suite of its own)
-foreach(mode preempt preempt-nosignal timelimit)
+# then goes to the job's steps: the element's signal step relays it) and without a grace time
+# (the kill's SIGTERM, KillWait before SIGKILL), and the time-limit warning of --signal (~45 s:
+# slurmctld checks time limits every 30 s, so it has a suite of its own)
+foreach(mode preempt preempt-nosignal preempt-nograce timelimit)
   string(REPLACE "-" "_" suite_mode ${mode})
   add_test(NAME sweep_slurm_${suite_mode}
            COMMAND bash ${CMAKE_SOURCE_DIR}/test/sweep_slurm_signals_test.sh

@@ -31,7 +31,8 @@ slurm_missing() {
 # when preempted, after a GraceTime of SLURM_TEST_GRACE_S seconds, default 30, in which they get
 # their --signal) and "high" (PriorityTier 2, never preempted). "preempt-nosignal": the same
 # without preempt_send_user_signal, as most clusters run: at the start of GraceTime Slurm sends
-# SIGCONT and SIGTERM to the job's steps only, not to the batch shell
+# SIGCONT and SIGTERM to the job's steps only, not to the batch shell. KillWait (the time from
+# the kill's SIGTERM to SIGKILL) is SLURM_TEST_KILLWAIT_S seconds, default 5
 slurm_start() {
   SLURM_TEST_DIR=$1
   local cpus=$2 d=$1 preempt=${3:-}
@@ -84,7 +85,7 @@ SelectType=select/cons_tres
 SelectTypeParameters=CR_CPU
 ReturnToService=2
 MaxArraySize=1000
-KillWait=5
+KillWait=${SLURM_TEST_KILLWAIT_S:-5}
 MinJobAge=300
 PlugStackConfig=$d/plugstack.conf
 NodeName=pacotestnode NodeHostname=$(hostname) NodeAddr=127.0.0.1 CPUs=$cpus RealMemory=$mem_mb State=UNKNOWN

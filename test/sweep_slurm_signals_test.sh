@@ -15,6 +15,10 @@
 #     preempt_send_user_signal, as most are: at the start of GraceTime Slurm sends SIGTERM to the
 #     job's steps only, never to the batch shell (the element); the element's signal step (an
 #     srun of `sweep --relay-term-to`) hears it and relays it to the element.
+#   preempt-nograce (ctest sweep_slurm_preempt_nograce): the same cluster with GraceTime 0 and
+#     KillWait 30 s: the preemption is the kill at once (SIGTERM to the batch shell and the steps,
+#     SIGKILL KillWait seconds later) and Slurm requeues the job itself; the element checkpoints
+#     within KillWait and finds its job already pending again.
 # In both, the element forwards SIGTERM to its trainer, which checkpoints; the element records the
 # point as pending and requeues itself; Slurm starts it again (after the cluster's cred_expire), it
 # resumes from that checkpoint and finishes; its eval.csv is byte-equal to an uninterrupted run of the same point (a local sweep of
@@ -22,15 +26,15 @@
 # comes on any machine, the test pauses the trainer (SIGSTOP, after its first checkpoint) until the
 # element has received Slurm's signal, then lets it go on (SIGCONT): the signal handling itself is
 # untouched. Skipped (exit 77) where Slurm or munge is not installed or we are not root.
-# Usage: sweep_slurm_signals_test.sh PACO_MT10_BINARY REPO_ROOT timelimit|preempt|preempt-nosignal
+# Usage: sweep_slurm_signals_test.sh PACO_MT10_BINARY REPO_ROOT timelimit|preempt|preempt-nosignal|preempt-nograce
 set -uo pipefail
 bin=$1
 root=$2
 mode=${3:-}
 suite=sweep_slurm_${mode//-/_}
 case "$mode" in
-  timelimit | preempt | preempt-nosignal) ;;
-  *) echo "usage: $0 PACO_MT10_BINARY REPO_ROOT timelimit|preempt|preempt-nosignal"; exit 2 ;;
+  timelimit | preempt | preempt-nosignal | preempt-nograce) ;;
+  *) echo "usage: $0 PACO_MT10_BINARY REPO_ROOT timelimit|preempt|preempt-nosignal|preempt-nograce"; exit 2 ;;
 esac
 source "$root/test/slurm_cluster.sh"
 why=$(slurm_missing)
@@ -75,9 +79,12 @@ ref_pid=$!
 
 # two CPUs: the element takes one; the preempting job asks for both
 cluster=preempt
-[ "$mode" = preempt-nosignal ] && cluster=preempt-nosignal
+case "$mode" in
+  preempt-nosignal) cluster=preempt-nosignal ;;
+  preempt-nograce) cluster=preempt-nosignal; export SLURM_TEST_GRACE_S=0 SLURM_TEST_KILLWAIT_S=30 ;;
+esac
 slurm_start "$tmp/cluster" 2 "$cluster" || fail "the test's Slurm did not start"
-if [ "$mode" = preempt-nosignal ]; then
+if [ "$cluster" = preempt-nosignal ]; then
   scontrol show config | grep -q preempt_send_user_signal && fail "the cluster has preempt_send_user_signal"
 fi
 out=$("$bin" sweep --plan "$tmp/plan.json" --launcher slurm 2>&1) || fail "submit: $out"
@@ -108,8 +115,11 @@ fi
 # Slurm's signal reaches the element (it says so in its log); then the trainer goes on
 wait_for 90 signalled || fail "the element never got Slurm's SIGTERM"
 echo "the element got Slurm's SIGTERM at $(date +%T)"
-# Slurm's record: the element was chosen for preemption (its grace time started), or not
-if [ "$mode" != timelimit ]; then
+# Slurm's record: the element was chosen for preemption (its grace time started), or not; with
+# no grace time Slurm has requeued it at once (its record is checked below)
+if [ "$mode" = preempt-nograce ]; then
+  :
+elif [ "$mode" != timelimit ]; then
   scontrol show job "$element" | grep -Eq "PreemptTime=[0-9]" || fail "Slurm shows no preemption of $element"
 else
   scontrol show job "$element" | grep -q "PreemptTime=None" || fail "Slurm shows a preemption of $element"
@@ -136,8 +146,19 @@ stopped_at=$(sed -n 's/.*paco-s1: stopped by Slurm (signal 15) at \([0-9]*\) env
 [ -n "$stopped_at" ] || fail "the element's log does not say it was stopped by Slurm and requeued"
 [ "$stopped_at" -gt 0 ] && [ "$stopped_at" -lt 2000 ] || fail "stopped at $stopped_at env steps"
 grep -q "paco-s1: resuming at $stopped_at env steps" "$element_log" || fail "no resume at $stopped_at"
-# the element ended its first run itself: Slurm neither timed it out nor killed it for preemption
-! grep -q "DUE TO TIME LIMIT\|DUE TO PREEMPTION" "$element_log" || fail "Slurm ended the element itself"
+if [ "$mode" = preempt-nograce ]; then
+  # Slurm preempted the element at once and requeued it itself before the element's SIGTERM came
+  # (slurm-wlm 22.05): the element's scontrol requeue found the job pending again
+  grep -q "DUE TO PREEMPTION" "$element_log" || fail "Slurm did not preempt the element"
+  grep -Eq "preempted JobId=${element}\(.*has been requeued" "$tmp/cluster/log/slurmctld.log" ||
+    fail "slurmctld.log has no requeue of $element for preemption"
+  grep -q "paco-s1: stopped by Slurm (signal 15) at $stopped_at env steps; Slurm requeued job $element\$" "$element_log" ||
+    fail "the element did not find its job requeued by Slurm"
+  ! grep -q "scontrol requeue .* failed" "$element_log" || fail "the element's requeue failed"
+else
+  # the element ended its first run itself: Slurm neither timed it out nor killed it for preemption
+  ! grep -q "DUE TO TIME LIMIT\|DUE TO PREEMPTION" "$element_log" || fail "Slurm ended the element itself"
+fi
 [ "$(grep -c '^\[sweep\] .* train --resume ' "$run/output.log")" = 1 ] || fail "paco-s1 did not resume once"
 # Slurm's own count of the element's restarts
 scontrol show job "$element" | grep -q "Restarts=1 " || fail "Slurm does not count one restart"
