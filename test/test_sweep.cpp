@@ -3,7 +3,9 @@
 // MT10 runs: 2 presets x 2 seeds killed in the middle (SIGTERM to the sweep) and started again
 // finish without repeating finished points; CARE's stop-relaunch relaunches a point with the
 // next reserved seed at most R times, and a point whose first try passes epsilon and whose relaunch
-// does not finishes as that relaunch. The Slurm launcher's own tests: test/sweep_slurm*_test.sh.
+// does not finishes as that relaunch; a Slurm element's signal step (sweep --relay-term-to)
+// relays SIGTERM to its element and ends on SIGUSR1 or when the element is gone. The Slurm
+// launcher's own tests: test/sweep_slurm*_test.sh.
 #include <doctest/doctest.h>
 
 #include <signal.h>
@@ -530,4 +532,97 @@ TEST_CASE(
   CHECK(method["finished"] == 1);
   CHECK(method["relaunches"] == 1);
   CHECK(summary["methods"].size() == 1);
+}
+
+namespace {
+
+// the signal step's first line: it has blocked the signals it waits for
+const std::string kListening =
+    "[sweep] signal step: listening for the SIGTERM Slurm sends the job's steps\n";
+
+// a stand-in for a Slurm element: a child that waits for signals (SIGTERM ends it, with the
+// default action, not doctest's handler); returns once the child is ready
+pid_t start_element() {
+  int ready[2];
+  REQUIRE(pipe(ready) == 0);
+  const pid_t pid = fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    signal(SIGTERM, SIG_DFL);
+    const char byte = 1;
+    if (write(ready[1], &byte, 1) != 1) _exit(1);
+    for (;;) pause();
+  }
+  char byte = 0;
+  REQUIRE(read(ready[0], &byte, 1) == 1);
+  close(ready[0]);
+  close(ready[1]);
+  return pid;
+}
+
+// wait for pid's end (a 60 s guard: SIGKILL, then false); its wait status in *st
+bool reap(pid_t pid, int* st) {
+  for (int i = 0; i < 60000; ++i) {
+    if (waitpid(pid, st, WNOHANG) == pid) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  kill(pid, SIGKILL);
+  waitpid(pid, st, 0);
+  return false;
+}
+
+}  // namespace
+
+TEST_CASE("sweep signal step: relays SIGTERM to the element, ends on SIGUSR1 or without it") {
+  const std::string d = scratch("relay");
+  int st = 0;
+  // SIGTERM to the signal step (what Slurm sends the job's steps) reaches the element
+  {
+    const pid_t element = start_element();
+    const pid_t relay = test_util::spawn_main({"sweep", "--relay-term-to", std::to_string(element)},
+                                              d + "/out1.txt", d + "/err1.txt", false);
+    REQUIRE(wait_until([&] { return slurp(d + "/out1.txt") == kListening; }, relay));
+    kill(relay, SIGTERM);
+    REQUIRE(reap(relay, &st));
+    CHECK((WIFEXITED(st) && WEXITSTATUS(st) == 0));
+    CHECK(slurp(d + "/out1.txt") ==
+          kListening + util::fmt("[sweep] signal step: SIGTERM to the job's steps: relayed to the element "
+                    "(pid %d)\n",
+                    (int)element));
+    REQUIRE(reap(element, &st));
+    CHECK((WIFSIGNALED(st) && WTERMSIG(st) == SIGTERM));
+  }
+  // SIGUSR1 (the element's "done", forwarded by srun) ends it quietly; the element is untouched
+  {
+    const pid_t element = start_element();
+    const pid_t relay = test_util::spawn_main({"sweep", "--relay-term-to", std::to_string(element)},
+                                              d + "/out2.txt", d + "/err2.txt", false);
+    REQUIRE(wait_until([&] { return slurp(d + "/out2.txt") == kListening; }, relay));
+    kill(relay, SIGUSR1);
+    REQUIRE(reap(relay, &st));
+    CHECK((WIFEXITED(st) && WEXITSTATUS(st) == 0));
+    CHECK(slurp(d + "/out2.txt") == kListening);
+    CHECK(waitpid(element, &st, WNOHANG) == 0);  // still running
+    kill(element, SIGKILL);
+    waitpid(element, &st, 0);
+  }
+  // the element gone (ended and reaped): the signal step ends by itself
+  {
+    const pid_t element = start_element();
+    const pid_t relay = test_util::spawn_main({"sweep", "--relay-term-to", std::to_string(element)},
+                                              d + "/out3.txt", d + "/err3.txt", false);
+    REQUIRE(wait_until([&] { return slurp(d + "/out3.txt") == kListening; }, relay));
+    kill(element, SIGKILL);
+    waitpid(element, &st, 0);
+    REQUIRE(reap(relay, &st));
+    CHECK((WIFEXITED(st) && WEXITSTATUS(st) == 0));
+    CHECK(slurp(d + "/out3.txt") == kListening);
+  }
+  // a pid that cannot be an element's: one line
+  std::string out;
+  CHECK(test_util::run_cli("sweep --relay-term-to 1", &out) != 0);
+  CHECK(test_util::one_line_error(out));
+  CHECK(out.find("--relay-term-to 1: expected the pid of a sweep element") != std::string::npos);
+  CHECK(test_util::run_cli("sweep --relay-term-to x", &out) != 0);
+  CHECK(test_util::one_line_error(out));
 }

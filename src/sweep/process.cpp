@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstring>
 
@@ -62,6 +63,22 @@ pid_t spawn_logged(const std::string& exe, const std::vector<std::string>& args,
   if (e != 0) util::fail("sweep: cannot start %s (%s)", exe.c_str(), std::strerror(e));
   return pid;
 }
+
+// the last signal a catch_signals handler recorded (0: none); lock-free, so a handler may write it
+static std::atomic<int> g_caught_signal{0};
+static_assert(std::atomic<int>::is_always_lock_free);
+
+static void record_signal(int sig) { g_caught_signal.store(sig); }
+
+void catch_signals(const std::vector<int>& sigs) {
+  struct sigaction sa = {};
+  sa.sa_handler = record_signal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESTART;
+  for (int sig : sigs) sigaction(sig, &sa, nullptr);
+}
+
+int take_caught_signal() { return g_caught_signal.exchange(0); }
 
 pid_t spawn_inherited(const std::vector<std::string>& argv_in, std::string* error) {
   std::vector<std::string> all = argv_in;

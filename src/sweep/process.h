@@ -17,6 +17,14 @@ std::string self_exe();
 pid_t spawn_logged(const std::string& exe, const std::vector<std::string>& args,
                    const std::string& log_path);
 
+// Signals and threads: libraries start threads of their own (OpenBLAS's, before main), which do
+// not block what the main thread blocks, so a process-directed SIGTERM can land on one of them
+// while the main thread is between two sigtimedwait calls, and its default action ends the
+// process. catch_signals gives `sigs` a handler (in every thread) that only records the signal;
+// take_caught_signal returns the last one recorded (0: none) and clears it.
+void catch_signals(const std::vector<int>& sigs);
+int take_caught_signal();
+
 // start a command found on PATH with this process's stdout and stderr (stdin /dev/null), the
 // child's signals as spawn_logged's; -1 (and *error) when it could not be started
 pid_t spawn_inherited(const std::vector<std::string>& argv, std::string* error);

@@ -346,11 +346,13 @@ bool Runner::requeue(const Point& p) {
 }
 
 int Runner::run() {
-  // SIGINT, SIGTERM and SIGCHLD arrive through sigtimedwait below, never in a handler
+  // SIGINT, SIGTERM and SIGCHLD arrive through sigtimedwait below; a SIGINT or SIGTERM that
+  // lands on another thread (a library's) is recorded by a handler and taken within a second
   sigset_t set, old;
   sigemptyset(&set);
   for (int sig : {SIGINT, SIGTERM, SIGCHLD}) sigaddset(&set, sig);
   sigprocmask(SIG_BLOCK, &set, &old);
+  catch_signals({SIGINT, SIGTERM});
   if (o_.only.empty())
     for (const Point& p : plan_.points) queue_.push_back(p.index);
   else
@@ -366,7 +368,8 @@ int Runner::run() {
     if (running_.empty()) break;
     siginfo_t info;
     const timespec wait = {1, 0};
-    const int sig = sigtimedwait(&set, &info, &wait);
+    int sig = sigtimedwait(&set, &info, &wait);
+    if (sig != SIGINT && sig != SIGTERM) sig = take_caught_signal();
     if (sig == SIGINT || sig == SIGTERM) {
       if (!stop_signal_)
         say(util::fmt("%s: stopping: the trainers checkpoint and stop%s", strsignal(sig),
@@ -416,16 +419,17 @@ int Runner::run() {
 }  // namespace
 
 int relay_term(pid_t element) {
-  // SIGTERM, SIGINT and SIGUSR1 (the element's "done") through sigtimedwait; once a second: is
-  // the element still there
+  // SIGTERM, SIGINT and SIGUSR1 (the element's "done") recorded by a handler, whichever thread
+  // they land on (catch_signals); looked at every 50 ms, with whether the element is still there
+  catch_signals({SIGINT, SIGTERM, SIGUSR1});
   sigset_t set;
   sigemptyset(&set);
   for (int sig : {SIGINT, SIGTERM, SIGUSR1}) sigaddset(&set, sig);
-  sigprocmask(SIG_BLOCK, &set, nullptr);
+  sigprocmask(SIG_UNBLOCK, &set, nullptr);
+  std::printf("[sweep] signal step: listening for the SIGTERM Slurm sends the job's steps\n");
+  std::fflush(stdout);
   while (::kill(element, 0) == 0 || errno == EPERM) {
-    siginfo_t info;
-    const timespec wait = {1, 0};
-    const int sig = sigtimedwait(&set, &info, &wait);
+    const int sig = take_caught_signal();
     if (sig == SIGUSR1) return 0;
     if (sig == SIGTERM) {
       std::printf("[sweep] signal step: SIGTERM to the job's steps: relayed to the element (pid %d)\n",
@@ -434,6 +438,7 @@ int relay_term(pid_t element) {
       ::kill(element, SIGTERM);
       return 0;
     }
+    ::usleep(50000);
   }
   return 0;
 }

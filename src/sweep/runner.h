@@ -3,7 +3,9 @@
 // resumed from its checkpoint, or skipped when finished (or failed, unless asked to retry); a
 // point ended by the stop-relaunch detector is launched again from scratch with the next seed of
 // its reserved range, at most R times. SIGINT/SIGTERM to the sweep is forwarded to the trainers,
-// which checkpoint at their next vector step; a Slurm element then requeues itself.
+// which checkpoint at their next vector step; a Slurm element then requeues itself. A Slurm
+// element also runs a signal step (relay_term, below) so that a SIGTERM Slurm sends only to the
+// job's steps reaches it too.
 #pragma once
 #include <sys/types.h>
 
