@@ -19,8 +19,8 @@
 #     KillWait 30 s: the preemption is the kill at once (SIGTERM to the batch shell and the steps,
 #     SIGKILL KillWait seconds later) and Slurm requeues the job itself; the element checkpoints
 #     within KillWait and finds its job already pending again.
-# In both, the element forwards SIGTERM to its trainer, which checkpoints; the element records the
-# point as pending and requeues itself; Slurm starts it again (after the cluster's cred_expire), it
+# In all, the element forwards SIGTERM to its trainer, which checkpoints; the element records the
+# point as pending and requeues itself (or finds Slurm did); Slurm starts it again (after the cluster's cred_expire), it
 # resumes from that checkpoint and finishes; its eval.csv is byte-equal to an uninterrupted run of the same point (a local sweep of
 # the same plan), as resume is bit-identical. So that the run is still running when the signal
 # comes on any machine, the test pauses the trainer (SIGSTOP, after its first checkpoint) until the
