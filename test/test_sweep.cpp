@@ -586,9 +586,10 @@ TEST_CASE("sweep signal step: relays SIGTERM to the element, ends on SIGUSR1 or 
     REQUIRE(reap(relay, &st));
     CHECK((WIFEXITED(st) && WEXITSTATUS(st) == 0));
     CHECK(slurp(d + "/out1.txt") ==
-          kListening + util::fmt("[sweep] signal step: SIGTERM to the job's steps: relayed to the element "
-                    "(pid %d)\n",
-                    (int)element));
+          kListening +
+              util::fmt("[sweep] signal step: SIGTERM to the job's steps: relayed to the element "
+                        "(pid %d)\n",
+                        (int)element));
     REQUIRE(reap(element, &st));
     CHECK((WIFSIGNALED(st) && WTERMSIG(st) == SIGTERM));
   }

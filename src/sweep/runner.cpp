@@ -286,10 +286,18 @@ void Runner::start_signal_step() {
   // --batch) and relays it to this process (sweep --relay-term-to)
   signal_step_started_ = true;
   if (!std::getenv("SLURM_JOB_ID")) return;
-  const std::vector<std::string> argv = {
-      "srun", "--overlap", "--ntasks=1", "--nodes=1", "--cpus-per-task=1", "--input=none",
-      "--kill-on-bad-exit=0", "--job-name=paco-signal-step", exe_, "sweep", "--relay-term-to",
-      std::to_string(::getpid())};
+  const std::vector<std::string> argv = {"srun",
+                                         "--overlap",
+                                         "--ntasks=1",
+                                         "--nodes=1",
+                                         "--cpus-per-task=1",
+                                         "--input=none",
+                                         "--kill-on-bad-exit=0",
+                                         "--job-name=paco-signal-step",
+                                         exe_,
+                                         "sweep",
+                                         "--relay-term-to",
+                                         std::to_string(::getpid())};
   std::string error;
   signal_step_ = spawn_inherited(argv, &error);
   if (signal_step_ < 0)
@@ -432,8 +440,9 @@ int relay_term(pid_t element) {
     const int sig = take_caught_signal();
     if (sig == SIGUSR1) return 0;
     if (sig == SIGTERM) {
-      std::printf("[sweep] signal step: SIGTERM to the job's steps: relayed to the element (pid %d)\n",
-                  (int)element);
+      std::printf(
+          "[sweep] signal step: SIGTERM to the job's steps: relayed to the element (pid %d)\n",
+          (int)element);
       std::fflush(stdout);
       ::kill(element, SIGTERM);
       return 0;
