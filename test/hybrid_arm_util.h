@@ -16,6 +16,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -49,12 +50,10 @@ struct KnownGap {
   const char* task;
   double bound_m;
 };
-// plate-slide-side: 4.99 mm checked (release, generic and sanitizer builds) since its nets are
-// convex meshes (76.1 mm as boxes), 0.01 mm under 5 mm, and 10 of 50 episodes above 5 mm: still a
-// difference of the scene (the hulls' shape), bounded on its own
-constexpr KnownGap kKnownGaps[] = {
-    {"plate-slide-side", 0.0075},
-};
+// none at present: plate-slide-side, the last one, is under 5 mm since its nets are convex meshes
+// fitted to the genuine hulls' faces (76.1 mm as boxes, 4.99 as box-shaped meshes, 2.3 now); an
+// entry reads {"task-name", bound_m}
+constexpr std::array<KnownGap, 0> kKnownGaps{};
 
 // the bound of a task's checked statistic: 5 mm, or its known gap's
 inline double bound_for(const std::string& task) {

@@ -554,17 +554,19 @@ std::vector<int> plate_net_contacts(SawyerEnv& e, double x, double y) {
 }
 }  // namespace
 
-TEST_CASE("plate-slide-side's nets are box-shaped convex meshes: one contact per pair, as V2's") {
+TEST_CASE("plate-slide-side's nets are convex meshes: one contact per pair, as V2's") {
   const char* nets[] = {"cage_back_net", "cage_side_net_left", "cage_roof", "cage_side_net_right"};
+  // vertices of our meshes: the back net 10 (its top ridge), the others 8
+  const int vertices[] = {10, 8, 8, 8};
   const std::vector<double> vecs = mt50_vectors("plate-slide-side", 1);
   auto ours = make_env("plate-slide-side");
   double obs[39];
   ours->reset(vecs.data(), obs);
   const mjModel* m = ours->sim().m;
-  for (const char* n : nets) {
-    const int g = ours->sim().geom(n);
+  for (int k = 0; k < 4; ++k) {
+    const int g = ours->sim().geom(nets[k]);
     CHECK(m->geom_type[g] == mjGEOM_MESH);
-    CHECK(m->mesh_vertnum[m->geom_dataid[g]] == 8);
+    CHECK(m->mesh_vertnum[m->geom_dataid[g]] == vertices[k]);
   }
   // plate-slide's scene keeps the same nets as boxes (the meshes did not help there)
   auto slide = make_env("plate-slide");

@@ -20,13 +20,13 @@
     <geom name="cage_back_net" class="cage_back_net" pos="0 0.057671 0.092191"
           euler="0.24309 0 0" group="4" contype="1" conaffinity="1" condim="3"
           solimp="0.99 0.99 0.01" solref="0.01 1" rgba="0.7 0.7 0.7 0.6"/>
-    <geom name="cage_side_net_left" class="cage_side_net" pos="-0.102375 0.0028 0.09173"
+    <geom name="cage_side_net_left" class="cage_side_net_left" pos="-0.102375 0.0028 0.09173"
           group="4" contype="1" conaffinity="1" condim="3" solimp="0.99 0.99 0.01"
           solref="0.01 1" rgba="0.7 0.7 0.7 0.6"/>
     <geom name="cage_roof" class="cage_roof" pos="0 -0.016155 0.1767"
           group="4" contype="1" conaffinity="1" condim="3" solimp="0.99 0.99 0.01"
           solref="0.01 1" rgba="0.7 0.7 0.7 0.6"/>
-    <geom name="cage_side_net_right" class="cage_side_net" pos="0.102375 0.0028 0.09173"
+    <geom name="cage_side_net_right" class="cage_side_net_right" pos="0.102375 0.0028 0.09173"
           group="4" contype="1" conaffinity="1" condim="3" solimp="0.99 0.99 0.01"
           solref="0.01 1" rgba="0.7 0.7 0.7 0.6"/>
     <!-- bottom rails along y (y -0.069..0.077) -->

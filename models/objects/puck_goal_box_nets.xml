@@ -8,7 +8,10 @@
     <default class="cage_back_net">
       <geom type="box" size="0.103 0.002 0.084793"/>
     </default>
-    <default class="cage_side_net">
+    <default class="cage_side_net_left">
+      <geom type="box" size="0.002625 0.07261 0.08232"/>
+    </default>
+    <default class="cage_side_net_right">
       <geom type="box" size="0.002625 0.07261 0.08232"/>
     </default>
     <default class="cage_roof">

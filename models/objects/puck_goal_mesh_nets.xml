@@ -7,14 +7,24 @@
 <mujoco>
   <asset>
     <mesh name="cage_back_net_hull"
-          vertex="-0.103 -0.002 -0.084793  0.103 -0.002 -0.084793  -0.103 0.002 -0.084793
-                  0.103 0.002 -0.084793  -0.103 -0.002 0.084793  0.103 -0.002 0.084793
-                  -0.103 0.002 0.084793  0.103 0.002 0.084793"/>
-    <mesh name="cage_side_net_hull"
-          vertex="-0.002625 -0.07261 -0.08232  0.002625 -0.07261 -0.08232
-                  -0.002625 0.07261 -0.08232  0.002625 0.07261 -0.08232
-                  -0.002625 -0.07261 0.08232  0.002625 -0.07261 0.08232
-                  -0.002625 0.07261 0.08232  0.002625 0.07261 0.08232"/>
+          vertex="-0.0979 -0.002 -0.084793  -0.0979 -0.002 0.084793  -0.10306 0.003368 -0.086124
+                  -0.10306 0.002632 0.082573  -0.10306 0.000978 0.087702
+                  0.0979 -0.002 -0.084793  0.0979 -0.002 0.084793  0.10306 0.003368 -0.086124
+                  0.10306 0.002632 0.082573  0.10306 0.000978 0.087702"/>
+    <!-- the side nets: a wedge, not a box (as the genuine hulls): the inner face runs from the
+         front edge at 0.09975 from the cage's axis to the back edge, 1.85 mm further in (0.0979),
+         which follows the back net's inner face up (y 0.07614 at z 0.00941, 0.03688 at z
+         0.17286); the outer face at 0.105, its back edge along the back net's outer side -->
+    <mesh name="cage_side_net_left_hull"
+          vertex="0.002625 -0.07261 -0.08232  0.002625 -0.07261 0.08232
+                  0.004475 0.07334 -0.08232  0.004475 0.03408 0.08113
+                  -0.002625 -0.07261 -0.08232  -0.002625 -0.07261 0.08232
+                  -0.002625 0.07263 -0.08232  -0.002625 0.03104 0.08232"/>
+    <mesh name="cage_side_net_right_hull"
+          vertex="-0.002625 -0.07261 -0.08232  -0.002625 -0.07261 0.08232
+                  -0.004475 0.07334 -0.08232  -0.004475 0.03408 0.08113
+                  0.002625 -0.07261 -0.08232  0.002625 -0.07261 0.08232
+                  0.002625 0.07263 -0.08232  0.002625 0.03104 0.08232"/>
     <mesh name="cage_roof_hull"
           vertex="-0.10306 -0.053655 -0.00267  0.10306 -0.053655 -0.00267
                   -0.10306 0.053655 -0.00267  0.10306 0.053655 -0.00267
@@ -25,8 +35,11 @@
     <default class="cage_back_net">
       <geom type="mesh" mesh="cage_back_net_hull"/>
     </default>
-    <default class="cage_side_net">
-      <geom type="mesh" mesh="cage_side_net_hull"/>
+    <default class="cage_side_net_left">
+      <geom type="mesh" mesh="cage_side_net_left_hull"/>
+    </default>
+    <default class="cage_side_net_right">
+      <geom type="mesh" mesh="cage_side_net_right_hull"/>
     </default>
     <default class="cage_roof">
       <geom type="mesh" mesh="cage_roof_hull"/>
