@@ -556,8 +556,8 @@ std::vector<int> plate_net_contacts(SawyerEnv& e, double x, double y) {
 
 TEST_CASE("plate-slide-side's nets are convex meshes: one contact per pair, as V2's") {
   const char* nets[] = {"cage_back_net", "cage_side_net_left", "cage_roof", "cage_side_net_right"};
-  // vertices of our meshes: the back net 10 (its top ridge), the others 8
-  const int vertices[] = {10, 8, 8, 8};
+  // vertices of our meshes: the nets 10 (their top ridges), the roof 8 (a box)
+  const int vertices[] = {10, 10, 8, 10};
   const std::vector<double> vecs = mt50_vectors("plate-slide-side", 1);
   auto ours = make_env("plate-slide-side");
   double obs[39];

@@ -1,7 +1,7 @@
 <!-- the goal cage of the plate-slide family (MT50 spec P3.8), included inside the scene's body
      `puck_goal` (frame-local; the side variants turn that body 1.57 rad about z): a 20 cm wide
-     cage open toward local -y, thin nets (boxes, or the same boxes as convex meshes: the
-     scene's net classes), rails, posts and bars as capsules of radius 0.008. Stiff contact,
+     cage open toward local -y, thin nets (boxes, or convex meshes: the scene's net
+     classes), rails, posts and bars as capsules of radius 0.008. Stiff contact,
      contype/conaffinity 1 (the plate and the gripper touch it). -->
 <mujoco>
   <body name="puck_goal_cage">
@@ -14,9 +14,10 @@
          runs from y 0.07614 at z 0.00941 up to y 0.03532 at z 0.17401 (0.2431 rad from
          vertical), the side nets' inner faces are at x = -0.09975 and +0.09975, the roof's
          underside at z 0.17403. Their shapes come from the scene's classes cage_back_net,
-         cage_side_net and cage_roof: boxes (puck_goal_box_nets.xml, the plate-slide scene) or
-         the same boxes as convex meshes (puck_goal_mesh_nets.xml, the plate-slide-side scene,
-         which drives the plate into the nets: docs/environment.md) -->
+         cage_side_net_left, cage_side_net_right and cage_roof: boxes (puck_goal_box_nets.xml,
+         the plate-slide scene) or convex meshes fitted closer to the genuine hulls
+         (puck_goal_mesh_nets.xml, the plate-slide-side scene, which drives the plate into the
+         nets: docs/environment.md) -->
     <geom name="cage_back_net" class="cage_back_net" pos="0 0.057671 0.092191"
           euler="0.24309 0 0" group="4" contype="1" conaffinity="1" condim="3"
           solimp="0.99 0.99 0.01" solref="0.01 1" rgba="0.7 0.7 0.7 0.6"/>

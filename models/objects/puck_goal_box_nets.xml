@@ -1,8 +1,8 @@
 <!-- the shapes of the goal cage's nets (objects/puck_goal.xml) as boxes, for the plate-slide
      scene (plate-slide, plate-slide-back); included at the top level. The half sizes: back net
      0.103 x 0.002 x 0.084793, side nets 0.002625 x 0.07261 x 0.08232, roof 0.10306 x 0.053655 x
-     0.00267. The plate-slide-side scene takes the same boxes as convex meshes
-     (puck_goal_mesh_nets.xml); here the meshes did not help (docs/environment.md) -->
+     0.00267. The plate-slide-side scene takes convex meshes (puck_goal_mesh_nets.xml);
+     here box-shaped meshes did not help (docs/environment.md) -->
 <mujoco>
   <default>
     <default class="cage_back_net">
