@@ -542,14 +542,13 @@ std::vector<int> plate_net_contacts(SawyerEnv& e, double x, double y) {
   REQUIRE(nets.size() == 4);
   const int plate = s.m->body_geomadr[s.m->jnt_bodyid[s.joint("goal_slidex")]];
   std::vector<int> count(4, 0);
-  for (int i = 0; i < s.d->ncon; ++i)
-    for (int k = 0; k < 4; ++k) {
-      const mjContact& c = s.d->contact[i];
-      const bool pair = (c.geom1 == nets[k] || c.geom2 == nets[k]) &&
-                        (s.m->geom_bodyid[c.geom1] == s.m->geom_bodyid[plate] ||
-                         s.m->geom_bodyid[c.geom2] == s.m->geom_bodyid[plate]);
-      count[k] += pair;
-    }
+  for (int i = 0; i < s.d->ncon; ++i) {
+    const mjContact& c = s.d->contact[i];
+    const bool plate_side = s.m->geom_bodyid[c.geom1] == s.m->geom_bodyid[plate] ||
+                            s.m->geom_bodyid[c.geom2] == s.m->geom_bodyid[plate];
+    for (int k = 0; k < 4; ++k)
+      count[k] += plate_side && (c.geom1 == nets[k] || c.geom2 == nets[k]);
+  }
   return count;
 }
 }  // namespace

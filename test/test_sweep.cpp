@@ -576,12 +576,18 @@ bool reap(pid_t pid, int* st) {
 TEST_CASE("sweep signal step: relays SIGTERM to the element, ends on SIGUSR1 or without it") {
   const std::string d = scratch("relay");
   int st = 0;
+  // a signal step for `element`, its stdout in out<n>.txt, started and listening
+  auto start_relay = [&](pid_t element, int n) {
+    const std::string out = util::fmt("%s/out%d.txt", d.c_str(), n);
+    const pid_t relay = test_util::spawn_main({"sweep", "--relay-term-to", std::to_string(element)},
+                                              out, util::fmt("%s/err%d.txt", d.c_str(), n), false);
+    REQUIRE(wait_until([&] { return slurp(out) == kListening; }, relay));
+    return relay;
+  };
   // SIGTERM to the signal step (what Slurm sends the job's steps) reaches the element
   {
     const pid_t element = start_element();
-    const pid_t relay = test_util::spawn_main({"sweep", "--relay-term-to", std::to_string(element)},
-                                              d + "/out1.txt", d + "/err1.txt", false);
-    REQUIRE(wait_until([&] { return slurp(d + "/out1.txt") == kListening; }, relay));
+    const pid_t relay = start_relay(element, 1);
     kill(relay, SIGTERM);
     REQUIRE(reap(relay, &st));
     CHECK((WIFEXITED(st) && WEXITSTATUS(st) == 0));
@@ -596,9 +602,7 @@ TEST_CASE("sweep signal step: relays SIGTERM to the element, ends on SIGUSR1 or 
   // SIGUSR1 (the element's "done", forwarded by srun) ends it quietly; the element is untouched
   {
     const pid_t element = start_element();
-    const pid_t relay = test_util::spawn_main({"sweep", "--relay-term-to", std::to_string(element)},
-                                              d + "/out2.txt", d + "/err2.txt", false);
-    REQUIRE(wait_until([&] { return slurp(d + "/out2.txt") == kListening; }, relay));
+    const pid_t relay = start_relay(element, 2);
     kill(relay, SIGUSR1);
     REQUIRE(reap(relay, &st));
     CHECK((WIFEXITED(st) && WEXITSTATUS(st) == 0));
@@ -610,9 +614,7 @@ TEST_CASE("sweep signal step: relays SIGTERM to the element, ends on SIGUSR1 or 
   // the element gone (ended and reaped): the signal step ends by itself
   {
     const pid_t element = start_element();
-    const pid_t relay = test_util::spawn_main({"sweep", "--relay-term-to", std::to_string(element)},
-                                              d + "/out3.txt", d + "/err3.txt", false);
-    REQUIRE(wait_until([&] { return slurp(d + "/out3.txt") == kListening; }, relay));
+    const pid_t relay = start_relay(element, 3);
     kill(element, SIGKILL);
     waitpid(element, &st, 0);
     REQUIRE(reap(relay, &st));

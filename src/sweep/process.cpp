@@ -45,21 +45,39 @@ static void child_signals(posix_spawnattr_t* attr) {
   posix_spawnattr_setflags(attr, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
 }
 
+// start argv[0] (looked up on PATH when on_path) with the child signals above and the file
+// actions that `files` adds; 0 or posix_spawn's error number, the child's pid in *pid
+template <class Files>
+static int spawn_child(const std::vector<std::string>& argv_in, bool on_path, Files files,
+                       pid_t* pid) {
+  std::vector<std::string> all = argv_in;
+  std::vector<char*> argv = argv_of(all);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  files(&fa);
+  posix_spawnattr_t attr;
+  child_signals(&attr);
+  *pid = -1;
+  const int e = on_path ? posix_spawnp(pid, all[0].c_str(), &fa, &attr, argv.data(), environ)
+                        : posix_spawn(pid, all[0].c_str(), &fa, &attr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  posix_spawnattr_destroy(&attr);
+  return e;
+}
+
 pid_t spawn_logged(const std::string& exe, const std::vector<std::string>& args,
                    const std::string& log_path) {
   std::vector<std::string> all = {exe};
   all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv = argv_of(all);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-  posix_spawn_file_actions_adddup2(&fa, 1, 2);
-  posix_spawnattr_t attr;
-  child_signals(&attr);
   pid_t pid = -1;
-  const int e = posix_spawn(&pid, exe.c_str(), &fa, &attr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  posix_spawnattr_destroy(&attr);
+  const int e = spawn_child(
+      all, false,
+      [&](posix_spawn_file_actions_t* fa) {
+        posix_spawn_file_actions_addopen(fa, 1, log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND,
+                                         0644);
+        posix_spawn_file_actions_adddup2(fa, 1, 2);
+      },
+      &pid);
   if (e != 0) util::fail("sweep: cannot start %s (%s)", exe.c_str(), std::strerror(e));
   return pid;
 }
@@ -80,18 +98,14 @@ void catch_signals(const std::vector<int>& sigs) {
 
 int take_caught_signal() { return g_caught_signal.exchange(0); }
 
-pid_t spawn_inherited(const std::vector<std::string>& argv_in, std::string* error) {
-  std::vector<std::string> all = argv_in;
-  std::vector<char*> argv = argv_of(all);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawnattr_t attr;
-  child_signals(&attr);
+pid_t spawn_inherited(const std::vector<std::string>& argv, std::string* error) {
   pid_t pid = -1;
-  const int e = posix_spawnp(&pid, all[0].c_str(), &fa, &attr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  posix_spawnattr_destroy(&attr);
+  const int e = spawn_child(
+      argv, true,
+      [](posix_spawn_file_actions_t* fa) {
+        posix_spawn_file_actions_addopen(fa, 0, "/dev/null", O_RDONLY, 0);
+      },
+      &pid);
   if (e != 0) {
     *error = std::strerror(e);
     return -1;
@@ -103,18 +117,14 @@ int run_command(const std::vector<std::string>& argv_in, std::string* out) {
   out->clear();
   int fds[2];
   if (::pipe2(fds, O_CLOEXEC) != 0) util::fail("sweep: pipe failed (%s)", std::strerror(errno));
-  std::vector<std::string> all = argv_in;
-  std::vector<char*> argv = argv_of(all);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_adddup2(&fa, fds[1], 1);
-  posix_spawn_file_actions_adddup2(&fa, fds[1], 2);
-  posix_spawnattr_t attr;
-  child_signals(&attr);
   pid_t pid = -1;
-  const int e = posix_spawnp(&pid, all[0].c_str(), &fa, &attr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  posix_spawnattr_destroy(&attr);
+  const int e = spawn_child(
+      argv_in, true,
+      [&](posix_spawn_file_actions_t* fa) {
+        posix_spawn_file_actions_adddup2(fa, fds[1], 1);
+        posix_spawn_file_actions_adddup2(fa, fds[1], 2);
+      },
+      &pid);
   ::close(fds[1]);
   if (e != 0) {
     ::close(fds[0]);
