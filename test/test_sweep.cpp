@@ -171,6 +171,28 @@ TEST_CASE("sweep plan: points in order, names, every key through the trainer's t
                                            "--threads", "2"});
 }
 
+// the plans committed in run/sweeps/ (the results in run/results/ name them) load whole, with
+// the grids their READMEs describe
+TEST_CASE("sweep plan: the committed plans of run/sweeps/ load") {
+  const sweep::Plan grid = sweep::load_plan("run/sweeps/stability_k_small.json");
+  CHECK(grid.points.size() == 24);
+  CHECK(grid.stop_relaunch.enabled);
+  CHECK(grid.stop_relaunch.max_relaunches == 3);
+  const sweep::Plan ref = sweep::load_plan("run/sweeps/reference_small.json");
+  REQUIRE(ref.points.size() == 3);
+  CHECK(ref.points[0].name == "paco-reference-s1");
+  const sweep::Plan base = sweep::load_plan("run/sweeps/baselines_no_relaunch_small.json");
+  REQUIRE(base.points.size() == 6);
+  CHECK(!base.stop_relaunch.enabled);
+  CHECK(base.points[3].name == "mh-sac-s1");
+  // all three on one base: small profile, 1M env steps, MT10-rand
+  for (const sweep::Plan* p : {&grid, &ref, &base}) {
+    CHECK(p->points[0].profile == "small");
+    CHECK(p->points[0].env_steps == 1000000);
+    CHECK(p->points[0].keys["variation"] == "rand");
+  }
+}
+
 TEST_CASE("sweep plan: a bad plan is one line naming the point, as train words it") {
   const std::string d = scratch("bad");
   auto with_base = [&](const nlohmann::json& base) {
