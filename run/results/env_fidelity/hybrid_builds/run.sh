@@ -7,7 +7,8 @@
 set -euo pipefail
 build=${1:?usage: run.sh release|avx2|sanitizer}
 cd "$(dirname "$0")/../../../.."
-san="-fsanitize=address,undefined -fno-omit-frame-pointer"
+# the sanitizer flags are the Makefile's own (its SAN_FLAGS, as `make sanitize` uses them)
+san=$(make -s --no-print-directory --eval 'print-san-flags: ; @echo $(SAN_FLAGS)' print-san-flags)
 # configure the build folder
 case $build in
   release) dir=build/release; cmake -S . -B $dir -DCMAKE_BUILD_TYPE=Release > /dev/null ;;
