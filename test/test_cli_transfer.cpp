@@ -79,27 +79,44 @@ TEST_CASE("transfer: a new task's w on the frozen sets; old tasks unchanged; res
   CHECK(cfg["benchmark"] == "drawer-close");
   CHECK(cfg["sac.K"] == 4);
   CHECK(cfg["sac.frozen_sets"] == 3);
+  CHECK(cfg["sac.learn_w"] == false);
   CHECK(cfg["transfer.from_hash"] == src_hash);
   CHECK(cfg["transfer.from"].get<std::string>().front() == '/');
 
-  // the transfer's nets hold the source's three sets bit for bit; the fourth and w_T learned
+  // the transfer's start (the source's sets copied in, w_T on the new set alone: a fresh net)
+  // and its end (the source's three sets bit for bit; the fourth set learned, w_T fixed)
   app::RestoredLearner s = app::restore_learner(src);
   app::RestoredLearner x = app::restore_learner(app::read_latest(d + "/x/ckpt"));
-  auto fresh = x.setup->backend->make_learner(x.setup->train);  // the transfer's initial values
+  auto fresh = x.setup->backend->make_learner(x.setup->train);
+  app::init_transfer_learner(*fresh, *x.setup);
   paco::Agent& sa = *s.learner->mutable_paco_agent();
   paco::Agent& xa = *x.learner->mutable_paco_agent();
   paco::Agent& fa = *fresh->mutable_paco_agent();
   REQUIRE(xa.num_tasks() == 1);
   REQUIRE(xa.w_cols() == 4);
+  CHECK(std::vector<float>(fa.w_actor(), fa.w_actor() + 4) == std::vector<float>{0, 0, 0, 1});
   const auto sn = nets(sa), xn = nets(xa), fn = nets(fa);
   for (int i = 0; i < 5; ++i)
     for (int l = 0; l < sn[i]->num_layers(); ++l) {
       INFO("net " << i << " layer " << l);
-      for (int k = 0; k < 3; ++k) CHECK(set_of(*xn[i], l, k) == set_of(*sn[i], l, k));
+      for (int k = 0; k < 3; ++k) {
+        CHECK(set_of(*fn[i], l, k) == set_of(*sn[i], l, k));
+        CHECK(set_of(*xn[i], l, k) == set_of(*sn[i], l, k));
+      }
       CHECK(set_of(*xn[i], l, 3) != set_of(*fn[i], l, 3));
     }
-  CHECK(std::vector<float>(xa.w_actor(), xa.w_actor() + 4) !=
-        std::vector<float>(fa.w_actor(), fa.w_actor() + 4));
+  CHECK(std::vector<float>(xa.w_actor(), xa.w_actor() + 4) == std::vector<float>{0, 0, 0, 1});
+  // with --set sac.learn_w=true w_T learns from there; the source's sets still stay as they were
+  REQUIRE_MESSAGE(run(tr + "--set sac.learn_w=true --run-dir " + d + "/lw", &out) == 0, out);
+  {
+    app::RestoredLearner lw = app::restore_learner(app::read_latest(d + "/lw/ckpt"));
+    paco::Agent& la = *lw.learner->mutable_paco_agent();
+    CHECK(std::vector<float>(la.w_actor(), la.w_actor() + 4) != std::vector<float>{0, 0, 0, 1});
+    const auto ln = nets(la);
+    for (int i = 0; i < 5; ++i)
+      for (int l = 0; l < sn[i]->num_layers(); ++l)
+        for (int k = 0; k < 3; ++k) CHECK(set_of(*ln[i], l, k) == set_of(*sn[i], l, k));
+  }
 
   // the merged checkpoint: the old tasks' w padded with zeros, their actions and evaluation the
   // source's exactly
@@ -154,6 +171,11 @@ TEST_CASE("transfer: a new task's w on the frozen sets; old tasks unchanged; res
   CHECK(run("transfer --from " + src + " --task drawer-close --grow 2 --run-dir " + d + "/e2",
             &out) == 2);
   CHECK(one_line_error(out));
+  CHECK(run("transfer --from " + src + " --task drawer-close --set sac.learn_w=false --run-dir " +
+                d + "/e3",
+            &out) == 2);
+  CHECK(one_line_error(out));
+  CHECK(out.find("nothing but alpha") != std::string::npos);
   CHECK(run("transfer --task drawer-close", &out) == 2);
   CHECK(one_line_error(out));
   CHECK(run("transfer --from " + d + "/none.bin --task drawer-close", &out) == 2);

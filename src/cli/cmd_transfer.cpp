@@ -90,6 +90,9 @@ int cmd_transfer(int argc, char** argv) {
     for (auto& kv : a["set"].as<std::vector<std::string>>()) s->table.apply_assignment(kv);
   if (resume && s->table.learning_hash() != learning_hash)
     util::fail("transfer --resume: only run-control keys may change when resuming");
+  if (s->table.value_text("sac.learn_w") != "true" &&
+      s->table.value_text("sac.K") == s->table.value_text("sac.frozen_sets"))
+    util::fail("transfer: sac.learn_w=false without --grow would train nothing but alpha");
   s->backend->validate();
 
   TrainConfig& c = s->train;

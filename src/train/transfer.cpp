@@ -127,6 +127,9 @@ std::unique_ptr<Setup> make_transfer_setup(const std::string& from_ckpt, const s
   const std::string abs = std::filesystem::absolute(from_ckpt).lexically_normal().string();
   s->table.set_text("sac.K", std::to_string(Kn), "transfer --grow");
   s->table.set_text("sac.frozen_sets", std::to_string(K), "transfer");
+  // grown: the new task trains on its new sets alone (the paper's "train the new task on a new
+  // parameter set and merge"); --set sac.learn_w=true lets w_T draw the frozen sets in
+  if (Kn > K) s->table.set_text("sac.learn_w", "false", "transfer --grow");
   s->table.set_text("transfer.from", abs, "transfer --from");
   s->table.set_text("transfer.from_hash", file_hash(from_ckpt), "transfer --from");
   s->table.set_text("note",
@@ -157,6 +160,17 @@ void init_transfer_learner(Learner& learner, const Setup& s) {
   const char* names[5] = {"actor", "critic 0", "critic 1", "target critic 0", "target critic 1"};
   const std::vector<nn::Mlp*> sa = nets_of(a), sb = nets_of(b);
   for (int i = 0; i < 5; ++i) copy_sets(*sa[i], *sb[i], K, names[i]);
+  // grown: w_T starts on the new sets alone (weight 0 on the frozen ones, 1 / (K' - K) on each
+  // new one), so the run starts from a fresh network's weights (and, with w_T fixed, the
+  // default, stays a fresh network's training)
+  const int Kn = b.w_cols();
+  if (Kn > K) {
+    float* ws[3] = {b.w_actor(), b.w_critic(), b.w_target()};
+    for (float* w : ws) {
+      std::fill(w, w + K, 0.f);
+      std::fill(w + K, w + Kn, 1.f / (float)(Kn - K));
+    }
+  }
   b.invalidate();
 }
 

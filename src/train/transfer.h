@@ -8,7 +8,11 @@
 //   transfer.from = the source checkpoint (absolute path), transfer.from_hash = its hash;
 // when such a run starts fresh, the trainer copies the source's sets into sets [0, K) of every
 // compositional layer (and its other layers whole) of the actor, the critics and the target
-// critics; w_T, alpha_T and the new sets start from the learner's own initialisation (seeded).
+// critics; alpha_T and the new sets start from the learner's own initialisation (seeded), and
+// so does w_T without --grow. With --grow w_T is fixed (sac.learn_w = false) on the new sets
+// alone (0 on the K frozen ones, 1 / (K' - K) on each new one): the new task trains a fresh
+// network on the new sets, the paper's "train on a new parameter set and merge";
+// --set sac.learn_w=true lets w_T learn from there and draw the frozen sets in.
 // The old tasks are not in the transfer run at all, so nothing can change their Phi or w. At the
 // end, RUN/merged.ckpt holds the source's tasks and T on the K' sets (the old tasks' w padded
 // with zeros in the new coordinates, so their policies are the source's): a checkpoint every
