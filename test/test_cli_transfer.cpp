@@ -7,6 +7,7 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -106,6 +107,27 @@ TEST_CASE("transfer: a new task's w on the frozen sets; old tasks unchanged; res
       CHECK(set_of(*xn[i], l, 3) != set_of(*fn[i], l, 3));
     }
   CHECK(std::vector<float>(xa.w_actor(), xa.w_actor() + 4) == std::vector<float>{0, 0, 0, 1});
+  // w_T fixed on the new set: the new task trains as a fresh single-task SAC does (the same
+  // initial weights, the same updates, up to the kernels' float rounding: at the small profile
+  // the two runs' evaluations came out byte-identical), so after 300 env steps they act alike
+  REQUIRE_MESSAGE(run("train --profile tiny --preset single-task-sac --benchmark drawer-close "
+                      "--env-steps 300" +
+                          std::string(kTiny) + "--run-dir " + d + "/st",
+                      &out) == 0,
+                  out);
+  {
+    app::RestoredLearner st = app::restore_learner(app::read_latest(d + "/st/ckpt"));
+    std::vector<float> obs(4 * 39), act_x(4 * 4), act_st(4 * 4);
+    util::Rng r = util::Rng::stream(3, "obs");
+    for (auto& v : obs) v = (float)r.uniform(-0.5, 0.5);
+    const int32_t task[4] = {0, 0, 0, 0};
+    x.learner->act(obs.data(), task, 4, true, act_x.data());
+    st.learner->act(obs.data(), task, 4, true, act_st.data());
+    float gap = 0.f;
+    for (size_t i = 0; i < act_x.size(); ++i) gap = std::max(gap, std::fabs(act_x[i] - act_st[i]));
+    INFO("largest action gap " << gap);
+    CHECK(gap < 1e-5f);  // 1e-8 measured; a wrong init or w gives O(0.1)
+  }
   // with --set sac.learn_w=true w_T learns from there; the source's sets still stay as they were
   REQUIRE_MESSAGE(run(tr + "--set sac.learn_w=true --run-dir " + d + "/lw", &out) == 0, out);
   {
