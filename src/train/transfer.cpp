@@ -162,14 +162,12 @@ void init_transfer_learner(Learner& learner, const Setup& s) {
   for (int i = 0; i < 5; ++i) copy_sets(*sa[i], *sb[i], K, names[i]);
   // grown: w_T starts on the new sets alone (weight 0 on the frozen ones, 1 / (K' - K) on each
   // new one), so the run starts from a fresh network's weights (and, with w_T fixed, the
-  // default, stays a fresh network's training)
+  // default, stays a fresh network's training); one w serves the actor and the critics (a
+  // source with separate or Polyak w is refused by make_transfer_setup)
   const int Kn = b.w_cols();
   if (Kn > K) {
-    float* ws[3] = {b.w_actor(), b.w_critic(), b.w_target()};
-    for (float* w : ws) {
-      std::fill(w, w + K, 0.f);
-      std::fill(w + K, w + Kn, 1.f / (float)(Kn - K));
-    }
+    std::fill(b.w_actor(), b.w_actor() + K, 0.f);
+    std::fill(b.w_actor() + K, b.w_actor() + Kn, 1.f / (float)(Kn - K));
   }
   b.invalidate();
 }
